@@ -1,0 +1,4 @@
+/**
+ * The command line: {@code kitsuke} opens the window; sub-commands do the same work headless.
+ */
+package dev.kitsuke.cli;

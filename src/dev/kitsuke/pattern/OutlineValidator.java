@@ -1,0 +1,64 @@
+package dev.kitsuke.pattern;
+
+import dev.kitsuke.io.BadInputException;
+import java.util.Optional;
+import org.locationtech.jts.geom.GeometryFactory;
+import org.locationtech.jts.geom.Polygon;
+import org.locationtech.jts.operation.valid.IsSimpleOp;
+import org.locationtech.jts.operation.valid.IsValidOp;
+import org.locationtech.jts.operation.valid.TopologyValidationError;
+
+/**
+ * Tells whether an outline can be a piece: its loop must not cross or touch itself and must enclose a
+ * positive area. Curves are checked on a fine polyline (32 segments per curve, at most 1 mm long).
+ */
+public final class OutlineValidator {
+    /** Smallest area a piece may have, square metres (1 mm^2). */
+    public static final double MIN_AREA = 1e-6;
+    private static final double CHECK_SEGMENT = 1e-3;
+    private static final GeometryFactory FACTORY = new GeometryFactory();
+
+    private OutlineValidator() {
+    }
+
+    /**
+     * @param outline the outline
+     * @return what is wrong with it, in a few words, or empty when it is valid
+     */
+    public static Optional<String> problem(Outline outline) {
+        double[] xy = outline.densify(CHECK_SEGMENT, 32);
+        if (xy.length < 6) return Optional.of("outline has fewer than 3 distinct points");
+        Polygon poly = Outline.ring(xy, FACTORY);
+        IsSimpleOp simple = new IsSimpleOp(poly.getExteriorRing());
+        if (!simple.isSimple()) {
+            var c = simple.getNonSimpleLocation();
+            return Optional.of(String.format("outline crosses itself near (%.4f, %.4f) m", c.x, c.y));
+        }
+        IsValidOp valid = new IsValidOp(poly);
+        if (!valid.isValid()) {
+            TopologyValidationError e = valid.getValidationError();
+            var c = e.getCoordinate();
+            return Optional.of(String.format("outline is invalid (%s) near (%.4f, %.4f) m", e.getMessage().toLowerCase(), c.x, c.y));
+        }
+        if (outline.area() < MIN_AREA) return Optional.of(String.format("outline has zero area (%.3g m^2)", outline.area()));
+        return Optional.empty();
+    }
+
+    /**
+     * @param outline the outline
+     * @return true when {@link #problem(Outline)} finds nothing
+     */
+    public static boolean isValid(Outline outline) {
+        return problem(outline).isEmpty();
+    }
+
+    /**
+     * @param outline the outline
+     * @param where   what to name in the message, for example the piece's name
+     * @throws BadInputException when the outline is invalid
+     */
+    public static void require(Outline outline, String where) {
+        Optional<String> p = problem(outline);
+        if (p.isPresent()) throw new BadInputException(where, p.get());
+    }
+}

@@ -1,0 +1,122 @@
+package dev.kitsuke.pattern;
+
+import java.util.ArrayList;
+import java.util.List;
+
+/**
+ * Patterns Kitsuke makes itself. {@link #tshirt()} is a short-sleeved T-shirt sized for the default body
+ * ({@code models/makehuman-default-apose.obj}, measured: chest 0.86 m round at y = 1.20 m, waist 0.69 m
+ * at y = 1.03 m, neck base at y = 1.40 m, shoulder tips at x = +/-0.17 m, y = 1.36 m, underarms at
+ * y = 1.22 m, upper arms 43 degrees out from vertical). Ease: 0.96 m round at the chest.
+ */
+public final class DefaultPatterns {
+    /** Half the width of front and back, metres. */
+    static final double HALF_WIDTH = 0.24;
+    /** Body height of the hem, metres: the piece frames' y = 0 lies at this height. */
+    static final double HEM_Y = 0.92;
+    /** Piece height of the underarm point. */
+    static final double UNDERARM = 0.27;
+    /** Shoulder tip in piece coordinates. */
+    static final double SHOULDER_X = 0.18, SHOULDER_Y = 0.45;
+    /** Neck side point in piece coordinates. */
+    static final double NECK_X = 0.07, NECK_Y = 0.49;
+    /** Neckline depth below the neck side points: front and back. */
+    static final double FRONT_DROP = 0.075, BACK_DROP = 0.02;
+    /** Sleeve: cap top height, underarm height (the underside seam's length, about), hem narrowing. */
+    static final double SLEEVE_TOP = 0.21, SLEEVE_UNDERARM = 0.12, SLEEVE_TAPER = 0.02;
+
+    /** Piece indices of {@link #tshirt()}. */
+    public static final int FRONT = 0, BACK = 1, LEFT_SLEEVE = 2, RIGHT_SLEEVE = 3;
+
+    private DefaultPatterns() {
+    }
+
+    /**
+     * The default T-shirt: front, back, left and right sleeve (left and right of the wearer), sewn at the
+     * shoulders, the sides, the sleeve caps and the sleeve undersides (8 + 2 seams, all lengths within 1%),
+     * with four strokes: 1 down the centre front, 2 down the centre back, 3 and 4 along the top of the left
+     * and right sleeves (see {@link DefaultScene} for the body strokes they pair with).
+     * <p>
+     * Frames: x across, y up, metres. Front and back have y = 0 at the hem and x = 0 on the centre line;
+     * the front's +x is the wearer's left, the back's +x the wearer's right (each seen from outside).
+     * A sleeve has y = 0 at its hem and y along the arm toward the shoulder; its +x is the back for the left
+     * sleeve and the front for the right sleeve. All outlines run counter-clockwise; no piece is flipped.
+     * Front and back edges: 0 hem, 1 +x side, 2 +x armhole, 3 +x shoulder, 4 neckline, 5 -x shoulder,
+     * 6 -x armhole, 7 -x side. Sleeve edges: 0 hem, 1 +x underside, 2 +x cap, 3 -x cap, 4 -x underside.
+     *
+     * @return the pattern
+     */
+    public static Pattern tshirt() {
+        Outline front = body(FRONT_DROP), back = body(BACK_DROP);
+        double armhole = front.edge(2).length();
+        Outline sleeve = sleeve(armhole);
+        List<Piece> pieces = List.of(
+                new Piece("front", front).withLayout(-0.27, 0, 0).withGrain(new Segment2D(0.12, 0.08, 0.12, 0.35)),
+                new Piece("back", back).withLayout(0.27, 0, 0).withGrain(new Segment2D(0.12, 0.08, 0.12, 0.35)),
+                new Piece("left sleeve", sleeve).withLayout(-0.22, -0.30, 0).withGrain(new Segment2D(0, 0.03, 0, 0.15)),
+                new Piece("right sleeve", sleeve).withLayout(0.22, -0.30, 0).withGrain(new Segment2D(0, 0.03, 0, 0.15)));
+        List<Seam> seams = new ArrayList<>();
+        // sides and shoulders: the wearer's left is the front's +x and the back's -x
+        seams.add(Seam.of(FRONT, 1, BACK, 7, true));
+        seams.add(Seam.of(FRONT, 7, BACK, 1, true));
+        seams.add(Seam.of(FRONT, 3, BACK, 5, true));
+        seams.add(Seam.of(FRONT, 5, BACK, 3, true));
+        // sleeve caps: left sleeve +x cap to the back, right sleeve +x cap to the front
+        seams.add(Seam.of(FRONT, 2, LEFT_SLEEVE, 3, true));
+        seams.add(Seam.of(BACK, 6, LEFT_SLEEVE, 2, true));
+        seams.add(Seam.of(FRONT, 6, RIGHT_SLEEVE, 2, true));
+        seams.add(Seam.of(BACK, 2, RIGHT_SLEEVE, 3, true));
+        // sleeve undersides
+        seams.add(Seam.of(LEFT_SLEEVE, 1, LEFT_SLEEVE, 4, true));
+        seams.add(Seam.of(RIGHT_SLEEVE, 1, RIGHT_SLEEVE, 4, true));
+        List<Stroke2D> strokes = List.of(
+                new Stroke2D(FRONT, new float[] {0, 0.40f, 0, 0.22f, 0, 0.05f}, 1),
+                new Stroke2D(BACK, new float[] {0, 0.42f, 0, 0.22f, 0, 0.05f}, 2),
+                new Stroke2D(LEFT_SLEEVE, new float[] {0, 0.20f, 0, 0.11f, 0, 0.02f}, 3),
+                new Stroke2D(RIGHT_SLEEVE, new float[] {0, 0.20f, 0, 0.11f, 0, 0.02f}, 4));
+        return new Pattern(pieces, seams, strokes);
+    }
+
+    /** Front or back: symmetric about x = 0, counter-clockwise from the hem's -x end. */
+    private static Outline body(double neckDrop) {
+        double w = HALF_WIDTH;
+        double nb = NECK_Y - neckDrop;
+        List<Edge> e = new ArrayList<>();
+        e.add(Edge.line(-w, 0, w, 0));
+        e.add(Edge.line(w, 0, w, UNDERARM));
+        // armhole: leaves the underarm inward, rises to the shoulder tip
+        e.add(Edge.cubic(w, UNDERARM, w - 0.045, UNDERARM + 0.01, SHOULDER_X, UNDERARM + 0.08, SHOULDER_X, SHOULDER_Y));
+        e.add(Edge.line(SHOULDER_X, SHOULDER_Y, NECK_X, NECK_Y));
+        // neckline, one curve through (0, nb), square to the centre line
+        double k = 4.0 / 3 * (nb - NECK_Y);
+        e.add(Edge.cubic(NECK_X, NECK_Y, NECK_X, NECK_Y + k, -NECK_X, NECK_Y + k, -NECK_X, NECK_Y));
+        e.add(Edge.line(-NECK_X, NECK_Y, -SHOULDER_X, SHOULDER_Y));
+        e.add(Edge.cubic(-SHOULDER_X, SHOULDER_Y, -SHOULDER_X, UNDERARM + 0.08, -w + 0.045, UNDERARM + 0.01, -w, UNDERARM));
+        e.add(Edge.line(-w, UNDERARM, -w, 0));
+        return new Outline(e);
+    }
+
+    /** A sleeve whose cap halves are as long as the armhole (bisection on the underarm half-width b). */
+    private static Outline sleeve(double armhole) {
+        double lo = 0.05, hi = 0.40;
+        for (int it = 0; it < 60; it++) {
+            double b = 0.5 * (lo + hi);
+            if (cap(b).length() < armhole) lo = b; else hi = b;
+        }
+        double b = 0.5 * (lo + hi), a = b - SLEEVE_TAPER;
+        Edge capPlus = cap(b);
+        List<Edge> e = new ArrayList<>();
+        e.add(Edge.line(-a, 0, a, 0));
+        e.add(Edge.line(a, 0, b, SLEEVE_UNDERARM));
+        e.add(capPlus);
+        e.add(capPlus.transformed(new double[] {-1, 0, 0, 0, 1, 0}).reversed());
+        e.add(Edge.line(-b, SLEEVE_UNDERARM, -a, 0));
+        return new Outline(e);
+    }
+
+    /** The +x cap half, from the underarm point (b, underarm) to the cap top (0, top), level at the top. */
+    private static Edge cap(double b) {
+        double h = SLEEVE_TOP - SLEEVE_UNDERARM;
+        return Edge.cubic(b, SLEEVE_UNDERARM, 0.75 * b, SLEEVE_UNDERARM + 0.2 * h, 0.4 * b, SLEEVE_TOP, 0, SLEEVE_TOP);
+    }
+}

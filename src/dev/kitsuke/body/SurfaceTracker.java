@@ -1,0 +1,184 @@
+package dev.kitsuke.body;
+
+/**
+ * Skin-style tracking of each cloth vertex's nearest body point (PAPER.md A3, Fig. 12; Markosian
+ * et al., "Skin", 1999). Each vertex remembers its nearest body triangle; each step a walk starts
+ * there and moves over adjacent triangles while the distance falls (across the edge, or around the
+ * vertex, that holds the current nearest point), which costs a few triangle tests when the cloth
+ * moved a little.
+ * <p>
+ * A walk ends in a local minimum of the distance, which need not be the global one: in a concave
+ * region, or across a thin limb or a crease, another part of the body can be nearer. The walk's
+ * answer is trusted only when the point lies within {@link #TRUST} of the clearance at the triangle's
+ * corners (the radius of the largest empty ball touching the surface there, on the point's side;
+ * see {@link MedialBalls}): within that ball no other part of the surface can be nearer. Otherwise,
+ * and when the walk takes more than {@link #MAX_STEPS} steps (the point jumped far), the exact BVH
+ * query runs, seeded with the walk's result so it prunes at once.
+ * <p>
+ * Stateless between calls: the tracked state lives in the caller's arrays (a cloth state), so
+ * snapshots and refinement can copy it. One tracker per thread (it keeps one scratch point).
+ * <ul>
+ * <li>{@code pos}: #n*3 cloth positions, packed xyz, metres</li>
+ * <li>{@code tri}: #n tracked body triangle of each point ({@code -1}: not tracked yet)</li>
+ * <li>{@code closest}: #n*3 nearest body point</li>
+ * <li>{@code normal}: #n*3 outward pseudo-normal at the nearest point (see {@link SurfacePoint#nx})</li>
+ * </ul>
+ */
+public final class SurfaceTracker {
+    /** Walk steps after which the point is taken to have jumped and the BVH answers. */
+    public static final int MAX_STEPS = 32;
+    /** Fraction of the clearance radius within which a walk's local minimum is trusted. */
+    public static final float TRUST = 0.5f;
+
+    private final Body body;
+    private final int[] bodyTri;
+    private final int[] neighbors;
+    private final int[] vertexTriStart;
+    private final int[] vertexTris;
+    private final float[] clearance;
+    private final int triangleCount;
+    private final SurfacePoint s = new SurfacePoint();
+
+    /**
+     * @param body the body to track; its clearance radii are computed on the first tracker (once per body)
+     */
+    public SurfaceTracker(Body body) {
+        this.body = body;
+        bodyTri = body.mesh().tri;
+        neighbors = body.topology().triNeighbors;
+        vertexTriStart = body.topology().vertexTriStart;
+        vertexTris = body.topology().vertexTris;
+        clearance = body.clearance();
+        triangleCount = body.mesh().triangleCount();
+    }
+
+    /** @return the body tracked */
+    public Body body() {
+        return body;
+    }
+
+    /**
+     * Tracks from scratch with the exact BVH query, for points 0..n-1.
+     *
+     * @param pos     #n*3 positions
+     * @param n       number of points
+     * @param tri     #n receives the body triangle
+     * @param closest #n*3 receives the nearest body point
+     * @param normal  #n*3 receives the outward pseudo-normal
+     */
+    public void init(float[] pos, int n, int[] tri, float[] closest, float[] normal) {
+        for (int i = 0; i < n; i++) {
+            body.nearest(pos[3 * i], pos[3 * i + 1], pos[3 * i + 2], s);
+            write(i, tri, closest, normal);
+        }
+    }
+
+    /**
+     * Incremental tracking: walks from {@code tri[i]} to the new nearest point and falls back to the
+     * exact BVH query when the walk's answer cannot be trusted. Same arrays as {@link #init}.
+     *
+     * @param pos     #n*3 positions
+     * @param n       number of points
+     * @param tri     #n tracked triangles, updated
+     * @param closest #n*3 nearest points, updated
+     * @param normal  #n*3 pseudo-normals, updated
+     * @return the number of BVH fallbacks
+     */
+    public int update(float[] pos, int n, int[] tri, float[] closest, float[] normal) {
+        int fallbacks = 0;
+        for (int i = 0; i < n; i++) {
+            if (!track(pos[3 * i], pos[3 * i + 1], pos[3 * i + 2], tri[i])) fallbacks++;
+            write(i, tri, closest, normal);
+        }
+        return fallbacks;
+    }
+
+    /**
+     * Tracks one point (for vertices added by refinement: seed {@code tri[i]} with a nearby vertex's
+     * triangle, or -1 for an exact query).
+     *
+     * @param pos     #n*3 positions
+     * @param i       the point
+     * @param tri     #n tracked triangles
+     * @param closest #n*3 nearest points
+     * @param normal  #n*3 pseudo-normals
+     */
+    public void updateOne(float[] pos, int i, int[] tri, float[] closest, float[] normal) {
+        track(pos[3 * i], pos[3 * i + 1], pos[3 * i + 2], tri[i]);
+        write(i, tri, closest, normal);
+    }
+
+    /** Leaves the nearest point to p in s; returns false when the BVH had to answer. */
+    private boolean track(float px, float py, float pz, int start) {
+        if (start < 0 || start >= triangleCount) {
+            body.nearest(px, py, pz, s);
+            return false;
+        }
+        if (walk(px, py, pz, start)) {
+            body.finish(px, py, pz, s);
+            if (trusted(px, py, pz)) return true;
+        }
+        body.nearestFrom(px, py, pz, s);
+        return false;
+    }
+
+    /** Greedy descent over adjacent triangles; false when it ran out of steps. */
+    private boolean walk(double px, double py, double pz, int t) {
+        SurfacePoint s = this.s;
+        s.bestD2 = body.closestOn(t, px, py, pz, s);
+        s.tri = t;
+        s.bu = s.su;
+        s.bv = s.sv;
+        s.feature = s.sfeature;
+        for (int step = 0; step < MAX_STEPS; step++) {
+            int f = s.feature, cur = s.tri;
+            if (f == Triangles.FACE) return true;
+            if (f >= Triangles.EDGE) {
+                // nearest point on an edge: only the triangle across it can be nearer nearby
+                int g = neighbors[3 * cur + f - Triangles.EDGE];
+                if (g < 0 || !tryTriangle(g, px, py, pz)) return true;
+            } else {
+                // nearest point at a corner: any triangle around that vertex can be nearer
+                int vtx = bodyTri[3 * cur + f - Triangles.VERTEX];
+                boolean moved = false;
+                for (int k = vertexTriStart[vtx], end = vertexTriStart[vtx + 1]; k < end; k++) {
+                    int g = vertexTris[k];
+                    if (g != cur && tryTriangle(g, px, py, pz)) moved = true;
+                }
+                if (!moved) return true;
+            }
+        }
+        return false;
+    }
+
+    /** Takes triangle g as the candidate when it is strictly nearer. */
+    private boolean tryTriangle(int g, double px, double py, double pz) {
+        double d2 = body.closestOn(g, px, py, pz, s);
+        if (!(d2 < s.bestD2)) return false;
+        s.bestD2 = d2;
+        s.tri = g;
+        s.bu = s.su;
+        s.bv = s.sv;
+        s.feature = s.sfeature;
+        return true;
+    }
+
+    /** Whether the walk's point lies well within the empty balls at its triangle's corners. */
+    private boolean trusted(float px, float py, float pz) {
+        int side = s.outside(px, py, pz) ? 0 : 1;
+        int o = 3 * s.tri;
+        float r = Math.min(clearance[2 * bodyTri[o] + side],
+                Math.min(clearance[2 * bodyTri[o + 1] + side], clearance[2 * bodyTri[o + 2] + side]));
+        return s.distance <= TRUST * r;
+    }
+
+    private void write(int i, int[] tri, float[] closest, float[] normal) {
+        tri[i] = s.tri;
+        closest[3 * i] = s.x;
+        closest[3 * i + 1] = s.y;
+        closest[3 * i + 2] = s.z;
+        normal[3 * i] = s.nx;
+        normal[3 * i + 1] = s.ny;
+        normal[3 * i + 2] = s.nz;
+    }
+}

@@ -1,0 +1,97 @@
+package dev.kitsuke.mesh;
+
+import dev.kitsuke.io.BadInputException;
+import java.util.Locale;
+
+/**
+ * The length unit of a body file's coordinates. Inside Kitsuke everything is in metres; a body
+ * read in another unit is scaled by {@link #metres()} on loading. {@link #AUTO} picks the unit from
+ * the body's height (a human is 1 to 2.2 m tall).
+ */
+public enum LengthUnit {
+    /** Metres. */
+    M(1.0),
+    /** Decimetres. */
+    DM(0.1),
+    /** Centimetres. */
+    CM(0.01),
+    /** Millimetres. */
+    MM(0.001),
+    /** Detect from the body's height. */
+    AUTO(Double.NaN);
+
+    /** Shortest plausible human height, metres. */
+    public static final double MIN_HEIGHT = 1.0;
+    /** Tallest plausible human height, metres. */
+    public static final double MAX_HEIGHT = 2.2;
+
+    private static final double TYPICAL_HEIGHT = 1.7;
+
+    private final double metres;
+
+    LengthUnit(double metres) {
+        this.metres = metres;
+    }
+
+    /**
+     * @return metres per unit; NaN for {@link #AUTO}
+     */
+    public double metres() {
+        return metres;
+    }
+
+    /** @return the lower-case symbol: {@code m}, {@code dm}, {@code cm}, {@code mm} or {@code auto} */
+    public String symbol() {
+        return name().toLowerCase(Locale.ROOT);
+    }
+
+    /**
+     * Parses a symbol as written in scenarios and on the command line.
+     *
+     * @param symbol {@code m}, {@code dm}, {@code cm}, {@code mm} or {@code auto} (any case)
+     * @param where  what to name in the message when the symbol is unknown
+     * @return the unit
+     * @throws BadInputException when the symbol is none of those
+     */
+    public static LengthUnit parse(String symbol, String where) {
+        for (LengthUnit u : values()) {
+            if (u.symbol().equalsIgnoreCase(symbol.trim())) return u;
+        }
+        throw new BadInputException(where, "unknown length unit '" + symbol + "' (use m, dm, cm, mm or auto)");
+    }
+
+    /**
+     * The body's height in its own units: the largest extent of its bounds (a body stands along +Y,
+     * but a lying one still gives its height this way).
+     *
+     * @param mesh the body
+     * @return the height, in the file's units
+     */
+    public static double height(TriMesh mesh) {
+        float[] b = mesh.bounds(new float[6]);
+        return Math.max(b[3] - b[0], Math.max(b[4] - b[1], b[5] - b[2]));
+    }
+
+    /**
+     * Detects the unit from the height: the unit in which the body is 1 to 2.2 m tall, else the one
+     * that brings it nearest (in ratio) to a typical 1.7 m.
+     *
+     * @param mesh the body, in unknown units
+     * @return {@link #M}, {@link #DM}, {@link #CM} or {@link #MM}, never {@link #AUTO}
+     */
+    public static LengthUnit detect(TriMesh mesh) {
+        double h = height(mesh);
+        LengthUnit best = M;
+        double bestErr = Double.POSITIVE_INFINITY;
+        for (LengthUnit u : new LengthUnit[] {M, DM, CM, MM}) {
+            double hm = h * u.metres;
+            if (hm >= MIN_HEIGHT && hm <= MAX_HEIGHT) return u;
+            double err = Math.abs(Math.log(hm / TYPICAL_HEIGHT));
+            if (hm > 0 && err < bestErr) {
+                bestErr = err;
+                best = u;
+            }
+        }
+        return best;
+    }
+}

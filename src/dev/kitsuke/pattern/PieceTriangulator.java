@@ -1,21 +1,21 @@
 package dev.kitsuke.pattern;
 
-import java.util.ArrayList;
 import java.util.Arrays;
-import java.util.HashMap;
-import java.util.List;
-import java.util.Map;
 import org.locationtech.jts.algorithm.locate.IndexedPointInAreaLocator;
 import org.locationtech.jts.geom.Coordinate;
 import org.locationtech.jts.geom.Geometry;
 import org.locationtech.jts.geom.GeometryFactory;
 import org.locationtech.jts.geom.Location;
 import org.locationtech.jts.geom.Polygon;
-import org.locationtech.jts.triangulate.DelaunayTriangulationBuilder;
+import org.locationtech.jts.geom.Envelope;
+import org.locationtech.jts.triangulate.IncrementalDelaunayTriangulator;
+import org.locationtech.jts.triangulate.quadedge.QuadEdge;
 import org.locationtech.jts.triangulate.quadedge.QuadEdgeSubdivision;
+import org.locationtech.jts.triangulate.quadedge.Vertex;
 
 /**
- * Triangulates one sampled piece: JTS Delaunay over the boundary points plus a triangular lattice of
+ * Triangulates one sampled piece: JTS Delaunay (the incremental triangulator behind
+ * {@code DelaunayTriangulationBuilder}, fed vertices that carry their index) over the boundary points plus a triangular lattice of
  * Steiner points with spacing s, kept at least 0.5 s inside the boundary; triangles whose centroid lies
  * inside the boundary are kept. With boundary segments no longer than s, every boundary segment is a
  * Gabriel edge and so appears in the triangulation: the kept triangles tile the sampled polygon.
@@ -29,6 +29,16 @@ final class PieceTriangulator {
     private PieceTriangulator(double[] xy, int[] tri) {
         this.xy = xy;
         this.tri = tri;
+    }
+
+    /** A Delaunay vertex that knows its index in the point array. */
+    private static final class IndexedVertex extends Vertex {
+        final int index;
+
+        IndexedVertex(double x, double y, int index) {
+            super(x, y);
+            this.index = index;
+        }
     }
 
     static PieceTriangulator triangulate(double[] boundary, double s, boolean clockwise, GeometryFactory gf) {
@@ -59,36 +69,39 @@ final class PieceTriangulator {
             }
         }
         pts = Arrays.copyOf(pts, 2 * n);
-        // Delaunay over all points; look indices up by coordinate
-        List<Coordinate> sites = new ArrayList<>(n);
-        Map<Coordinate, Integer> index = new HashMap<>(2 * n);
-        for (int i = 0; i < n; i++) {
-            Coordinate c = new Coordinate(pts[2 * i], pts[2 * i + 1]);
-            if (index.putIfAbsent(c, i) == null) sites.add(c);
-        }
-        DelaunayTriangulationBuilder b = new DelaunayTriangulationBuilder();
-        b.setSites(sites);
-        QuadEdgeSubdivision sub = b.getSubdivision();
-        @SuppressWarnings("unchecked")
-        List<Coordinate[]> tris = sub.getTriangleCoordinates(false);
+        // Delaunay over all points, inserted in (x, y) order as JTS's builder does; vertices carry their index
+        Integer[] order = new Integer[n];
+        for (int i = 0; i < n; i++) order[i] = i;
+        final double[] p = pts;
+        Arrays.sort(order, (i, j) -> p[2 * i] != p[2 * j] ? Double.compare(p[2 * i], p[2 * j]) : Double.compare(p[2 * i + 1], p[2 * j + 1]));
+        Envelope env = new Envelope();
+        for (int i = 0; i < n; i++) env.expandToInclude(pts[2 * i], pts[2 * i + 1]);
+        QuadEdgeSubdivision sub = new QuadEdgeSubdivision(env, 0);
+        IncrementalDelaunayTriangulator dt = new IncrementalDelaunayTriangulator(sub);
+        for (Integer i : order) dt.insertSite(new IndexedVertex(pts[2 * i], pts[2 * i + 1], i));
+        // keep triangles with their centroid inside, wound as asked
         IndexedPointInAreaLocator inside = new IndexedPointInAreaLocator(poly);
-        int[] out = new int[tris.size() * 3];
-        int f = 0;
+        int[][] out = {new int[2 * n * 3]};
+        int[] count = {0};
         Coordinate centroid = new Coordinate();
-        for (Coordinate[] t : tris) {
-            int i0 = index.get(t[0]), i1 = index.get(t[1]), i2 = index.get(t[2]);
-            double ax = pts[2 * i0], ay = pts[2 * i0 + 1];
-            double area2 = (pts[2 * i1] - ax) * (pts[2 * i2 + 1] - ay) - (pts[2 * i2] - ax) * (pts[2 * i1 + 1] - ay);
+        sub.visitTriangles((QuadEdge[] e) -> {
+            if (!(e[0].orig() instanceof IndexedVertex) || !(e[1].orig() instanceof IndexedVertex) || !(e[2].orig() instanceof IndexedVertex)) return;
+            int i0 = ((IndexedVertex) e[0].orig()).index, i1 = ((IndexedVertex) e[1].orig()).index, i2 = ((IndexedVertex) e[2].orig()).index;
+            double ax = p[2 * i0], ay = p[2 * i0 + 1];
+            double area2 = (p[2 * i1] - ax) * (p[2 * i2 + 1] - ay) - (p[2 * i2] - ax) * (p[2 * i1 + 1] - ay);
             // skip slivers of collinear boundary points
-            if (Math.abs(area2) < 1e-12 * s * s) continue;
-            centroid.x = (ax + pts[2 * i1] + pts[2 * i2]) / 3;
-            centroid.y = (ay + pts[2 * i1 + 1] + pts[2 * i2 + 1]) / 3;
-            if (inside.locate(centroid) != Location.INTERIOR) continue;
+            if (Math.abs(area2) < 1e-12 * s * s) return;
+            centroid.x = (ax + p[2 * i1] + p[2 * i2]) / 3;
+            centroid.y = (ay + p[2 * i1 + 1] + p[2 * i2 + 1]) / 3;
+            if (inside.locate(centroid) != Location.INTERIOR) return;
             boolean ccw = area2 > 0;
-            out[f++] = i0;
-            out[f++] = ccw != clockwise ? i1 : i2;
-            out[f++] = ccw != clockwise ? i2 : i1;
-        }
-        return new PieceTriangulator(pts, Arrays.copyOf(out, f));
+            int f = count[0];
+            if (f + 3 > out[0].length) out[0] = Arrays.copyOf(out[0], out[0].length * 2);
+            out[0][f] = i0;
+            out[0][f + 1] = ccw != clockwise ? i1 : i2;
+            out[0][f + 2] = ccw != clockwise ? i2 : i1;
+            count[0] = f + 3;
+        }, false);
+        return new PieceTriangulator(pts, Arrays.copyOf(out[0], count[0]));
     }
 }

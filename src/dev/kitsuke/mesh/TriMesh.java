@@ -95,6 +95,19 @@ public final class TriMesh {
      * @return dest
      */
     public float[] vertexNormals(float[] dest) {
+        return vertexNormals(pos, tri, dest);
+    }
+
+    /**
+     * Area-weighted vertex normals of packed arrays, for meshes whose positions change every frame
+     * (cloth) without building a {@code TriMesh} each time. Allocation-free.
+     *
+     * @param pos  #V*3 packed xyz
+     * @param tri  #F*3 indices into pos
+     * @param dest #V*3 (at least pos.length), receives unit normals (zero where undefined)
+     * @return dest
+     */
+    public static float[] vertexNormals(float[] pos, int[] tri, float[] dest) {
         Arrays.fill(dest, 0, pos.length, 0f);
         for (int f = 0; f < tri.length; f += 3) {
             int a = 3 * tri[f], b = 3 * tri[f + 1], c = 3 * tri[f + 2];

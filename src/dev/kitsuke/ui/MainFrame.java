@@ -1,0 +1,231 @@
+package dev.kitsuke.ui;
+
+import com.formdev.flatlaf.FlatDarkLaf;
+import dev.kitsuke.io.BadInputException;
+import dev.kitsuke.mesh.ObjReader;
+import dev.kitsuke.mesh.TriMesh;
+import dev.kitsuke.render.ViewPreset;
+import dev.kitsuke.ui.editor.PatternCanvas;
+import dev.kitsuke.ui.view3d.View3DPanel;
+import java.awt.BorderLayout;
+import java.awt.Dimension;
+import java.awt.event.ActionEvent;
+import java.awt.event.InputEvent;
+import java.awt.event.KeyEvent;
+import java.awt.event.WindowAdapter;
+import java.awt.event.WindowEvent;
+import java.io.File;
+import java.nio.file.Path;
+import java.util.Locale;
+import java.util.concurrent.ExecutionException;
+import javax.swing.AbstractAction;
+import javax.swing.Action;
+import javax.swing.JFileChooser;
+import javax.swing.JFrame;
+import javax.swing.JMenu;
+import javax.swing.JMenuBar;
+import javax.swing.JOptionPane;
+import javax.swing.JSplitPane;
+import javax.swing.JToolBar;
+import javax.swing.KeyStroke;
+import javax.swing.SwingWorker;
+import javax.swing.filechooser.FileNameExtensionFilter;
+
+/**
+ * Kitsuke's window: the 3D view on the left, the 2D pattern editor on the right, a menu bar, a
+ * toolbar and a status bar.
+ */
+public final class MainFrame extends JFrame {
+    private static final long serialVersionUID = 1L;
+
+    private final View3DPanel view3d;
+    private final PatternCanvas editor = new PatternCanvas();
+    private final StatusBar status = new StatusBar();
+    private final JSplitPane split;
+    private final transient Action openBody = action("Open body OBJ\u2026", "Load a character's body from a Wavefront OBJ file (metres)",
+            KeyStroke.getKeyStroke(KeyEvent.VK_O, InputEvent.CTRL_DOWN_MASK), this::chooseBody);
+    private final transient Action quit = action("Quit", "Close Kitsuke",
+            KeyStroke.getKeyStroke(KeyEvent.VK_Q, InputEvent.CTRL_DOWN_MASK), this::dispose);
+    private final transient Action front = viewAction("Front", ViewPreset.FRONT, KeyEvent.VK_1);
+    private final transient Action back = viewAction("Back", ViewPreset.BACK, KeyEvent.VK_2);
+    private final transient Action side = viewAction("Side", ViewPreset.SIDE, KeyEvent.VK_3);
+    private final transient Action reset;
+    private File lastDirectory;
+
+    /**
+     * Builds the window (not yet shown) on a body.
+     *
+     * @param body     the character's body, metres
+     * @param bodyName what to call it in the status bar
+     */
+    public MainFrame(TriMesh body, String bodyName) {
+        super("Kitsuke");
+        view3d = View3DPanel.open();
+        reset = action("Reset view", "Front view, whole body in view", KeyStroke.getKeyStroke(KeyEvent.VK_0, InputEvent.CTRL_DOWN_MASK),
+                view3d::resetView);
+        setDefaultCloseOperation(JFrame.DISPOSE_ON_CLOSE);
+        addWindowListener(new WindowAdapter() {
+            @Override
+            public void windowClosed(WindowEvent e) {
+                view3d.dispose();
+            }
+        });
+        setJMenuBar(menus());
+        split = new JSplitPane(JSplitPane.HORIZONTAL_SPLIT, view3d, editor);
+        split.setResizeWeight(0.5);
+        split.setContinuousLayout(true);
+        getContentPane().add(toolbar(), BorderLayout.NORTH);
+        getContentPane().add(split, BorderLayout.CENTER);
+        getContentPane().add(status, BorderLayout.SOUTH);
+        setSize(new Dimension(1280, 820));
+        setLocationByPlatform(true);
+        showBody(body, bodyName);
+        if (view3d.unavailableReason() != null) status.error("3D view unavailable: " + view3d.unavailableReason());
+    }
+
+    /**
+     * Sets the look and feel, builds the window on the event thread and shows it.
+     *
+     * @param body     the character's body, metres
+     * @param bodyName what to call it
+     * @return the window, shown
+     * @throws java.lang.reflect.InvocationTargetException when building it fails
+     * @throws InterruptedException                        when interrupted while waiting for the event thread
+     */
+    public static MainFrame launch(TriMesh body, String bodyName) throws java.lang.reflect.InvocationTargetException, InterruptedException {
+        MainFrame[] frame = new MainFrame[1];
+        javax.swing.SwingUtilities.invokeAndWait(() -> {
+            FlatDarkLaf.setup();
+            frame[0] = new MainFrame(body, bodyName);
+            frame[0].setVisible(true);
+            frame[0].split.setDividerLocation(0.5);
+        });
+        return frame[0];
+    }
+
+    /** @return the 3D view (left pane) */
+    public View3DPanel view3d() {
+        return view3d;
+    }
+
+    /** @return the pattern editor (right pane) */
+    public PatternCanvas editor() {
+        return editor;
+    }
+
+    /** @return the status bar */
+    public StatusBar status() {
+        return status;
+    }
+
+    /** @return the split pane holding the two views */
+    public JSplitPane split() {
+        return split;
+    }
+
+    private JMenuBar menus() {
+        JMenuBar bar = new JMenuBar();
+        JMenu file = new JMenu("File");
+        file.setMnemonic(KeyEvent.VK_F);
+        file.add(openBody);
+        file.addSeparator();
+        file.add(quit);
+        JMenu view = new JMenu("View");
+        view.setMnemonic(KeyEvent.VK_V);
+        view.add(front);
+        view.add(back);
+        view.add(side);
+        view.addSeparator();
+        view.add(reset);
+        bar.add(file);
+        bar.add(view);
+        return bar;
+    }
+
+    private JToolBar toolbar() {
+        JToolBar bar = new JToolBar();
+        bar.setFloatable(false);
+        bar.add(openBody);
+        bar.addSeparator();
+        bar.add(front);
+        bar.add(back);
+        bar.add(side);
+        bar.add(reset);
+        return bar;
+    }
+
+    private void showBody(TriMesh body, String name) {
+        view3d.setBody(body);
+        float[] b = body.bounds(new float[6]);
+        status.info(String.format(Locale.ROOT, "%s: %,d vertices, %,d triangles, %.2f m tall", name,
+                body.vertexCount(), body.triangleCount(), b[4] - b[1]));
+    }
+
+    private void chooseBody() {
+        JFileChooser chooser = new JFileChooser(lastDirectory);
+        chooser.setDialogTitle("Open body OBJ");
+        chooser.setFileFilter(new FileNameExtensionFilter("Wavefront OBJ (*.obj)", "obj"));
+        if (chooser.showOpenDialog(this) != JFileChooser.APPROVE_OPTION) return;
+        lastDirectory = chooser.getCurrentDirectory();
+        openBody(chooser.getSelectedFile().toPath());
+    }
+
+    /**
+     * Loads a body in the background and shows it; a bad file is reported in the status bar and
+     * a dialog, in one line, and changes nothing.
+     *
+     * @param file the OBJ file
+     * @return the loading task, done when the body is shown or the error reported
+     */
+    public SwingWorker<TriMesh, Void> openBody(Path file) {
+        status.show("Loading " + file.getFileName() + "\u2026");
+        SwingWorker<TriMesh, Void> worker = new SwingWorker<>() {
+            @Override
+            protected TriMesh doInBackground() {
+                return ObjReader.read(file).mesh();
+            }
+
+            @Override
+            protected void done() {
+                try {
+                    TriMesh mesh = get();
+                    showBody(mesh, file.getFileName().toString());
+                    status.show("Opened " + file);
+                } catch (ExecutionException e) {
+                    Throwable cause = e.getCause();
+                    String line = cause instanceof BadInputException ? cause.getMessage()
+                            : file + ": cannot open (" + cause.getClass().getSimpleName() + ": " + cause.getMessage() + ")";
+                    status.error(line);
+                    JOptionPane.showMessageDialog(MainFrame.this, line, "Cannot open body", JOptionPane.ERROR_MESSAGE);
+                } catch (InterruptedException e) {
+                    Thread.currentThread().interrupt();
+                }
+            }
+        };
+        worker.execute();
+        return worker;
+    }
+
+    private Action viewAction(String name, ViewPreset preset, int key) {
+        return action(name, "Look from the " + name.toLowerCase(Locale.ROOT) + ", whole body in view",
+                KeyStroke.getKeyStroke(key, InputEvent.CTRL_DOWN_MASK), () -> view3dSetView(preset));
+    }
+
+    private void view3dSetView(ViewPreset preset) {
+        view3d.setView(preset);
+    }
+
+    private static Action action(String name, String tip, KeyStroke key, Runnable run) {
+        Action a = new AbstractAction(name) {
+            private static final long serialVersionUID = 1L;
+
+            @Override
+            public void actionPerformed(ActionEvent e) {
+                run.run();
+            }
+        };
+        a.putValue(Action.SHORT_DESCRIPTION, tip);
+        a.putValue(Action.ACCELERATOR_KEY, key);
+        return a;
+    }
+}

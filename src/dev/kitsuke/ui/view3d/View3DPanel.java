@@ -1,0 +1,243 @@
+package dev.kitsuke.ui.view3d;
+
+import dev.kitsuke.mesh.TriMesh;
+import dev.kitsuke.render.Camera;
+import dev.kitsuke.render.GlUnavailableException;
+import dev.kitsuke.render.Palette;
+import dev.kitsuke.render.Renderer;
+import dev.kitsuke.render.ViewPreset;
+import java.awt.Color;
+import java.awt.Dimension;
+import java.awt.FontMetrics;
+import java.awt.Graphics;
+import java.awt.Graphics2D;
+import java.awt.RenderingHints;
+import java.awt.event.ComponentAdapter;
+import java.awt.event.ComponentEvent;
+import java.awt.event.KeyEvent;
+import java.awt.event.MouseAdapter;
+import java.awt.event.MouseEvent;
+import java.awt.event.MouseWheelEvent;
+import java.awt.image.BufferedImage;
+import java.util.concurrent.CompletionException;
+import javax.swing.AbstractAction;
+import javax.swing.JComponent;
+import javax.swing.JPanel;
+import javax.swing.KeyStroke;
+import javax.swing.SwingUtilities;
+
+/**
+ * The 3D view: frames drawn offscreen by a {@link Renderer} and painted into this lightweight
+ * panel. Left or right drag turns the scene (virtual trackball), middle drag or Shift+drag pans,
+ * the wheel zooms; with the panel focused, F, B and S look from the front, back and side, R or Home
+ * resets. Without OpenGL the panel says "3D view unavailable: <reason>" and the rest of the window
+ * works as usual.
+ * <p>
+ * Frames are asked for on the event thread and drawn on the GL thread, one at a time: changes made
+ * while a frame is being drawn are gathered into the next one.
+ */
+public final class View3DPanel extends JPanel {
+    private static final long serialVersionUID = 1L;
+
+    private final transient Renderer renderer;
+    private final String unavailable;
+    private final transient Camera camera = new Camera();
+    private final transient Camera frameCamera = new Camera();
+    private transient BufferedImage shown;
+    private transient BufferedImage drawing;
+    private boolean inFlight;
+    private boolean dirty;
+    private int lastX;
+    private int lastY;
+
+    private View3DPanel(Renderer renderer, String unavailable) {
+        this.renderer = renderer;
+        this.unavailable = unavailable;
+        setBackground(new Color(Palette.BACKGROUND_3D));
+        setPreferredSize(new Dimension(600, 700));
+        setFocusable(true);
+        if (renderer == null) return;
+        Navigation nav = new Navigation();
+        addMouseListener(nav);
+        addMouseMotionListener(nav);
+        addMouseWheelListener(nav);
+        addComponentListener(new ComponentAdapter() {
+            @Override
+            public void componentResized(ComponentEvent e) {
+                requestFrame();
+            }
+        });
+        bindKey(KeyEvent.VK_F, "front", () -> setView(ViewPreset.FRONT));
+        bindKey(KeyEvent.VK_B, "back", () -> setView(ViewPreset.BACK));
+        bindKey(KeyEvent.VK_S, "side", () -> setView(ViewPreset.SIDE));
+        bindKey(KeyEvent.VK_R, "reset", this::resetView);
+        bindKey(KeyEvent.VK_HOME, "reset", this::resetView);
+    }
+
+    /**
+     * Makes the panel, opening a renderer; when that fails the panel shows why instead.
+     *
+     * @return the panel
+     */
+    public static View3DPanel open() {
+        try {
+            return new View3DPanel(Renderer.open(), null);
+        } catch (GlUnavailableException e) {
+            return new View3DPanel(null, e.getMessage());
+        }
+    }
+
+    private void bindKey(int key, String name, Runnable action) {
+        getInputMap(JComponent.WHEN_FOCUSED).put(KeyStroke.getKeyStroke(key, 0), name);
+        getActionMap().put(name, new AbstractAction(name) {
+            private static final long serialVersionUID = 1L;
+
+            @Override
+            public void actionPerformed(java.awt.event.ActionEvent e) {
+                action.run();
+            }
+        });
+    }
+
+    /** @return the renderer, to hand it cloth and overlays; null when the 3D view is unavailable */
+    public Renderer renderer() {
+        return renderer;
+    }
+
+    /** @return why there is no 3D view, or null when there is one */
+    public String unavailableReason() {
+        return unavailable;
+    }
+
+    /** @return the camera (event thread only); call {@link #requestFrame} after changing it */
+    public Camera camera() {
+        return camera;
+    }
+
+    /**
+     * Shows a body and frames the view on it.
+     *
+     * @param body the body, metres
+     */
+    public void setBody(TriMesh body) {
+        camera.frame(body.bounds(new float[6]));
+        if (renderer == null) return;
+        renderer.setBody(body);
+        requestFrame();
+    }
+
+    /** @param preset the side to look from, framing the whole scene */
+    public void setView(ViewPreset preset) {
+        camera.preset(preset);
+        requestFrame();
+    }
+
+    /** Front view, whole scene framed. */
+    public void resetView() {
+        camera.reset();
+        requestFrame();
+    }
+
+    /** Asks for a new frame (after changing the camera or the renderer's scene). Event thread. */
+    public void requestFrame() {
+        dirty = true;
+        if (!inFlight) startFrame();
+    }
+
+    /** @return a copy of the frame on screen, or null before the first one */
+    public BufferedImage snapshot() {
+        if (shown == null) return null;
+        BufferedImage copy = new BufferedImage(shown.getWidth(), shown.getHeight(), BufferedImage.TYPE_INT_ARGB);
+        copy.getGraphics().drawImage(shown, 0, 0, null);
+        return copy;
+    }
+
+    private void startFrame() {
+        int w = getWidth(), h = getHeight();
+        if (renderer == null || w <= 0 || h <= 0) return;
+        if (drawing == null || drawing.getWidth() != w || drawing.getHeight() != h) {
+            drawing = new BufferedImage(w, h, BufferedImage.TYPE_INT_ARGB);
+        }
+        frameCamera.set(camera.update(w, h));
+        inFlight = true;
+        dirty = false;
+        renderer.render(frameCamera, drawing).whenComplete((image, failure) -> SwingUtilities.invokeLater(() -> {
+            inFlight = false;
+            if (failure != null) {
+                Throwable cause = failure instanceof CompletionException && failure.getCause() != null ? failure.getCause() : failure;
+                System.err.println("3D frame failed: " + cause);
+                return;
+            }
+            BufferedImage swap = shown;
+            shown = drawing;
+            drawing = swap;
+            repaint();
+            if (dirty) startFrame();
+        }));
+    }
+
+    @Override
+    protected void paintComponent(Graphics g) {
+        super.paintComponent(g);
+        if (shown != null) {
+            g.drawImage(shown, 0, 0, null);
+            return;
+        }
+        if (unavailable == null) return;
+        Graphics2D g2 = (Graphics2D) g;
+        g2.setRenderingHint(RenderingHints.KEY_TEXT_ANTIALIASING, RenderingHints.VALUE_TEXT_ANTIALIAS_ON);
+        g2.setColor(new Color(0xD0D4DA));
+        String text = "3D view unavailable: " + unavailable;
+        FontMetrics fm = g2.getFontMetrics();
+        int y = getHeight() / 2;
+        // wrap the reason to the panel's width: it can be long (one clause per kind of context tried)
+        StringBuilder line = new StringBuilder();
+        for (String word : text.split(" ")) {
+            if (line.length() > 0 && fm.stringWidth(line + " " + word) > getWidth() - 24) {
+                g2.drawString(line.toString(), 12, y);
+                y += fm.getHeight();
+                line.setLength(0);
+            }
+            if (line.length() > 0) line.append(' ');
+            line.append(word);
+        }
+        g2.drawString(line.toString(), 12, y);
+    }
+
+    /** Frees the renderer (when the window closes). */
+    public void dispose() {
+        if (renderer != null) renderer.close();
+    }
+
+    /** Mouse navigation: trackball, pan, zoom. */
+    private final class Navigation extends MouseAdapter {
+        private boolean panning;
+
+        @Override
+        public void mousePressed(MouseEvent e) {
+            requestFocusInWindow();
+            camera.update(getWidth(), getHeight());
+            lastX = e.getX();
+            lastY = e.getY();
+            panning = SwingUtilities.isMiddleMouseButton(e) || e.isShiftDown();
+        }
+
+        @Override
+        public void mouseDragged(MouseEvent e) {
+            if (panning) {
+                camera.pan(e.getX() - lastX, e.getY() - lastY);
+            } else {
+                camera.rotate(lastX, lastY, e.getX(), e.getY());
+            }
+            lastX = e.getX();
+            lastY = e.getY();
+            requestFrame();
+        }
+
+        @Override
+        public void mouseWheelMoved(MouseWheelEvent e) {
+            camera.zoom((float) -e.getPreciseWheelRotation());
+            requestFrame();
+        }
+    }
+}

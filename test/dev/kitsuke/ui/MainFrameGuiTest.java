@@ -1,0 +1,112 @@
+package dev.kitsuke.ui;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import dev.kitsuke.cli.DefaultScene;
+import dev.kitsuke.render.Palette;
+import java.awt.GraphicsEnvironment;
+import java.awt.Window;
+import java.awt.image.BufferedImage;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.concurrent.atomic.AtomicReference;
+import javax.imageio.ImageIO;
+import javax.swing.JDialog;
+import javax.swing.SwingUtilities;
+import org.junit.jupiter.api.AfterAll;
+import org.junit.jupiter.api.Assumptions;
+import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.Tag;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+/** Opens the real window (needs a display: run under xvfb-run with -Pgui). */
+@Tag("gui")
+class MainFrameGuiTest {
+    private static MainFrame frame;
+
+    @BeforeAll
+    static void open() throws Exception {
+        Assumptions.assumeFalse(GraphicsEnvironment.isHeadless(), "no display");
+        frame = MainFrame.launch(DefaultScene.body(), "default character");
+    }
+
+    @AfterAll
+    static void close() throws Exception {
+        if (frame != null) SwingUtilities.invokeAndWait(frame::dispose);
+    }
+
+    private static <T> T onEdt(java.util.concurrent.Callable<T> c) throws Exception {
+        AtomicReference<T> r = new AtomicReference<>();
+        AtomicReference<Exception> err = new AtomicReference<>();
+        SwingUtilities.invokeAndWait(() -> {
+            try {
+                r.set(c.call());
+            } catch (Exception e) {
+                err.set(e);
+            }
+        });
+        if (err.get() != null) throw err.get();
+        return r.get();
+    }
+
+    @Test
+    void bothPanesShowAndTheLeftOneShowsTheBody() throws Exception {
+        assertThat(onEdt(() -> frame.split().getLeftComponent())).isSameAs(frame.view3d());
+        assertThat(onEdt(() -> frame.split().getRightComponent())).isSameAs(frame.editor());
+        assertThat(onEdt(() -> frame.view3d().isShowing() && frame.editor().isShowing())).isTrue();
+        assertThat(onEdt(() -> frame.view3d().getWidth() > 200 && frame.editor().getWidth() > 200)).isTrue();
+        Assumptions.assumeTrue(frame.view3d().unavailableReason() == null, () -> "no GL: " + frame.view3d().unavailableReason());
+
+        BufferedImage view = null;
+        for (int i = 0; i < 200 && view == null; i++) {
+            Thread.sleep(100);
+            view = onEdt(() -> frame.view3d().snapshot());
+        }
+        assertThat(view).as("a 3D frame within 20 s").isNotNull();
+        int body = 0;
+        for (int y = 0; y < view.getHeight(); y++) {
+            for (int x = 0; x < view.getWidth(); x++) if ((view.getRGB(x, y) & 0xFFFFFF) != Palette.BACKGROUND_3D) body++;
+        }
+        assertThat(body).as("body pixels").isGreaterThan(view.getWidth() * view.getHeight() / 20);
+
+        BufferedImage window = onEdt(() -> {
+            BufferedImage img = new BufferedImage(frame.getRootPane().getWidth(), frame.getRootPane().getHeight(), BufferedImage.TYPE_INT_RGB);
+            frame.getRootPane().paint(img.getGraphics());
+            return img;
+        });
+        Files.createDirectories(Path.of("target"));
+        ImageIO.write(window, "png", Path.of("target/gui-smoke.png").toFile());
+        assertThat(Files.size(Path.of("target/gui-smoke.png"))).isGreaterThan(10_000);
+    }
+
+    @Test
+    void aBadBodyFileIsReportedInOneLineAndChangesNothing(@TempDir Path dir) throws Exception {
+        Path bad = dir.resolve("broken.obj");
+        Files.writeString(bad, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 7\n");
+        String infoBefore = onEdt(() -> frame.status().infoText());
+        var worker = onEdt(() -> frame.openBody(bad));
+        String expected = bad + ":4: vertex index 7 out of range (3 defined so far)";
+        String message = null;
+        for (int i = 0; i < 100; i++) {
+            Thread.sleep(100);
+            message = onEdt(() -> frame.status().message());
+            if (message.equals(expected)) break;
+        }
+        assertThat(worker.isDone()).isTrue();
+        assertThat(message).isEqualTo(expected).doesNotContain("\n").doesNotContain("Exception");
+        // the error dialog says the same line; close it
+        JDialog dialog = null;
+        for (int i = 0; i < 50 && dialog == null; i++) {
+            dialog = onEdt(() -> {
+                for (Window w : Window.getWindows()) if (w instanceof JDialog d && d.isShowing()) return d;
+                return null;
+            });
+            if (dialog == null) Thread.sleep(100);
+        }
+        assertThat(dialog).isNotNull();
+        JDialog shown = dialog;
+        SwingUtilities.invokeLater(shown::dispose);
+        assertThat(onEdt(() -> frame.status().infoText())).isEqualTo(infoBefore);
+    }
+}

@@ -1,7 +1,13 @@
 package dev.kitsuke.cli;
 
 import dev.kitsuke.io.BadInputException;
+import dev.kitsuke.ui.MainFrame;
+import java.awt.GraphicsEnvironment;
+import java.awt.event.WindowAdapter;
+import java.awt.event.WindowEvent;
 import java.io.PrintWriter;
+import java.util.concurrent.CountDownLatch;
+import javax.swing.SwingUtilities;
 import java.util.concurrent.Callable;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
@@ -12,7 +18,7 @@ import picocli.CommandLine.Command;
  */
 @Command(name = "kitsuke", mixinStandardHelpOptions = true, version = "Kitsuke 0.1.0",
         description = "Dress 3D characters with 2D garment patterns. With no command, opens the window.",
-        subcommands = {CommandLine.HelpCommand.class})
+        subcommands = {CommandLine.HelpCommand.class, RenderCommand.class})
 public final class Main implements Callable<Integer> {
     /** Exit status for bad input. */
     public static final int EXIT_BAD_INPUT = 2;
@@ -50,9 +56,27 @@ public final class Main implements Callable<Integer> {
         return cl.execute(args);
     }
 
+    /**
+     * Opens the window on the default scene and waits until it is closed.
+     *
+     * @return 0 when the window was closed, 1 when there is no display for it
+     * @throws Exception when the window cannot be built
+     */
     @Override
-    public Integer call() {
-        System.err.println("kitsuke: the window is not built yet");
-        return 1;
+    public Integer call() throws Exception {
+        if (GraphicsEnvironment.isHeadless()) {
+            System.err.println("kitsuke: no display for the window (set DISPLAY, or use a command such as 'render')");
+            return 1;
+        }
+        CountDownLatch closed = new CountDownLatch(1);
+        MainFrame frame = MainFrame.launch(DefaultScene.body(), "default character");
+        SwingUtilities.invokeLater(() -> frame.addWindowListener(new WindowAdapter() {
+            @Override
+            public void windowClosed(WindowEvent e) {
+                closed.countDown();
+            }
+        }));
+        closed.await();
+        return 0;
     }
 }

@@ -198,7 +198,9 @@ public final class ObjReader {
         try {
             f = Float.parseFloat(s);
         } catch (NumberFormatException e) {
-            throw new BadInputException(where(lineNo), "bad number '" + s + "'");
+            // C libraries print nan and inf in lower case, which Java does not parse
+            boolean notFinite = s.toLowerCase(java.util.Locale.ROOT).matches("[+-]?(nan|inf|infinity)");
+            throw new BadInputException(where(lineNo), notFinite ? "coordinate is " + s + " (not finite)" : "bad number '" + s + "'");
         }
         if (!Float.isFinite(f)) throw new BadInputException(where(lineNo), "coordinate is " + s + " (not finite)");
         return f;

@@ -1,0 +1,74 @@
+package dev.kitsuke.cli;
+
+import dev.kitsuke.io.BadInputException;
+import dev.kitsuke.mesh.ObjReader;
+import dev.kitsuke.mesh.TriMesh;
+import dev.kitsuke.render.Camera;
+import dev.kitsuke.render.GlUnavailableException;
+import dev.kitsuke.render.PngCapture;
+import dev.kitsuke.render.Renderer;
+import dev.kitsuke.render.ViewPreset;
+import java.awt.image.BufferedImage;
+import java.io.IOException;
+import java.nio.file.Path;
+import java.util.concurrent.Callable;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Option;
+
+/**
+ * {@code kitsuke render}: draws a body from one side into a PNG, with no window (EGL or OSMesa
+ * when there is no display).
+ */
+@Command(name = "render", mixinStandardHelpOptions = true,
+        description = "Render a body OBJ to a PNG from the front, back or side (no display needed).")
+public final class RenderCommand implements Callable<Integer> {
+    /** Exit status when no OpenGL is available. */
+    public static final int EXIT_NO_GL = 3;
+
+    @Option(names = "--body", required = true, paramLabel = "FILE.obj", description = "the body mesh (metres, +Y up, +Z front)")
+    Path body;
+
+    @Option(names = "--out", required = true, paramLabel = "FILE.png", description = "the picture to write")
+    Path out;
+
+    @Option(names = "--view", defaultValue = "front", paramLabel = "front|back|side",
+            converter = ViewConverter.class, description = "where to look from (default: ${DEFAULT-VALUE})")
+    ViewPreset view;
+
+    @Option(names = "--width", defaultValue = "800", description = "pixels (default: ${DEFAULT-VALUE})")
+    int width;
+
+    @Option(names = "--height", defaultValue = "1000", description = "pixels (default: ${DEFAULT-VALUE})")
+    int height;
+
+    @Override
+    public Integer call() throws IOException {
+        if (width < 16 || width > 8192) throw new BadInputException("--width", "must be 16..8192, got " + width);
+        if (height < 16 || height > 8192) throw new BadInputException("--height", "must be 16..8192, got " + height);
+        TriMesh mesh = ObjReader.read(body).mesh();
+        BufferedImage image;
+        try (Renderer renderer = Renderer.open()) {
+            renderer.setBody(mesh);
+            Camera camera = new Camera();
+            camera.frame(mesh.bounds(new float[6]));
+            camera.preset(view);
+            image = renderer.renderImage(camera, width, height);
+        } catch (GlUnavailableException e) {
+            System.err.println("kitsuke render: no OpenGL: " + e.getMessage());
+            return EXIT_NO_GL;
+        }
+        PngCapture.write(image, out);
+        return 0;
+    }
+
+    /** Parses {@code front|back|side} (any case). */
+    static final class ViewConverter implements picocli.CommandLine.ITypeConverter<ViewPreset> {
+        @Override
+        public ViewPreset convert(String value) {
+            for (ViewPreset p : ViewPreset.values()) {
+                if (p.name().equalsIgnoreCase(value)) return p;
+            }
+            throw new picocli.CommandLine.TypeConversionException("expected front, back or side, got '" + value + "'");
+        }
+    }
+}

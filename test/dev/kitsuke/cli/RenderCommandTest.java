@@ -1,0 +1,60 @@
+package dev.kitsuke.cli;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.awt.image.BufferedImage;
+import java.io.PrintWriter;
+import java.io.StringWriter;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import javax.imageio.ImageIO;
+import org.junit.jupiter.api.Assumptions;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+/** {@code kitsuke render}, run in-process as the command line would. */
+class RenderCommandTest {
+    private final StringWriter out = new StringWriter();
+    private final StringWriter err = new StringWriter();
+
+    private int run(String... args) {
+        return Main.run(args, new PrintWriter(out, true), new PrintWriter(err, true));
+    }
+
+    @Test
+    void aMalformedObjExitsWithStatus2AndOneLineNamingFileAndLine(@TempDir Path dir) throws Exception {
+        Path bad = dir.resolve("bad.obj");
+        Files.writeString(bad, "# a triangle\nv 0 0 0\nv 1 0 0\nv 0 1 nan\nf 1 2 3\n");
+        Path png = dir.resolve("out.png");
+        int status = run("render", "--body", bad.toString(), "--out", png.toString());
+        assertThat(status).isEqualTo(2);
+        assertThat(err.toString().strip()).isEqualTo(bad + ":4: coordinate is nan (not finite)");
+        assertThat(err.toString().strip().lines()).hasSize(1);
+        assertThat(png).doesNotExist();
+    }
+
+    @Test
+    void badArgumentsExitWithStatus2(@TempDir Path dir) {
+        assertThat(run("render", "--body", "models/makehuman-default-apose.obj", "--out", dir.resolve("x.png").toString(), "--view", "top"))
+                .isEqualTo(2);
+        assertThat(err.toString()).contains("front, back or side");
+        assertThat(run("render", "--body", dir.resolve("missing.obj").toString(), "--out", dir.resolve("x.png").toString())).isEqualTo(2);
+        assertThat(err.toString()).contains("missing.obj: cannot read");
+    }
+
+    @Test
+    void rendersTheDefaultBodyToAPng(@TempDir Path dir) throws Exception {
+        Path png = dir.resolve("side.png");
+        int status = run("render", "--body", "models/makehuman-default-apose.obj", "--out", png.toString(),
+                "--view", "side", "--width", "200", "--height", "240");
+        Assumptions.assumeTrue(status != RenderCommand.EXIT_NO_GL, "no OpenGL");
+        assertThat(status).as(err.toString()).isZero();
+        BufferedImage img = ImageIO.read(png.toFile());
+        assertThat(img.getWidth()).isEqualTo(200);
+        assertThat(img.getHeight()).isEqualTo(240);
+        int body = 0;
+        for (int y = 0; y < 240; y++) for (int x = 0; x < 200; x++) if ((img.getRGB(x, y) & 0xFFFFFF) != dev.kitsuke.render.Palette.BACKGROUND_3D) body++;
+        assertThat(body).isGreaterThan(200 * 240 / 25);
+        assertThat(img.getRGB(2, 2) & 0xFFFFFF).isEqualTo(dev.kitsuke.render.Palette.BACKGROUND_3D);
+    }
+}

@@ -1,0 +1,111 @@
+package dev.kitsuke.wrap;
+
+import dev.kitsuke.io.BadInputException;
+import dev.kitsuke.pattern.Pattern;
+import dev.kitsuke.pattern.Piece;
+import dev.kitsuke.pattern.Seam;
+import dev.kitsuke.pattern.Stroke2D;
+import java.util.ArrayDeque;
+import java.util.List;
+import java.util.Locale;
+import org.locationtech.jts.geom.Coordinate;
+import org.locationtech.jts.geom.GeometryFactory;
+import org.locationtech.jts.geom.Polygon;
+
+/**
+ * Refuses stroke pairs that cannot give a sensible wrap, with a message that says which stroke and
+ * why (PAPER.md A1; the paper is best effort, we check first).
+ */
+public final class StrokeCheck {
+    /** Farthest a body stroke point may lie from the surface (metres). */
+    public static final double MAX_OFF_BODY = 0.05;
+    /** Farthest a pattern stroke point may lie outside its piece (metres). */
+    public static final double MAX_OFF_PIECE = 0.005;
+    /** Largest ratio of the two lengths of a stroke pair. */
+    public static final double MAX_LENGTH_RATIO = 2.0;
+
+    private static final GeometryFactory GEOMETRY = new GeometryFactory();
+
+    private StrokeCheck() {
+    }
+
+    /**
+     * Checks the pairing of the pattern's strokes with the body strokes.
+     *
+     * @param pattern     the pattern with its strokes (sorted by order number)
+     * @param bodyStrokes the body strokes on the surface, in order
+     * @param offBody     for each body stroke, the distance of each raw point to the surface (#Q), or null
+     * @throws BadInputException naming the first fault found
+     */
+    public static void check(Pattern pattern, List<BodyStroke> bodyStrokes, List<float[]> offBody) {
+        List<Stroke2D> strokes = pattern.strokes();
+        if (strokes.isEmpty()) {
+            throw new BadInputException("strokes", "none drawn: draw a stroke on the pattern and its partner on the body");
+        }
+        if (strokes.size() != bodyStrokes.size()) {
+            throw new BadInputException("strokes", strokes.size() + " on the pattern but " + bodyStrokes.size()
+                    + " on the body: each pattern stroke needs its partner on the body");
+        }
+        for (int k = 0; k < strokes.size(); k++) {
+            Stroke2D s = strokes.get(k);
+            String name = "stroke " + (k + 1);
+            if (s.piece() >= pattern.pieces().size()) throw new BadInputException(name, "lies on no piece");
+            Piece piece = pattern.pieces().get(s.piece());
+            Polygon outline = piece.outline().toPolygon(0.005, GEOMETRY);
+            for (int i = 0; i < s.pointCount(); i++) {
+                double d = outline.distance(GEOMETRY.createPoint(new Coordinate(s.x(i), s.y(i))));
+                if (d > MAX_OFF_PIECE) {
+                    throw new BadInputException(name, String.format(Locale.ROOT, "point %d lies %.1f cm outside piece '%s'",
+                            i + 1, d * 100, piece.name()));
+                }
+            }
+            if (offBody != null) {
+                float[] off = offBody.get(k);
+                for (int i = 0; i < off.length; i++) {
+                    if (off[i] > MAX_OFF_BODY) {
+                        throw new BadInputException(name, String.format(Locale.ROOT, "body point %d is %.1f cm from the body surface",
+                                i + 1, off[i] * 100));
+                    }
+                }
+            }
+            double l2 = s.length(), l3 = bodyStrokes.get(k).length();
+            double ratio = Math.max(l2, l3) / Math.max(Math.min(l2, l3), 1e-9);
+            if (ratio > MAX_LENGTH_RATIO) {
+                throw new BadInputException(name, String.format(Locale.ROOT,
+                        "the body stroke (%.1f cm) and the pattern stroke (%.1f cm) differ %.1f times in length (at most %.0f)",
+                        l3 * 100, l2 * 100, ratio, MAX_LENGTH_RATIO));
+            }
+        }
+        reachable(pattern);
+    }
+
+    /** Every piece must have a stroke or a seam path to a piece that has one. */
+    private static void reachable(Pattern pattern) {
+        int n = pattern.pieces().size();
+        boolean[] reached = new boolean[n];
+        ArrayDeque<Integer> queue = new ArrayDeque<>();
+        for (Stroke2D s : pattern.strokes()) {
+            if (!reached[s.piece()]) {
+                reached[s.piece()] = true;
+                queue.add(s.piece());
+            }
+        }
+        while (!queue.isEmpty()) {
+            int p = queue.poll();
+            for (Seam seam : pattern.seams()) {
+                if (!seam.touches(p)) continue;
+                int q = seam.pieceA() == p ? seam.pieceB() : seam.pieceA();
+                if (!reached[q]) {
+                    reached[q] = true;
+                    queue.add(q);
+                }
+            }
+        }
+        for (int p = 0; p < n; p++) {
+            if (!reached[p]) {
+                throw new BadInputException("piece '" + pattern.pieces().get(p).name() + "'",
+                        "has no stroke and no seam path to a piece with one: draw a stroke on it or sew it to the garment");
+            }
+        }
+    }
+}

@@ -1,0 +1,394 @@
+package dev.kitsuke.ui.editor;
+
+import dev.kitsuke.pattern.Pattern;
+import dev.kitsuke.pattern.PatternMesher;
+import dev.kitsuke.pattern.Piece;
+import java.awt.BorderLayout;
+import java.awt.event.ActionEvent;
+import java.awt.event.InputEvent;
+import java.awt.event.KeyEvent;
+import java.awt.event.MouseAdapter;
+import java.awt.event.MouseEvent;
+import java.awt.geom.Point2D;
+import java.awt.geom.Rectangle2D;
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.function.Consumer;
+import javax.swing.AbstractAction;
+import javax.swing.Action;
+import javax.swing.BorderFactory;
+import javax.swing.ButtonGroup;
+import javax.swing.InputMap;
+import javax.swing.JButton;
+import javax.swing.JComponent;
+import javax.swing.JLabel;
+import javax.swing.JPanel;
+import javax.swing.JSpinner;
+import javax.swing.JToggleButton;
+import javax.swing.JToolBar;
+import javax.swing.KeyStroke;
+import javax.swing.SpinnerNumberModel;
+import javax.swing.UIManager;
+import javax.swing.undo.UndoManager;
+
+/**
+ * The 2D pattern editor (the right pane): a tool bar of gestures and commands, the {@link PatternCanvas}
+ * with the pattern drawn on it, and a status bar. Implements the {@link EditorContext} its tools edit.
+ * Edits go through a {@link PatternDocument}; its edit stream feeds an {@link UndoManager}, the editor's
+ * own unless {@link #useUndoManager} shares another.
+ */
+public final class PatternEditor extends JPanel implements EditorContext {
+    private static final long serialVersionUID = 1L;
+    private static final double NUDGE = 0.001;
+
+    private final transient PatternDocument document;
+    private final PatternCanvas canvas = new PatternCanvas();
+    private final transient Snapper snapper = new Snapper();
+    private final transient MeshOverlay mesh;
+    private final transient Map<String, PatternTool> tools = new LinkedHashMap<>();
+    private final Map<String, JToggleButton> toolButtons = new LinkedHashMap<>();
+    private final JLabel message = new JLabel(" ");
+    private final JLabel where = new JLabel(" ");
+    private transient UndoManager undo = new UndoManager();
+    private transient Selection selection = Selection.NONE;
+    private transient Pattern preview;
+    private final Action undoAction, redoAction;
+    private final JToggleButton snapButton, wireButton;
+    private final transient List<Consumer<Selection>> selectionListeners = new ArrayList<>();
+
+    /** @param pattern the pattern to edit */
+    public PatternEditor(Pattern pattern) {
+        super(new BorderLayout());
+        document = new PatternDocument(pattern);
+        mesh = new MeshOverlay(this::status, canvas::repaint);
+        document.addUndoableEditListener(e -> undo.addEdit(e.getEdit()));
+        document.addChangeListener(this::changed);
+        canvas.addLayer(new PatternLayer(this, mesh));
+
+        for (PatternTool t : List.of(new SelectTool(this), new PointTool(this), new DrawPieceTool(this), new RotateTool(this),
+                new ScaleTool(this), new SewTool(this), new StrokeTool(this))) {
+            tools.put(t.label(), t);
+        }
+        undoAction = action("Undo", "Undo the last edit (Ctrl+Z)", this::undo);
+        redoAction = action("Redo", "Redo the edit undone (Ctrl+Shift+Z, Ctrl+Y)", this::redo);
+        snapButton = new JToggleButton("Snap", true);
+        snapButton.setToolTipText("<html><b>Snap (G)</b><br>Snap points to outline points and to the grid lines.</html>");
+        snapButton.addActionListener(e -> setSnapping(snapButton.isSelected()));
+        wireButton = new JToggleButton("Mesh");
+        wireButton.setToolTipText("<html><b>Wireframe (M)</b><br>Show the triangle mesh the cloth is made of, at the edge length beside.</html>");
+        wireButton.addActionListener(e -> setWireframe(wireButton.isSelected()));
+
+        add(toolBar(), BorderLayout.NORTH);
+        add(canvas, BorderLayout.CENTER);
+        add(statusBar(), BorderLayout.SOUTH);
+        bindKeys();
+        canvas.addMouseMotionListener(new MouseAdapter() {
+            @Override
+            public void mouseMoved(MouseEvent e) {
+                showCursor(e);
+            }
+
+            @Override
+            public void mouseDragged(MouseEvent e) {
+                showCursor(e);
+            }
+        });
+        selectTool("Select");
+        updateUndoActions();
+    }
+
+    private JToolBar toolBar() {
+        JToolBar bar = new JToolBar();
+        bar.setFloatable(false);
+        ButtonGroup group = new ButtonGroup();
+        for (PatternTool t : tools.values()) {
+            JToggleButton b = new JToggleButton(t.label());
+            b.setToolTipText(t.tooltip());
+            b.setFocusable(false);
+            b.addActionListener(e -> selectTool(t.label()));
+            group.add(b);
+            bar.add(b);
+            toolButtons.put(t.label(), b);
+        }
+        bar.addSeparator();
+        bar.add(button(action("Duplicate", "<html><b>Duplicate (Ctrl+D)</b><br>Copy the selected pieces, offset by 3 cm.</html>", () -> EditCommands.duplicate(this))));
+        bar.add(button(action("Mirror", "<html><b>Mirror (H)</b><br>Mirror the selected pieces left-right; Shift+H mirrors top-bottom.</html>",
+                () -> EditCommands.mirror(this, true))));
+        bar.add(button(action("Flip", "<html><b>Flip (F)</b><br>Turn the selected pieces over: the fill shows which side faces you<br>"
+                + "(blue: front / outer side, amber: back / inner side), as on the body.</html>", () -> EditCommands.flip(this))));
+        bar.add(button(action("Delete", "<html><b>Delete (Del)</b><br>Delete the selected pieces, point, seam or stroke.</html>",
+                () -> EditCommands.deleteSelection(this))));
+        bar.add(button(action("Renumber", "<html><b>Renumber strokes (Ctrl+R)</b><br>Number the strokes 1, 2, 3... again, closing gaps.</html>",
+                () -> EditCommands.renumberStrokes(this))));
+        bar.addSeparator();
+        bar.add(button(undoAction));
+        bar.add(button(redoAction));
+        bar.addSeparator();
+        snapButton.setFocusable(false);
+        wireButton.setFocusable(false);
+        bar.add(snapButton);
+        bar.add(wireButton);
+        JSpinner edge = new JSpinner(new SpinnerNumberModel(PatternMesher.DEFAULT_EDGE_LENGTH * 100, 0.2, 10.0, 0.1));
+        edge.setToolTipText("<html><b>Mesh edge length</b><br>Target triangle edge length of the cloth mesh, cm (default 1 cm).</html>");
+        edge.setMaximumSize(edge.getPreferredSize());
+        edge.addChangeListener(e -> mesh.setEdgeLength(((Number) edge.getValue()).doubleValue() / 100, document.pattern()));
+        bar.add(edge);
+        bar.add(new JLabel(" cm"));
+        return bar;
+    }
+
+    private static JButton button(Action a) {
+        JButton b = new JButton(a);
+        b.setFocusable(false);
+        return b;
+    }
+
+    private JPanel statusBar() {
+        JPanel bar = new JPanel(new BorderLayout(12, 0));
+        bar.setBorder(BorderFactory.createCompoundBorder(BorderFactory.createMatteBorder(1, 0, 0, 0, UIManager.getColor("Separator.foreground")),
+                BorderFactory.createEmptyBorder(3, 8, 3, 8)));
+        bar.add(message, BorderLayout.CENTER);
+        bar.add(where, BorderLayout.EAST);
+        return bar;
+    }
+
+    private static Action action(String name, String tip, Runnable r) {
+        Action a = new AbstractAction(name) {
+            private static final long serialVersionUID = 1L;
+
+            @Override
+            public void actionPerformed(ActionEvent e) {
+                r.run();
+            }
+        };
+        a.putValue(Action.SHORT_DESCRIPTION, tip);
+        return a;
+    }
+
+    private void bindKeys() {
+        InputMap in = getInputMap(WHEN_ANCESTOR_OF_FOCUSED_COMPONENT);
+        int ctrl = InputEvent.CTRL_DOWN_MASK, shift = InputEvent.SHIFT_DOWN_MASK;
+        for (PatternTool t : tools.values()) bind(in, KeyStroke.getKeyStroke(t.shortcut(), 0), "tool " + t.label(), () -> selectTool(t.label()));
+        bind(in, KeyStroke.getKeyStroke(KeyEvent.VK_DELETE, 0), "delete", this::deleteKey);
+        bind(in, KeyStroke.getKeyStroke(KeyEvent.VK_BACK_SPACE, 0), "backspace", this::deleteKey);
+        bind(in, KeyStroke.getKeyStroke(KeyEvent.VK_ENTER, 0), "enter", () -> activeTool().keyPressed(KeyEvent.VK_ENTER));
+        bind(in, KeyStroke.getKeyStroke(KeyEvent.VK_ESCAPE, 0), "escape", this::escape);
+        bind(in, KeyStroke.getKeyStroke(KeyEvent.VK_D, ctrl), "duplicate", () -> EditCommands.duplicate(this));
+        bind(in, KeyStroke.getKeyStroke(KeyEvent.VK_A, ctrl), "select all", () -> EditCommands.selectAll(this));
+        bind(in, KeyStroke.getKeyStroke(KeyEvent.VK_R, ctrl), "renumber", () -> EditCommands.renumberStrokes(this));
+        bind(in, KeyStroke.getKeyStroke(KeyEvent.VK_Z, ctrl), "undo", this::undo);
+        bind(in, KeyStroke.getKeyStroke(KeyEvent.VK_Z, ctrl | shift), "redo", this::redo);
+        bind(in, KeyStroke.getKeyStroke(KeyEvent.VK_Y, ctrl), "redo", this::redo);
+        bind(in, KeyStroke.getKeyStroke(KeyEvent.VK_F, 0), "flip", () -> EditCommands.flip(this));
+        bind(in, KeyStroke.getKeyStroke(KeyEvent.VK_H, 0), "mirror", () -> EditCommands.mirror(this, true));
+        bind(in, KeyStroke.getKeyStroke(KeyEvent.VK_H, shift), "mirror v", () -> EditCommands.mirror(this, false));
+        bind(in, KeyStroke.getKeyStroke(KeyEvent.VK_O, 0), "reverse seam", () -> EditCommands.reverseSeam(this));
+        bind(in, KeyStroke.getKeyStroke(KeyEvent.VK_G, 0), "snap", () -> setSnapping(!snapper.isEnabled()));
+        bind(in, KeyStroke.getKeyStroke(KeyEvent.VK_M, 0), "wireframe", () -> setWireframe(!mesh.isEnabled()));
+        bind(in, KeyStroke.getKeyStroke(KeyEvent.VK_HOME, 0), "fit", this::fitToPattern);
+        int[][] arrows = {{KeyEvent.VK_LEFT, -1, 0}, {KeyEvent.VK_RIGHT, 1, 0}, {KeyEvent.VK_UP, 0, 1}, {KeyEvent.VK_DOWN, 0, -1}};
+        for (int[] a : arrows) {
+            bind(in, KeyStroke.getKeyStroke(a[0], 0), "nudge " + a[0], () -> EditCommands.nudge(this, a[1] * NUDGE, a[2] * NUDGE));
+            bind(in, KeyStroke.getKeyStroke(a[0], shift), "nudge10 " + a[0], () -> EditCommands.nudge(this, a[1] * 10 * NUDGE, a[2] * 10 * NUDGE));
+        }
+    }
+
+    private void bind(InputMap in, KeyStroke key, String name, Runnable r) {
+        in.put(key, name);
+        getActionMap().put(name, action(name, name, r));
+    }
+
+    private void deleteKey() {
+        if (!activeTool().keyPressed(KeyEvent.VK_BACK_SPACE)) EditCommands.deleteSelection(this);
+    }
+
+    private void escape() {
+        if (!activeTool().cancel()) {
+            select(Selection.NONE);
+            status(activeTool().hint());
+        }
+    }
+
+    /** @return the canvas, to fit or script the view */
+    public PatternCanvas canvas() {
+        return canvas;
+    }
+
+    /** @return the tools by label, in tool-bar order */
+    public Map<String, PatternTool> tools() {
+        return tools;
+    }
+
+    /** @return the active tool */
+    public PatternTool activeTool() {
+        return (PatternTool) canvas.tool();
+    }
+
+    /**
+     * Makes a tool active, as its button or key does.
+     *
+     * @param label the tool's label ("Select", "Points", "Piece", "Rotate", "Scale", "Sew", "Stroke")
+     */
+    public void selectTool(String label) {
+        PatternTool t = tools.get(label);
+        if (t == null) throw new IllegalArgumentException("no tool " + label);
+        canvas.setTool(t);
+        toolButtons.get(label).setSelected(true);
+        status(t.hint());
+    }
+
+    /** @return the mesh wireframe overlay */
+    public MeshOverlay meshOverlay() {
+        return mesh;
+    }
+
+    /** @param on shows or hides the mesh wireframe */
+    public void setWireframe(boolean on) {
+        wireButton.setSelected(on);
+        mesh.setEnabled(on, document.pattern());
+        if (!on) status("Wireframe hidden");
+    }
+
+    /** @param on turns snapping to points and grid on or off */
+    public void setSnapping(boolean on) {
+        snapper.setEnabled(on);
+        snapButton.setSelected(on);
+        status(on ? "Snapping on" : "Snapping off");
+    }
+
+    /**
+     * Shares another undo manager (for example one over the whole session): from now on edits go to it
+     * and Undo/Redo use it.
+     *
+     * @param shared the manager
+     */
+    public void useUndoManager(UndoManager shared) {
+        undo = shared;
+        updateUndoActions();
+    }
+
+    /** @return the undo manager in use */
+    public UndoManager undoManager() {
+        return undo;
+    }
+
+    /** Undoes the last edit, if any. */
+    public void undo() {
+        if (!undo.canUndo()) {
+            status("Nothing to undo");
+            return;
+        }
+        String what = undo.getUndoPresentationName();
+        undo.undo();
+        status(what);
+    }
+
+    /** Redoes the last undone edit, if any. */
+    public void redo() {
+        if (!undo.canRedo()) {
+            status("Nothing to redo");
+            return;
+        }
+        String what = undo.getRedoPresentationName();
+        undo.redo();
+        status(what);
+    }
+
+    private void updateUndoActions() {
+        undoAction.setEnabled(undo.canUndo());
+        redoAction.setEnabled(undo.canRedo());
+    }
+
+    /** Fits the view to the pattern's pieces (Home). */
+    public void fitToPattern() {
+        Rectangle2D box = null;
+        for (Piece pc : document.pattern().pieces()) {
+            Rectangle2D b = HitTester.layoutPath(pc).getBounds2D();
+            if (box == null) box = b; else box.add(b);
+        }
+        if (box != null) {
+            double m = 0.05 * Math.max(box.getWidth(), box.getHeight());
+            canvas.fitView(new Rectangle2D.Double(box.getX() - m, box.getY() - m, box.getWidth() + 2 * m, box.getHeight() + 2 * m));
+        }
+    }
+
+    private void changed(Pattern p) {
+        selection = selection.validIn(p);
+        mesh.update(p);
+        updateUndoActions();
+        canvas.repaint();
+    }
+
+    private void showCursor(MouseEvent e) {
+        Point2D p = canvas.view().toPattern(e.getX(), e.getY(), new Point2D.Double());
+        where.setText(String.format("x %.1f cm   y %.1f cm   %.0f px/cm", p.getX() * 100, p.getY() * 100, canvas.view().scale() / 100));
+    }
+
+    /** @param l told of every selection change */
+    public void addSelectionListener(Consumer<Selection> l) {
+        selectionListeners.add(l);
+    }
+
+    /** @return the status bar's current message */
+    public String statusMessage() {
+        return message.getText();
+    }
+
+    @Override
+    public PatternDocument document() {
+        return document;
+    }
+
+    @Override
+    public Pattern preview() {
+        return preview;
+    }
+
+    @Override
+    public void setPreview(Pattern p) {
+        preview = p;
+        canvas.repaint();
+    }
+
+    @Override
+    public Selection selection() {
+        return selection;
+    }
+
+    @Override
+    public void select(Selection s) {
+        selection = s.validIn(document.pattern());
+        for (Consumer<Selection> l : List.copyOf(selectionListeners)) l.accept(selection);
+        canvas.repaint();
+    }
+
+    @Override
+    public Snapper snapper() {
+        return snapper;
+    }
+
+    @Override
+    public double metres(double pixels) {
+        return pixels / canvas.view().scale();
+    }
+
+    @Override
+    public void status(String text) {
+        message.setForeground(UIManager.getColor("Label.foreground"));
+        message.setText(text);
+    }
+
+    @Override
+    public void refuse(String text) {
+        message.setForeground(EditorStyle.WARNING);
+        message.setText("\u26a0 " + text);
+    }
+
+    @Override
+    public void repaint() {
+        super.repaint();
+        if (canvas != null) canvas.repaint();
+    }
+}

@@ -1,0 +1,189 @@
+package dev.kitsuke.ui.editor;
+
+import dev.kitsuke.pattern.Edge;
+import dev.kitsuke.pattern.PatternEdits;
+import dev.kitsuke.pattern.Pattern;
+import dev.kitsuke.pattern.Piece;
+import dev.kitsuke.pattern.Seam;
+import dev.kitsuke.pattern.Segment2D;
+import dev.kitsuke.pattern.Stroke2D;
+import java.awt.BasicStroke;
+import java.awt.Color;
+import java.awt.Graphics2D;
+import java.awt.Shape;
+import java.awt.geom.Ellipse2D;
+import java.awt.geom.Line2D;
+import java.awt.geom.Path2D;
+import java.awt.geom.Point2D;
+
+/**
+ * Draws the pattern as in the paper's editor: pieces filled with the colour of the side facing the
+ * viewer (front or back, the 3D view's two cloth colours), the mesh wireframe when shown, seams as
+ * thin lines joining the points they match with both lengths labelled (in the warning colour when they
+ * differ by more than 1%), and the numbered correspondence strokes; the selection highlighted.
+ */
+public final class PatternLayer implements CanvasLayer {
+    private static final int FILL_ALPHA = 165;
+    private final EditorContext ctx;
+    private final MeshOverlay mesh;
+
+    /**
+     * @param ctx  the editor (pattern, preview and selection)
+     * @param mesh the wireframe, drawn over the fills
+     */
+    public PatternLayer(EditorContext ctx, MeshOverlay mesh) {
+        this.ctx = ctx;
+        this.mesh = mesh;
+    }
+
+    @Override
+    public void paint(Graphics2D g, ViewTransform view) {
+        Pattern p = ctx.pattern();
+        Selection sel = ctx.selection().validIn(p);
+        boolean previewing = ctx.preview() != null;
+        for (int i = 0; i < p.pieces().size(); i++) paintFill(g, view, p.pieces().get(i));
+        if (mesh.showsPattern(p)) mesh.paint(g, view);
+        for (int i = 0; i < p.pieces().size(); i++) {
+            boolean invalid = previewing && sel.hasPiece(i) && !PatternDocument.problem(ctx.document().pattern(), p).isEmpty();
+            paintOutline(g, view, p.pieces().get(i), sel.hasPiece(i), invalid);
+        }
+        for (int s = 0; s < p.seams().size(); s++) paintSeam(g, view, p, s, s == sel.seam());
+        for (int s = 0; s < p.strokes().size(); s++) paintStroke(g, view, p, p.strokes().get(s), s == sel.stroke());
+        for (Piece pc : p.pieces()) paintName(g, view, pc);
+    }
+
+    private static void paintFill(Graphics2D g, ViewTransform view, Piece pc) {
+        Shape s = view.toScreen().createTransformedShape(HitTester.layoutPath(pc));
+        g.setColor(EditorStyle.alpha(pc.flipped() ? EditorStyle.BACK : EditorStyle.FRONT, FILL_ALPHA));
+        g.fill(s);
+    }
+
+    private static void paintOutline(Graphics2D g, ViewTransform view, Piece pc, boolean selected, boolean invalid) {
+        Shape s = view.toScreen().createTransformedShape(HitTester.layoutPath(pc));
+        g.setColor(invalid ? EditorStyle.WARNING : selected ? EditorStyle.SELECTION : EditorStyle.OUTLINE);
+        g.setStroke(new BasicStroke(selected || invalid ? 2.5f : 1.3f, BasicStroke.CAP_ROUND, BasicStroke.JOIN_ROUND));
+        g.draw(s);
+        g.setStroke(EditorStyle.DASHED);
+        pc.fold().ifPresent(f -> g.draw(segment(view, pc, f)));
+        pc.grain().ifPresent(gr -> {
+            g.setStroke(new BasicStroke(1f));
+            g.draw(segment(view, pc, gr));
+        });
+    }
+
+    private static Shape segment(ViewTransform view, Piece pc, Segment2D s) {
+        double[] a = pc.toLayout(s.x0(), s.y0(), new double[2]), b = pc.toLayout(s.x1(), s.y1(), new double[2]);
+        return new Line2D.Double(view.toScreen(a[0], a[1], new Point2D.Double()), view.toScreen(b[0], b[1], new Point2D.Double()));
+    }
+
+    private static void paintName(Graphics2D g, ViewTransform view, Piece pc) {
+        double[] b = PatternEdits.bounds(pc.outline());
+        double[] c = pc.toLayout(0.5 * (b[0] + b[2]), 0.5 * (b[1] + b[3]), new double[2]);
+        Point2D s = view.toScreen(c[0], c[1], new Point2D.Double());
+        EditorStyle.paintLabel(g, pc.name() + (pc.flipped() ? "  \u00b7  back" : "  \u00b7  front"), s.getX(), s.getY(), EditorStyle.LABEL, EditorStyle.BOLD);
+    }
+
+    private static void paintSeam(Graphics2D g, ViewTransform view, Pattern p, int index, boolean selected) {
+        Seam m = p.seams().get(index);
+        Color c = selected ? EditorStyle.SELECTION : m.lengthsDiffer(p) ? EditorStyle.WARNING : EditorStyle.SEAM;
+        g.setColor(EditorStyle.alpha(c, 200));
+        g.setStroke(new BasicStroke(selected ? 4f : 3f, BasicStroke.CAP_ROUND, BasicStroke.JOIN_ROUND));
+        g.draw(span(view, p, m.pieceA(), m.edgeA(), m.a0(), m.a1()));
+        g.draw(span(view, p, m.pieceB(), m.edgeB(), m.b0(), m.b1()));
+        paintSeamLines(g, view, p, m, c);
+        double[] a = spanPoint(p, m.pieceA(), m.edgeA(), m.a0() + 0.5 * (m.a1() - m.a0()));
+        double[] b = spanPoint(p, m.pieceB(), m.edgeB(), m.b0() + 0.5 * (m.b1() - m.b0()));
+        Point2D sa = view.toScreen(a[0], a[1], new Point2D.Double()), sb = view.toScreen(b[0], b[1], new Point2D.Double());
+        String text = String.format("%d: %.1f | %.1f cm%s", index + 1, m.lengthA(p) * 100, m.lengthB(p) * 100,
+                m.lengthsDiffer(p) ? String.format("  \u26a0 %.1f%%", m.mismatch(p) * 100) : "");
+        EditorStyle.paintLabel(g, text, 0.5 * (sa.getX() + sb.getX()), 0.5 * (sa.getY() + sb.getY()),
+                m.lengthsDiffer(p) ? EditorStyle.WARNING : selected ? EditorStyle.SELECTION : EditorStyle.LABEL, EditorStyle.FONT);
+    }
+
+    /**
+     * Draws a seam as thin lines joining the points it matches (every 3 cm or so, at least 5), the pair
+     * at the start of the A span marked with dots so the orientation reads at a glance.
+     *
+     * @param g     graphics in screen pixels
+     * @param view  the view
+     * @param p     the pattern
+     * @param m     one of its seams
+     * @param color line colour
+     */
+    public static void paintSeamLines(Graphics2D g, ViewTransform view, Pattern p, Seam m, Color color) {
+        int n = Math.max(5, Math.min(24, (int) Math.ceil(Math.max(m.lengthA(p), m.lengthB(p)) / 0.03)));
+        g.setColor(EditorStyle.alpha(color, 170));
+        g.setStroke(new BasicStroke(0.8f));
+        Point2D sa = new Point2D.Double(), sb = new Point2D.Double();
+        for (int k = 0; k <= n; k++) {
+            double u = (double) k / n;
+            double[] a = spanPoint(p, m.pieceA(), m.edgeA(), m.a0() + u * (m.a1() - m.a0()));
+            double fb = m.reversed() ? 1 - u : u;
+            double[] b = spanPoint(p, m.pieceB(), m.edgeB(), m.b0() + fb * (m.b1() - m.b0()));
+            view.toScreen(a[0], a[1], sa);
+            view.toScreen(b[0], b[1], sb);
+            g.draw(new Line2D.Double(sa, sb));
+            if (k == 0) {
+                g.fill(new Ellipse2D.Double(sa.getX() - 3, sa.getY() - 3, 6, 6));
+                g.fill(new Ellipse2D.Double(sb.getX() - 3, sb.getY() - 3, 6, 6));
+            }
+        }
+    }
+
+    private static double[] spanPoint(Pattern p, int piece, int edge, double f) {
+        Piece pc = p.pieces().get(piece);
+        double[] q = HitTester.pointAt(pc.outline().edge(edge), f, new double[2]);
+        return pc.toLayout(q[0], q[1], q);
+    }
+
+    private static Shape span(ViewTransform view, Pattern p, int piece, int edge, double f0, double f1) {
+        Piece pc = p.pieces().get(piece);
+        Edge e = pc.outline().edge(edge);
+        Path2D.Double path = new Path2D.Double();
+        double[] q = new double[2];
+        int n = e.isCubic() ? 32 : 1;
+        for (int k = 0; k <= n; k++) {
+            HitTester.pointAt(e, f0 + (f1 - f0) * k / n, q);
+            pc.toLayout(q[0], q[1], q);
+            if (k == 0) path.moveTo(q[0], q[1]); else path.lineTo(q[0], q[1]);
+        }
+        return view.toScreen().createTransformedShape(path);
+    }
+
+    private static void paintStroke(Graphics2D g, ViewTransform view, Pattern p, Stroke2D s, boolean selected) {
+        Piece pc = p.pieces().get(s.piece());
+        Path2D.Double path = new Path2D.Double();
+        double[] q = new double[2];
+        for (int k = 0; k < s.pointCount(); k++) {
+            pc.toLayout(s.x(k), s.y(k), q);
+            if (k == 0) path.moveTo(q[0], q[1]); else path.lineTo(q[0], q[1]);
+        }
+        Color c = selected ? EditorStyle.SELECTION : EditorStyle.STROKE;
+        g.setColor(c);
+        g.setStroke(new BasicStroke(selected ? 3.5f : 2.5f, BasicStroke.CAP_ROUND, BasicStroke.JOIN_ROUND));
+        g.draw(view.toScreen().createTransformedShape(path));
+        // an arrowhead at the end: a stroke's direction matters for the correspondence
+        int n = s.pointCount();
+        Point2D end = view.toScreen(pc.toLayout(s.x(n - 1), s.y(n - 1), q)[0], q[1], new Point2D.Double());
+        int back = n - 1;
+        Point2D prev = new Point2D.Double();
+        do {
+            back--;
+            view.toScreen(pc.toLayout(s.x(back), s.y(back), q)[0], q[1], prev);
+        } while (back > 0 && prev.distance(end) < 8);
+        double ang = Math.atan2(end.getY() - prev.getY(), end.getX() - prev.getX());
+        Path2D.Double head = new Path2D.Double();
+        head.moveTo(end.getX(), end.getY());
+        head.lineTo(end.getX() - 10 * Math.cos(ang - 0.45), end.getY() - 10 * Math.sin(ang - 0.45));
+        head.lineTo(end.getX() - 10 * Math.cos(ang + 0.45), end.getY() - 10 * Math.sin(ang + 0.45));
+        head.closePath();
+        g.fill(head);
+        Point2D start = view.toScreen(pc.toLayout(s.x(0), s.y(0), q)[0], q[1], new Point2D.Double());
+        g.fill(new Ellipse2D.Double(start.getX() - 9, start.getY() - 9, 18, 18));
+        g.setFont(EditorStyle.BOLD);
+        String num = Integer.toString(s.order());
+        var fm = g.getFontMetrics();
+        g.setColor(Color.WHITE);
+        g.drawString(num, (float) (start.getX() - fm.stringWidth(num) / 2.0), (float) (start.getY() + fm.getAscent() / 2.0 - 1));
+    }
+}

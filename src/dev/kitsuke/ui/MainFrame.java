@@ -5,7 +5,8 @@ import dev.kitsuke.io.BadInputException;
 import dev.kitsuke.mesh.ObjReader;
 import dev.kitsuke.mesh.TriMesh;
 import dev.kitsuke.render.ViewPreset;
-import dev.kitsuke.ui.editor.PatternCanvas;
+import dev.kitsuke.pattern.Pattern;
+import dev.kitsuke.ui.editor.PatternEditor;
 import dev.kitsuke.ui.view3d.View3DPanel;
 import java.awt.BorderLayout;
 import java.awt.Dimension;
@@ -16,6 +17,7 @@ import java.awt.event.WindowAdapter;
 import java.awt.event.WindowEvent;
 import java.io.File;
 import java.nio.file.Path;
+import java.util.List;
 import java.util.Locale;
 import java.util.concurrent.ExecutionException;
 import javax.swing.AbstractAction;
@@ -39,7 +41,7 @@ public final class MainFrame extends JFrame {
     private static final long serialVersionUID = 1L;
 
     private final View3DPanel view3d;
-    private final PatternCanvas editor = new PatternCanvas();
+    private final PatternEditor editor = new PatternEditor(new Pattern(List.of()));
     private final StatusBar status = new StatusBar();
     private final JSplitPane split;
     private final transient Action openBody = action("Open body OBJ\u2026", "Load a character's body from a Wavefront OBJ file (metres)",
@@ -109,7 +111,7 @@ public final class MainFrame extends JFrame {
     }
 
     /** @return the pattern editor (right pane) */
-    public PatternCanvas editor() {
+    public PatternEditor editor() {
         return editor;
     }
 

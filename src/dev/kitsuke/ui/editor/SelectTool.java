@@ -96,7 +96,9 @@ public final class SelectTool extends PatternTool {
         double[] q = v != null ? layoutVertex(pat, v.piece(), v.vertex()) : new double[] {p.getX(), p.getY()};
         anchorX = q[0];
         anchorY = q[1];
-        ctx.status("Moving " + describe(pat, ctx.selection().pieces()));
+        Piece pc = pat.pieces().get(piece);
+        ctx.status(String.format("Selected %s: %.1f cm\u00b2, %s side up (drag to move)", describe(pat, ctx.selection().pieces()),
+                pc.outline().area() * 1e4, pc.flipped() ? "back" : "front"));
     }
 
     @Override

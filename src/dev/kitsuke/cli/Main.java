@@ -1,11 +1,16 @@
 package dev.kitsuke.cli;
 
+import dev.kitsuke.body.Body;
+import dev.kitsuke.body.BodyLoader;
 import dev.kitsuke.io.BadInputException;
+import dev.kitsuke.pattern.DefaultScene;
 import dev.kitsuke.ui.MainFrame;
 import java.awt.GraphicsEnvironment;
 import java.awt.event.WindowAdapter;
 import java.awt.event.WindowEvent;
 import java.io.PrintWriter;
+import java.util.ArrayList;
+import java.util.List;
 import java.util.concurrent.CountDownLatch;
 import javax.swing.SwingUtilities;
 import java.util.concurrent.Callable;
@@ -69,7 +74,10 @@ public final class Main implements Callable<Integer> {
             return 1;
         }
         CountDownLatch closed = new CountDownLatch(1);
-        MainFrame frame = MainFrame.launch(DefaultScene.body(), "default character");
+        List<String> warnings = new ArrayList<>();
+        Body body = BodyLoader.loadDefault(warnings);
+        DefaultScene scene = DefaultScene.create();
+        MainFrame frame = MainFrame.launch(body, "default character", scene.pattern(), scene.bodyStrokes(), warnings);
         SwingUtilities.invokeLater(() -> frame.addWindowListener(new WindowAdapter() {
             @Override
             public void windowClosed(WindowEvent e) {

@@ -1,7 +1,9 @@
 package dev.kitsuke.cli;
 
+import dev.kitsuke.body.Body;
+import dev.kitsuke.body.BodyLoader;
 import dev.kitsuke.io.BadInputException;
-import dev.kitsuke.mesh.ObjReader;
+import dev.kitsuke.mesh.LengthUnit;
 import dev.kitsuke.mesh.TriMesh;
 import dev.kitsuke.render.Camera;
 import dev.kitsuke.render.GlUnavailableException;
@@ -11,6 +13,8 @@ import dev.kitsuke.render.ViewPreset;
 import java.awt.image.BufferedImage;
 import java.io.IOException;
 import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
 import java.util.concurrent.Callable;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
@@ -35,6 +39,10 @@ public final class RenderCommand implements Callable<Integer> {
             converter = ViewConverter.class, description = "where to look from (default: ${DEFAULT-VALUE})")
     ViewPreset view;
 
+    @Option(names = "--units", defaultValue = "auto", paramLabel = "m|dm|cm|mm|auto",
+            description = "the body file's length unit; auto reads metres unless the height says otherwise (default: ${DEFAULT-VALUE})")
+    String units;
+
     @Option(names = "--width", defaultValue = "800", description = "pixels (default: ${DEFAULT-VALUE})")
     int width;
 
@@ -45,7 +53,11 @@ public final class RenderCommand implements Callable<Integer> {
     public Integer call() throws IOException {
         if (width < 16 || width > 8192) throw new BadInputException("--width", "must be 16..8192, got " + width);
         if (height < 16 || height > 8192) throw new BadInputException("--height", "must be 16..8192, got " + height);
-        TriMesh mesh = ObjReader.read(body).mesh();
+        LengthUnit unit = LengthUnit.parse(units, "--units");
+        List<String> warnings = new ArrayList<>();
+        Body loaded = BodyLoader.load(body, unit, warnings);
+        for (String w : warnings) System.err.println("warning: " + w);
+        TriMesh mesh = loaded.mesh();
         BufferedImage image;
         try (Renderer renderer = Renderer.open()) {
             renderer.setBody(mesh);

@@ -13,6 +13,8 @@ public final class Palette {
     public static final int BODY = 0xCDBBA7;
     /** The 3D view's background. */
     public static final int BACKGROUND_3D = 0x3B3F46;
+    /** Correspondence strokes, on the pattern and on the body. */
+    public static final int STROKE = 0xE040FB;
     /** Wireframe lines drawn over cloth. */
     public static final int WIREFRAME = 0x1E2228;
 

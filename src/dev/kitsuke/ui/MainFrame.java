@@ -1,12 +1,16 @@
 package dev.kitsuke.ui;
 
 import com.formdev.flatlaf.FlatDarkLaf;
+import dev.kitsuke.body.Body;
+import dev.kitsuke.body.BodyLoader;
 import dev.kitsuke.io.BadInputException;
-import dev.kitsuke.mesh.ObjReader;
+import dev.kitsuke.mesh.LengthUnit;
 import dev.kitsuke.mesh.TriMesh;
-import dev.kitsuke.render.ViewPreset;
 import dev.kitsuke.pattern.Pattern;
+import dev.kitsuke.render.ViewPreset;
 import dev.kitsuke.ui.editor.PatternEditor;
+import dev.kitsuke.render.Overlay;
+import dev.kitsuke.ui.view3d.BodyStrokes;
 import dev.kitsuke.ui.view3d.View3DPanel;
 import java.awt.BorderLayout;
 import java.awt.Dimension;
@@ -17,6 +21,7 @@ import java.awt.event.WindowAdapter;
 import java.awt.event.WindowEvent;
 import java.io.File;
 import java.nio.file.Path;
+import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import java.util.concurrent.ExecutionException;
@@ -41,7 +46,7 @@ public final class MainFrame extends JFrame {
     private static final long serialVersionUID = 1L;
 
     private final View3DPanel view3d;
-    private final PatternEditor editor = new PatternEditor(new Pattern(List.of()));
+    private final PatternEditor editor;
     private final StatusBar status = new StatusBar();
     private final JSplitPane split;
     private final transient Action openBody = action("Open body OBJ\u2026", "Load a character's body from a Wavefront OBJ file (metres)",
@@ -52,17 +57,23 @@ public final class MainFrame extends JFrame {
     private final transient Action back = viewAction("Back", ViewPreset.BACK, KeyEvent.VK_2);
     private final transient Action side = viewAction("Side", ViewPreset.SIDE, KeyEvent.VK_3);
     private final transient Action reset;
+    private transient Body body;
+    private transient BodyStrokes bodyStrokes;
     private File lastDirectory;
 
     /**
-     * Builds the window (not yet shown) on a body.
+     * Builds the window (not yet shown) on a body and a pattern.
      *
      * @param body     the character's body, metres
      * @param bodyName what to call it in the status bar
+     * @param pattern  the garment pattern shown in the editor
+     * @param strokes  correspondence strokes on the body (stroke k + 1 at index k, #P*3 xyz); may be empty
+     * @param warnings lines to tell the user about the body (from loading it); may be empty
      */
-    public MainFrame(TriMesh body, String bodyName) {
+    public MainFrame(Body body, String bodyName, Pattern pattern, List<float[]> strokes, List<String> warnings) {
         super("Kitsuke");
         view3d = View3DPanel.open();
+        editor = new PatternEditor(pattern);
         reset = action("Reset view", "Front view, whole body in view", KeyStroke.getKeyStroke(KeyEvent.VK_0, InputEvent.CTRL_DOWN_MASK),
                 view3d::resetView);
         setDefaultCloseOperation(JFrame.DISPOSE_ON_CLOSE);
@@ -81,7 +92,9 @@ public final class MainFrame extends JFrame {
         getContentPane().add(status, BorderLayout.SOUTH);
         setSize(new Dimension(1280, 820));
         setLocationByPlatform(true);
-        showBody(body, bodyName);
+        editor.fitToPattern();
+        showBody(body, bodyName, warnings);
+        showStrokes(strokes);
         if (view3d.unavailableReason() != null) status.error("3D view unavailable: " + view3d.unavailableReason());
     }
 
@@ -90,15 +103,19 @@ public final class MainFrame extends JFrame {
      *
      * @param body     the character's body, metres
      * @param bodyName what to call it
+     * @param pattern  the garment pattern
+     * @param strokes  correspondence strokes on the body; may be empty
+     * @param warnings lines to tell the user about the body
      * @return the window, shown
      * @throws java.lang.reflect.InvocationTargetException when building it fails
      * @throws InterruptedException                        when interrupted while waiting for the event thread
      */
-    public static MainFrame launch(TriMesh body, String bodyName) throws java.lang.reflect.InvocationTargetException, InterruptedException {
+    public static MainFrame launch(Body body, String bodyName, Pattern pattern, List<float[]> strokes, List<String> warnings)
+            throws java.lang.reflect.InvocationTargetException, InterruptedException {
         MainFrame[] frame = new MainFrame[1];
         javax.swing.SwingUtilities.invokeAndWait(() -> {
             FlatDarkLaf.setup();
-            frame[0] = new MainFrame(body, bodyName);
+            frame[0] = new MainFrame(body, bodyName, pattern, strokes, warnings);
             frame[0].setVisible(true);
             frame[0].split.setDividerLocation(0.5);
         });
@@ -113,6 +130,11 @@ public final class MainFrame extends JFrame {
     /** @return the pattern editor (right pane) */
     public PatternEditor editor() {
         return editor;
+    }
+
+    /** @return the body shown now */
+    public Body body() {
+        return body;
     }
 
     /** @return the status bar */
@@ -156,11 +178,28 @@ public final class MainFrame extends JFrame {
         return bar;
     }
 
-    private void showBody(TriMesh body, String name) {
-        view3d.setBody(body);
-        float[] b = body.bounds(new float[6]);
+    private void showBody(Body loaded, String name, List<String> warnings) {
+        body = loaded;
+        TriMesh mesh = loaded.mesh();
+        view3d.setBody(mesh);
+        float[] b = mesh.bounds(new float[6]);
         status.info(String.format(Locale.ROOT, "%s: %,d vertices, %,d triangles, %.2f m tall", name,
-                body.vertexCount(), body.triangleCount(), b[4] - b[1]));
+                mesh.vertexCount(), mesh.triangleCount(), b[4] - b[1]));
+        if (!warnings.isEmpty()) {
+            status.show(warnings.get(0) + (warnings.size() > 1 ? " (+" + (warnings.size() - 1) + " more)" : ""));
+        }
+    }
+
+    /** Shows strokes on the body (and drops the ones shown before). */
+    private void showStrokes(List<float[]> strokes) {
+        if (bodyStrokes != null) view3d.removePainter(bodyStrokes);
+        bodyStrokes = null;
+        if (view3d.renderer() != null) view3d.renderer().setOverlay(Overlay.EMPTY);
+        if (strokes.isEmpty()) return;
+        bodyStrokes = new BodyStrokes(body, strokes);
+        view3d.addPainter(bodyStrokes);
+        if (view3d.renderer() != null) view3d.renderer().setOverlay(bodyStrokes.overlay());
+        view3d.requestFrame();
     }
 
     private void chooseBody() {
@@ -179,20 +218,23 @@ public final class MainFrame extends JFrame {
      * @param file the OBJ file
      * @return the loading task, done when the body is shown or the error reported
      */
-    public SwingWorker<TriMesh, Void> openBody(Path file) {
+    public SwingWorker<Body, Void> openBody(Path file) {
         status.show("Loading " + file.getFileName() + "\u2026");
-        SwingWorker<TriMesh, Void> worker = new SwingWorker<>() {
+        List<String> warnings = new ArrayList<>();
+        SwingWorker<Body, Void> worker = new SwingWorker<>() {
             @Override
-            protected TriMesh doInBackground() {
-                return ObjReader.read(file).mesh();
+            protected Body doInBackground() {
+                return BodyLoader.load(file, LengthUnit.AUTO, warnings);
             }
 
             @Override
             protected void done() {
                 try {
-                    TriMesh mesh = get();
-                    showBody(mesh, file.getFileName().toString());
+                    Body loaded = get();
                     status.show("Opened " + file);
+                    showBody(loaded, file.getFileName().toString(), warnings);
+                    // strokes drawn on the old body do not lie on the new one
+                    showStrokes(List.of());
                 } catch (ExecutionException e) {
                     Throwable cause = e.getCause();
                     String line = cause instanceof BadInputException ? cause.getMessage()

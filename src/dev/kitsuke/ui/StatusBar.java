@@ -33,6 +33,7 @@ public final class StatusBar extends JPanel {
     public void show(String text) {
         message.setForeground(normal);
         message.setText(text);
+        message.setToolTipText(text);
     }
 
     /** @param text what went wrong, one line (shown in the error colour) */
@@ -40,6 +41,7 @@ public final class StatusBar extends JPanel {
         Color c = UIManager.getColor("Component.error.focusedBorderColor");
         message.setForeground(c != null ? c : Color.RED);
         message.setText(text);
+        message.setToolTipText(text);
     }
 
     /** @param text facts about the scene (right side) */

@@ -2,7 +2,8 @@ package dev.kitsuke.ui;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
-import dev.kitsuke.cli.DefaultScene;
+import dev.kitsuke.body.BodyLoader;
+import dev.kitsuke.pattern.DefaultScene;
 import dev.kitsuke.render.Palette;
 import java.awt.GraphicsEnvironment;
 import java.awt.Window;
@@ -28,7 +29,9 @@ class MainFrameGuiTest {
     @BeforeAll
     static void open() throws Exception {
         Assumptions.assumeFalse(GraphicsEnvironment.isHeadless(), "no display");
-        frame = MainFrame.launch(DefaultScene.body(), "default character");
+        java.util.List<String> warnings = new java.util.ArrayList<>();
+        DefaultScene scene = DefaultScene.create();
+        frame = MainFrame.launch(BodyLoader.loadDefault(warnings), "default character", scene.pattern(), scene.bodyStrokes(), warnings);
     }
 
     @AfterAll

@@ -187,6 +187,7 @@ public final class PatternCanvas extends JComponent {
         }
         for (long i = (long) Math.ceil(lo.getY() / label); i * label <= hi.getY(); i++) {
             double sy = view.toScreen(0, i * label, scratch).getY();
+            if (sy < 2 * ascent + 4) continue;
             g.drawString(length(i * label), 3, (float) sy - 3);
         }
         String legend = "grid " + length(minor);

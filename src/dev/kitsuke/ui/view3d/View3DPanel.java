@@ -43,6 +43,8 @@ public final class View3DPanel extends JPanel {
     private final String unavailable;
     private final transient Camera camera = new Camera();
     private final transient Camera frameCamera = new Camera();
+    private final transient Camera shownCamera = new Camera();
+    private final transient java.util.List<ViewPainter> painters = new java.util.ArrayList<>();
     private transient BufferedImage shown;
     private transient BufferedImage drawing;
     private boolean inFlight;
@@ -102,6 +104,18 @@ public final class View3DPanel extends JPanel {
     /** @return the renderer, to hand it cloth and overlays; null when the 3D view is unavailable */
     public Renderer renderer() {
         return renderer;
+    }
+
+    /** @param painter drawn over every frame, after the painters added before it */
+    public void addPainter(ViewPainter painter) {
+        painters.add(painter);
+        repaint();
+    }
+
+    /** @param painter a painter added before */
+    public void removePainter(ViewPainter painter) {
+        painters.remove(painter);
+        repaint();
     }
 
     /** @return why there is no 3D view, or null when there is one */
@@ -171,6 +185,7 @@ public final class View3DPanel extends JPanel {
             BufferedImage swap = shown;
             shown = drawing;
             drawing = swap;
+            shownCamera.set(frameCamera);
             repaint();
             if (dirty) startFrame();
         }));
@@ -181,6 +196,11 @@ public final class View3DPanel extends JPanel {
         super.paintComponent(g);
         if (shown != null) {
             g.drawImage(shown, 0, 0, null);
+            Graphics2D g2 = (Graphics2D) g.create();
+            g2.setRenderingHint(RenderingHints.KEY_ANTIALIASING, RenderingHints.VALUE_ANTIALIAS_ON);
+            g2.setRenderingHint(RenderingHints.KEY_TEXT_ANTIALIASING, RenderingHints.VALUE_TEXT_ANTIALIAS_ON);
+            for (ViewPainter p : painters) p.paint(g2, shownCamera);
+            g2.dispose();
             return;
         }
         if (unavailable == null) return;

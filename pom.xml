@@ -76,7 +76,11 @@
     <sourceDirectory>src</sourceDirectory>
     <testSourceDirectory>test</testSourceDirectory>
     <resources>
-      <resource><directory>resources</directory></resource>
+      <resource>
+        <directory>resources</directory>
+        <!-- README pictures are documentation, not part of the application -->
+        <excludes><exclude>doc/**</exclude></excludes>
+      </resource>
       <resource>
         <directory>models</directory>
         <targetPath>models</targetPath>

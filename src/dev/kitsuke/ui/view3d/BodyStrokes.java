@@ -73,11 +73,11 @@ public final class BodyStrokes implements ViewPainter {
         return b.build();
     }
 
-    /** Whether the body hides a point on its surface: the ray to it enters the body well before it. */
+    /** Whether the body hides a point on its surface: the ray to it enters the body well before it (3 cm: a grazing ray may clip the skin near the point). */
     private boolean hidden(Camera camera, float x, float y, float z) {
         camera.ray(screen.x, screen.y, origin, dir);
         float t = origin.distance(x, y, z);
-        return body.raycast(origin.x, origin.y, origin.z, dir.x, dir.y, dir.z, hits) > 0 && hits.t(0) < t - 0.01f;
+        return body.raycast(origin.x, origin.y, origin.z, dir.x, dir.y, dir.z, hits) > 0 && hits.t(0) < t - 0.03f;
     }
 
     @Override

@@ -152,55 +152,16 @@ final class SvgPathBuilder implements PathHandler {
         lastCubic = false;
     }
 
-    /** SVG 1.1 implementation notes F.6.5/F.6.6: endpoint to centre form, then cubic pieces of <= 90 degrees. */
     private void arc(double rx, double ry, double phiDeg, boolean large, boolean sweep, double x, double y) {
-        open();
+        Subpath s = open();
         if (x == cx && y == cy) return;
-        rx = Math.abs(rx);
-        ry = Math.abs(ry);
         if (rx == 0 || ry == 0) {
             line(x, y);
             return;
         }
-        double phi = Math.toRadians(phiDeg), cos = Math.cos(phi), sin = Math.sin(phi);
-        double dx = (cx - x) / 2, dy = (cy - y) / 2;
-        double x1p = cos * dx + sin * dy, y1p = -sin * dx + cos * dy;
-        double lambda = x1p * x1p / (rx * rx) + y1p * y1p / (ry * ry);
-        if (lambda > 1) {
-            double r = Math.sqrt(lambda);
-            rx *= r;
-            ry *= r;
-        }
-        double num = rx * rx * ry * ry - rx * rx * y1p * y1p - ry * ry * x1p * x1p;
-        double den = rx * rx * y1p * y1p + ry * ry * x1p * x1p;
-        double co = Math.sqrt(Math.max(0, num / den)) * (large == sweep ? -1 : 1);
-        double cxp = co * rx * y1p / ry, cyp = -co * ry * x1p / rx;
-        double ocx = cos * cxp - sin * cyp + (cx + x) / 2, ocy = sin * cxp + cos * cyp + (cy + y) / 2;
-        double t1 = Math.atan2((y1p - cyp) / ry, (x1p - cxp) / rx);
-        double t2 = Math.atan2((-y1p - cyp) / ry, (-x1p - cxp) / rx);
-        double dt = t2 - t1;
-        if (sweep && dt < 0) dt += 2 * Math.PI;
-        if (!sweep && dt > 0) dt -= 2 * Math.PI;
-        int n = (int) Math.ceil(Math.abs(dt) / (Math.PI / 2) - 1e-9);
-        double step = dt / n, k = 4.0 / 3 * Math.tan(step / 4);
-        double a = t1;
-        for (int i = 0; i < n; i++) {
-            double b = a + step;
-            double ca = Math.cos(a), sa = Math.sin(a), cb = Math.cos(b), sb = Math.sin(b);
-            // unit-circle cubic for [a, b], scaled by the radii, rotated by phi, moved to the centre
-            double[] px = {ca - k * sa, cb + k * sb, cb}, py = {sa + k * ca, sb - k * cb, sb};
-            double[] wx = new double[3], wy = new double[3];
-            for (int j = 0; j < 3; j++) {
-                wx[j] = ocx + cos * rx * px[j] - sin * ry * py[j];
-                wy[j] = ocy + sin * rx * px[j] + cos * ry * py[j];
-            }
-            if (i == n - 1) {
-                wx[2] = x;
-                wy[2] = y;
-            }
-            cubic(wx[0], wy[0], wx[1], wy[1], wx[2], wy[2]);
-            a = b;
-        }
-        lastCubic = false;
+        s.edges.addAll(ArcCubics.toCubics(cx, cy, rx, ry, phiDeg, large, sweep, x, y));
+        cx = x;
+        cy = y;
+        lastCubic = lastQuad = false;
     }
 }

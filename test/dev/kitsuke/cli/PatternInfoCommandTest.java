@@ -1,0 +1,72 @@
+package dev.kitsuke.cli;
+
+import static org.assertj.core.api.Assertions.assertThat;
+import static org.assertj.core.api.Assertions.within;
+
+import com.fasterxml.jackson.databind.JsonNode;
+import com.fasterxml.jackson.databind.ObjectMapper;
+import java.io.PrintWriter;
+import java.io.StringWriter;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import org.junit.jupiter.api.Assumptions;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+/** {@code kitsuke pattern-info}, run in-process as the command line would. */
+class PatternInfoCommandTest {
+    private final StringWriter out = new StringWriter();
+    private final StringWriter err = new StringWriter();
+
+    private int run(String... args) {
+        return Main.run(args, new PrintWriter(out, true), new PrintWriter(err, true));
+    }
+
+    @Test
+    void svgPieceAreasPerimetersAndMeshStats(@TempDir Path dir) throws Exception {
+        Path svg = dir.resolve("two.svg");
+        Files.writeString(svg, "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"1000mm\" height=\"1000mm\" viewBox=\"0 0 1000 1000\">"
+                + "<path id=\"a\" d=\"M0 0 H200 V100 H0 z\"/><path id=\"b\" d=\"M300 0 H400 V100 H300 z\"/></svg>");
+        assertThat(run("pattern-info", svg.toString(), "--edge-length", "0.02")).isEqualTo(0);
+        JsonNode j = new ObjectMapper().readTree(out.toString());
+        assertThat(j.path("edgeLength").asDouble()).isEqualTo(0.02);
+        assertThat(j.path("pieces")).hasSize(2);
+        JsonNode a = j.path("pieces").get(0);
+        assertThat(a.path("name").asText()).isEqualTo("a");
+        assertThat(a.path("area").asDouble()).isCloseTo(0.02, within(1e-12));
+        assertThat(a.path("perimeter").asDouble()).isCloseTo(0.6, within(1e-12));
+        assertThat(a.path("mesh").path("triangles").asInt()).isGreaterThan(50);
+        assertThat(a.path("mesh").path("minAngle").asDouble()).isGreaterThanOrEqualTo(20);
+        assertThat(j.path("seamCount").asInt()).isZero();
+        assertThat(err.toString()).isEmpty();
+    }
+
+    @Test
+    void garmentCodeShirtReportsEighteenSeamsWithBothLengths() throws Exception {
+        Path shirt = Path.of(System.getProperty("user.dir")).resolve("../shared/patterns/garmentcode-shirt_specification.json");
+        Assumptions.assumeTrue(Files.exists(shirt), "shared patterns absent");
+        assertThat(run("pattern-info", shirt.toString())).isEqualTo(0);
+        JsonNode j = new ObjectMapper().readTree(out.toString());
+        assertThat(j.path("pieces")).hasSize(8);
+        assertThat(j.path("seamCount").asInt()).isEqualTo(18);
+        for (JsonNode s : j.path("seams")) {
+            assertThat(s.path("lengthA").asDouble()).isCloseTo(s.path("lengthB").asDouble(), within(0.005 * s.path("lengthA").asDouble()));
+        }
+        assertThat(j.path("mesh").path("area").asDouble()).isCloseTo(j.path("mesh").path("outlineArea").asDouble(),
+                within(1e-3 * j.path("mesh").path("outlineArea").asDouble()));
+    }
+
+    @Test
+    void badFileOrArgumentExitsWithStatus2AndOneLine(@TempDir Path dir) throws Exception {
+        Path bad = dir.resolve("bad.json");
+        Files.writeString(bad, "{\"pattern\": {\"panels\": {}}}");
+        assertThat(run("pattern-info", bad.toString())).isEqualTo(2);
+        assertThat(err.toString().strip()).isEqualTo("bad.json: pattern.panels: missing or empty");
+        assertThat(out.toString()).isEmpty();
+        StringWriter e2 = new StringWriter();
+        int status = Main.run(new String[] {"pattern-info", bad.toString(), "--edge-length", "0"}, new PrintWriter(new StringWriter(), true), new PrintWriter(e2, true));
+        assertThat(status).isEqualTo(2);
+        assertThat(e2.toString().strip().lines()).hasSize(1);
+        assertThat(e2.toString()).startsWith("--edge-length:");
+    }
+}

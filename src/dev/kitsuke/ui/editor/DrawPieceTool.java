@@ -56,6 +56,11 @@ public final class DrawPieceTool extends PatternTool {
     }
 
     @Override
+    public ToolIcons.Glyph glyph() {
+        return ToolIcons.Glyph.PIECE;
+    }
+
+    @Override
     public char shortcut() {
         return 'P';
     }

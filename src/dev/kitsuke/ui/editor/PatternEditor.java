@@ -73,10 +73,10 @@ public final class PatternEditor extends JPanel implements EditorContext {
         }
         undoAction = action("Undo", "Undo the last edit (Ctrl+Z)", this::undo);
         redoAction = action("Redo", "Redo the edit undone (Ctrl+Shift+Z, Ctrl+Y)", this::redo);
-        snapButton = new JToggleButton("Snap", true);
+        snapButton = new JToggleButton(new ToolIcons(ToolIcons.Glyph.SNAP), true);
         snapButton.setToolTipText("<html><b>Snap (G)</b><br>Snap points to outline points and to the grid lines.</html>");
         snapButton.addActionListener(e -> setSnapping(snapButton.isSelected()));
-        wireButton = new JToggleButton("Mesh");
+        wireButton = new JToggleButton(new ToolIcons(ToolIcons.Glyph.MESH));
         wireButton.setToolTipText("<html><b>Wireframe (M)</b><br>Show the triangle mesh the cloth is made of, at the edge length beside.</html>");
         wireButton.addActionListener(e -> setWireframe(wireButton.isSelected()));
 
@@ -104,7 +104,7 @@ public final class PatternEditor extends JPanel implements EditorContext {
         bar.setFloatable(false);
         ButtonGroup group = new ButtonGroup();
         for (PatternTool t : tools.values()) {
-            JToggleButton b = new JToggleButton(t.label());
+            JToggleButton b = new JToggleButton(new ToolIcons(t.glyph()));
             b.setToolTipText(t.tooltip());
             b.setFocusable(false);
             b.addActionListener(e -> selectTool(t.label()));
@@ -113,18 +113,18 @@ public final class PatternEditor extends JPanel implements EditorContext {
             toolButtons.put(t.label(), b);
         }
         bar.addSeparator();
-        bar.add(button(action("Duplicate", "<html><b>Duplicate (Ctrl+D)</b><br>Copy the selected pieces, offset by 3 cm.</html>", () -> EditCommands.duplicate(this))));
-        bar.add(button(action("Mirror", "<html><b>Mirror (H)</b><br>Mirror the selected pieces left-right; Shift+H mirrors top-bottom.</html>",
+        bar.add(button(ToolIcons.Glyph.DUPLICATE, action("Duplicate", "<html><b>Duplicate (Ctrl+D)</b><br>Copy the selected pieces, offset by 3 cm.</html>", () -> EditCommands.duplicate(this))));
+        bar.add(button(ToolIcons.Glyph.MIRROR, action("Mirror", "<html><b>Mirror (H)</b><br>Mirror the selected pieces left-right; Shift+H mirrors top-bottom.</html>",
                 () -> EditCommands.mirror(this, true))));
-        bar.add(button(action("Flip", "<html><b>Flip (F)</b><br>Turn the selected pieces over: the fill shows which side faces you<br>"
+        bar.add(button(ToolIcons.Glyph.FLIP, action("Flip", "<html><b>Flip (F)</b><br>Turn the selected pieces over: the fill shows which side faces you<br>"
                 + "(blue: front / outer side, amber: back / inner side), as on the body.</html>", () -> EditCommands.flip(this))));
-        bar.add(button(action("Delete", "<html><b>Delete (Del)</b><br>Delete the selected pieces, point, seam or stroke.</html>",
+        bar.add(button(ToolIcons.Glyph.DELETE, action("Delete", "<html><b>Delete (Del)</b><br>Delete the selected pieces, point, seam or stroke.</html>",
                 () -> EditCommands.deleteSelection(this))));
-        bar.add(button(action("Renumber", "<html><b>Renumber strokes (Ctrl+R)</b><br>Number the strokes 1, 2, 3... again, closing gaps.</html>",
+        bar.add(button(ToolIcons.Glyph.RENUMBER, action("Renumber", "<html><b>Renumber strokes (Ctrl+R)</b><br>Number the strokes 1, 2, 3... again, closing gaps.</html>",
                 () -> EditCommands.renumberStrokes(this))));
         bar.addSeparator();
-        bar.add(button(undoAction));
-        bar.add(button(redoAction));
+        bar.add(button(ToolIcons.Glyph.UNDO, undoAction));
+        bar.add(button(ToolIcons.Glyph.REDO, redoAction));
         bar.addSeparator();
         snapButton.setFocusable(false);
         wireButton.setFocusable(false);
@@ -134,13 +134,18 @@ public final class PatternEditor extends JPanel implements EditorContext {
         edge.setToolTipText("<html><b>Mesh edge length</b><br>Target triangle edge length of the cloth mesh, cm (default 1 cm).</html>");
         edge.setMaximumSize(edge.getPreferredSize());
         edge.addChangeListener(e -> mesh.setEdgeLength(((Number) edge.getValue()).doubleValue() / 100, document.pattern()));
+        JLabel edgeLabel = new JLabel(" edge ");
+        edgeLabel.setToolTipText(edge.getToolTipText());
+        bar.add(edgeLabel);
         bar.add(edge);
-        bar.add(new JLabel(" cm"));
+        bar.add(new JLabel(" cm "));
         return bar;
     }
 
-    private static JButton button(Action a) {
+    private static JButton button(ToolIcons.Glyph glyph, Action a) {
+        a.putValue(Action.SMALL_ICON, new ToolIcons(glyph));
         JButton b = new JButton(a);
+        b.setHideActionText(true);
         b.setFocusable(false);
         return b;
     }

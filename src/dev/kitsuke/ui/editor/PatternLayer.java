@@ -24,6 +24,8 @@ import java.awt.geom.Point2D;
  */
 public final class PatternLayer implements CanvasLayer {
     private static final int FILL_ALPHA = 165;
+    /** Seam sides further apart than this (metres) are joined by three lines only, unless selected. */
+    private static final double FAR_SEAM = 0.15;
     private final EditorContext ctx;
     private final MeshOverlay mesh;
 
@@ -80,7 +82,7 @@ public final class PatternLayer implements CanvasLayer {
         double[] b = PatternEdits.bounds(pc.outline());
         double[] c = pc.toLayout(0.5 * (b[0] + b[2]), 0.5 * (b[1] + b[3]), new double[2]);
         Point2D s = view.toScreen(c[0], c[1], new Point2D.Double());
-        EditorStyle.paintLabel(g, pc.name() + (pc.flipped() ? "  \u00b7  back" : "  \u00b7  front"), s.getX(), s.getY(), EditorStyle.LABEL, EditorStyle.BOLD);
+        EditorStyle.paintLabel(g, pc.flipped() ? pc.name() + "  \u00b7  back side up" : pc.name(), s.getX(), s.getY(), EditorStyle.LABEL, EditorStyle.BOLD);
     }
 
     private static void paintSeam(Graphics2D g, ViewTransform view, Pattern p, int index, boolean selected) {
@@ -90,29 +92,41 @@ public final class PatternLayer implements CanvasLayer {
         g.setStroke(new BasicStroke(selected ? 4f : 3f, BasicStroke.CAP_ROUND, BasicStroke.JOIN_ROUND));
         g.draw(span(view, p, m.pieceA(), m.edgeA(), m.a0(), m.a1()));
         g.draw(span(view, p, m.pieceB(), m.edgeB(), m.b0(), m.b1()));
-        paintSeamLines(g, view, p, m, c);
         double[] a = spanPoint(p, m.pieceA(), m.edgeA(), m.a0() + 0.5 * (m.a1() - m.a0()));
         double[] b = spanPoint(p, m.pieceB(), m.edgeB(), m.b0() + 0.5 * (m.b1() - m.b0()));
+        // seams between pieces far apart get only their end and middle lines, so the layout stays readable
+        boolean far = Math.hypot(a[0] - b[0], a[1] - b[1]) > FAR_SEAM && !selected;
+        paintSeamLines(g, view, p, m, c, far ? 2 : lineCount(p, m), far ? 80 : 170);
         Point2D sa = view.toScreen(a[0], a[1], new Point2D.Double()), sb = view.toScreen(b[0], b[1], new Point2D.Double());
         String text = String.format("%d: %.1f | %.1f cm%s", index + 1, m.lengthA(p) * 100, m.lengthB(p) * 100,
                 m.lengthsDiffer(p) ? String.format("  \u26a0 %.1f%%", m.mismatch(p) * 100) : "");
-        EditorStyle.paintLabel(g, text, 0.5 * (sa.getX() + sb.getX()), 0.5 * (sa.getY() + sb.getY()),
-                m.lengthsDiffer(p) ? EditorStyle.WARNING : selected ? EditorStyle.SELECTION : EditorStyle.LABEL, EditorStyle.FONT);
+        Color fg = m.lengthsDiffer(p) ? EditorStyle.WARNING : selected ? EditorStyle.SELECTION : EditorStyle.LABEL;
+        if (far) {
+            EditorStyle.paintLabel(g, text, sa.getX(), sa.getY(), fg, EditorStyle.FONT);
+            EditorStyle.paintLabel(g, Integer.toString(index + 1), sb.getX(), sb.getY(), fg, EditorStyle.FONT);
+        } else {
+            EditorStyle.paintLabel(g, text, 0.5 * (sa.getX() + sb.getX()), 0.5 * (sa.getY() + sb.getY()), fg, EditorStyle.FONT);
+        }
+    }
+
+    private static int lineCount(Pattern p, Seam m) {
+        return Math.max(5, Math.min(24, (int) Math.ceil(Math.max(m.lengthA(p), m.lengthB(p)) / 0.03)));
     }
 
     /**
-     * Draws a seam as thin lines joining the points it matches (every 3 cm or so, at least 5), the pair
-     * at the start of the A span marked with dots so the orientation reads at a glance.
+     * Draws a seam as thin lines joining the points it matches, the pair at the start of the A span
+     * marked with dots so the orientation reads at a glance.
      *
      * @param g     graphics in screen pixels
      * @param view  the view
      * @param p     the pattern
      * @param m     one of its seams
      * @param color line colour
+     * @param n     number of intervals: n + 1 lines, evenly spaced along the seam
+     * @param alpha line opacity, 0..255
      */
-    public static void paintSeamLines(Graphics2D g, ViewTransform view, Pattern p, Seam m, Color color) {
-        int n = Math.max(5, Math.min(24, (int) Math.ceil(Math.max(m.lengthA(p), m.lengthB(p)) / 0.03)));
-        g.setColor(EditorStyle.alpha(color, 170));
+    public static void paintSeamLines(Graphics2D g, ViewTransform view, Pattern p, Seam m, Color color, int n, int alpha) {
+        g.setColor(EditorStyle.alpha(color, alpha));
         g.setStroke(new BasicStroke(0.8f));
         Point2D sa = new Point2D.Double(), sb = new Point2D.Double();
         for (int k = 0; k <= n; k++) {

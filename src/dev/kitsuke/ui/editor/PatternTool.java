@@ -30,6 +30,9 @@ public abstract class PatternTool implements EditorTool {
     /** @return the tooltip of its button: what it does and its gestures */
     public abstract String tooltip();
 
+    /** @return the glyph on its button */
+    public abstract ToolIcons.Glyph glyph();
+
     /** @return the one-key shortcut that picks the tool */
     public abstract char shortcut();
 

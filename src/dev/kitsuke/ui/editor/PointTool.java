@@ -43,6 +43,11 @@ public final class PointTool extends PatternTool {
     }
 
     @Override
+    public ToolIcons.Glyph glyph() {
+        return ToolIcons.Glyph.POINTS;
+    }
+
+    @Override
     public char shortcut() {
         return 'A';
     }

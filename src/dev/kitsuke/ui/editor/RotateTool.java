@@ -32,6 +32,11 @@ public final class RotateTool extends PatternTool {
     }
 
     @Override
+    public ToolIcons.Glyph glyph() {
+        return ToolIcons.Glyph.ROTATE;
+    }
+
+    @Override
     public char shortcut() {
         return 'R';
     }

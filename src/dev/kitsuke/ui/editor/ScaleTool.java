@@ -33,6 +33,11 @@ public final class ScaleTool extends PatternTool {
     }
 
     @Override
+    public ToolIcons.Glyph glyph() {
+        return ToolIcons.Glyph.SCALE;
+    }
+
+    @Override
     public char shortcut() {
         return 'S';
     }

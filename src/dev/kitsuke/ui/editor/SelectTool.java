@@ -42,6 +42,11 @@ public final class SelectTool extends PatternTool {
     }
 
     @Override
+    public ToolIcons.Glyph glyph() {
+        return ToolIcons.Glyph.SELECT;
+    }
+
+    @Override
     public char shortcut() {
         return 'V';
     }

@@ -38,6 +38,11 @@ public final class SewTool extends PatternTool {
     }
 
     @Override
+    public ToolIcons.Glyph glyph() {
+        return ToolIcons.Glyph.SEW;
+    }
+
+    @Override
     public char shortcut() {
         return 'W';
     }
@@ -172,7 +177,7 @@ public final class SewTool extends PatternTool {
             g.draw(edgePath(pat, first, view));
             if (hover != null && !(hover.piece() == first.piece() && hover.edge() == first.edge())) {
                 Pattern preview = pat.withSeamAdded(seamFor(pat, first, hover));
-                PatternLayer.paintSeamLines(g, view, preview, preview.seams().get(preview.seams().size() - 1), EditorStyle.SELECTION);
+                PatternLayer.paintSeamLines(g, view, preview, preview.seams().get(preview.seams().size() - 1), EditorStyle.SELECTION, 8, 200);
             }
         }
     }

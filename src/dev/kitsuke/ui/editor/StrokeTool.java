@@ -44,6 +44,11 @@ public final class StrokeTool extends PatternTool {
     }
 
     @Override
+    public ToolIcons.Glyph glyph() {
+        return ToolIcons.Glyph.STROKE;
+    }
+
+    @Override
     public char shortcut() {
         return 'K';
     }

@@ -29,7 +29,7 @@ import java.util.Arrays;
  * <li>{@code vertexTriStart}/{@code vertexTris}: CSR lists of the triangles on each vertex</li>
  * <li>{@code level}: #F √3-refinement generation of each triangle (0 for the meshed pattern)</li>
  * <li>{@code pendingCorner}: #F the corner holding the centroid of a triangle made by a 1-to-3 split whose
- *     old edge (opposite that corner) is not flipped yet, else -1 (see Sqrt3Refiner)</li>
+ *     old edge (opposite that corner) is not flipped yet, else -1 (see {@link Sqrt3Refiner})</li>
  * </ul>
  */
 public final class ClothModel {
@@ -257,7 +257,7 @@ public final class ClothModel {
         }
 
         /**
-         * Refinement bookkeeping carried over by Sqrt3Refiner.
+         * Refinement bookkeeping carried over by {@link Sqrt3Refiner}.
          *
          * @param level         #F generations, or null for all 0
          * @param pendingCorner #F centroid corners of unflipped split triangles (-1 for none), or null

@@ -1,7 +1,7 @@
 package dev.kitsuke.cloth;
 
 /**
- * The weights of one Relaxer iteration (PAPER.md A3). Lengths in metres, per iteration.
+ * The weights of one {@link Relaxer} iteration (PAPER.md A3). Lengths in metres, per iteration.
  *
  * @param stiffness      fraction of the way each vertex moves toward the area-weighted mean of its
  *                       triangles' best-fit rest shapes (shape matching), in [0, 1]; default 0.8

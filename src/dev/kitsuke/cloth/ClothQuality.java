@@ -1,0 +1,113 @@
+package dev.kitsuke.cloth;
+
+import dev.kitsuke.body.Body;
+import dev.kitsuke.body.BodyContacts;
+import dev.kitsuke.body.BoneSet;
+import dev.kitsuke.body.SurfacePoint;
+
+/**
+ * Quality figures of a cloth, measured independently of the solver (the body figures come from the exact
+ * checks in {@link BodyContacts}, never from the tracker). A value object for metrics files.
+ * <ul>
+ * <li>nanVertices: vertices with a coordinate that is not finite (their edges and triangles are left out
+ *     of the strain figures)</li>
+ * <li>flippedTriangles: triangles within {@link #FLIP_CHECK_DISTANCE} of the body whose front normal
+ *     points against the body's outward normal at the exact nearest body point to their centroid (0
+ *     without a body: in free space a lone triangle has no inside)</li>
+ * <li>edge strain: |length / rest length - 1| per edge; area strain: |area / rest area - 1| per triangle</li>
+ * <li>penetratingVertices, crossingEdges: {@link BodyContacts#countInside}, {@link BodyContacts#countCrossingEdges}</li>
+ * <li>boneCrossingEdges: {@link BoneSet#countEdgesThrough}</li>
+ * </ul>
+ *
+ * @param vertices            #V
+ * @param triangles           #F
+ * @param edges               #E
+ * @param nanVertices         vertices with a non-finite coordinate
+ * @param flippedTriangles    triangles facing the body (see above)
+ * @param edgeStrainMax       largest edge strain
+ * @param edgeStrainMean      mean edge strain
+ * @param areaStrainMax       largest area strain
+ * @param areaStrainMean      mean area strain
+ * @param penetratingVertices cloth vertices inside the body (0 without a body)
+ * @param crossingEdges       cloth edges crossing the body surface (0 without a body)
+ * @param boneCrossingEdges   cloth edges through a bone capsule (0 without bones)
+ */
+public record ClothQuality(int vertices, int triangles, int edges, int nanVertices, int flippedTriangles,
+                           double edgeStrainMax, double edgeStrainMean, double areaStrainMax, double areaStrainMean,
+                           int penetratingVertices, int crossingEdges, int boneCrossingEdges) {
+    /** Triangles farther than this (metres) from the body are not checked for flips. */
+    public static final float FLIP_CHECK_DISTANCE = 0.05f;
+
+    /**
+     * Measures a cloth.
+     *
+     * @param model the cloth
+     * @param pos   #V*3 positions
+     * @param body  the body, or null
+     * @param bones the bones, or null
+     * @return the figures
+     */
+    public static ClothQuality measure(ClothModel model, float[] pos, Body body, BoneSet bones) {
+        int n = model.vertexCount;
+        boolean[] bad = new boolean[n];
+        int nan = 0;
+        for (int v = 0; v < n; v++) {
+            bad[v] = !(Float.isFinite(pos[3 * v]) && Float.isFinite(pos[3 * v + 1]) && Float.isFinite(pos[3 * v + 2]));
+            if (bad[v]) nan++;
+        }
+        double eMax = 0, eSum = 0;
+        int eCount = 0;
+        for (int e = 0; e < model.edgeCount(); e++) {
+            int a = model.edges[2 * e], b = model.edges[2 * e + 1];
+            if (bad[a] || bad[b]) continue;
+            double s = Math.abs(distance(pos, a, b) / model.restLength[e] - 1);
+            eMax = Math.max(eMax, s);
+            eSum += s;
+            eCount++;
+        }
+        double aMax = 0, aSum = 0;
+        int aCount = 0, flipped = 0;
+        SurfacePoint sp = new SurfacePoint();
+        for (int f = 0; f < model.triangleCount(); f++) {
+            int a = model.tri[3 * f], b = model.tri[3 * f + 1], c = model.tri[3 * f + 2];
+            if (bad[a] || bad[b] || bad[c]) continue;
+            double[] nrm = frontNormal(pos, a, b, c);
+            double area = 0.5 * Math.sqrt(nrm[0] * nrm[0] + nrm[1] * nrm[1] + nrm[2] * nrm[2]);
+            double s = Math.abs(area / model.restArea[f] - 1);
+            aMax = Math.max(aMax, s);
+            aSum += s;
+            aCount++;
+            if (body != null) {
+                float gx = (pos[3 * a] + pos[3 * b] + pos[3 * c]) / 3, gy = (pos[3 * a + 1] + pos[3 * b + 1] + pos[3 * c + 1]) / 3,
+                        gz = (pos[3 * a + 2] + pos[3 * b + 2] + pos[3 * c + 2]) / 3;
+                body.nearest(gx, gy, gz, sp);
+                if (sp.distance < FLIP_CHECK_DISTANCE && nrm[0] * sp.nx + nrm[1] * sp.ny + nrm[2] * sp.nz < 0) flipped++;
+            }
+        }
+        int inside = 0, crossing = 0, through = 0;
+        if (body != null) {
+            inside = BodyContacts.countInside(body, pos, n);
+            crossing = BodyContacts.countCrossingEdges(body, pos, model.edges, model.edgeCount());
+        }
+        if (bones != null) through = bones.countEdgesThrough(pos, model.edges, model.edgeCount());
+        return new ClothQuality(n, model.triangleCount(), model.edgeCount(), nan, flipped,
+                eMax, eCount > 0 ? eSum / eCount : 0, aMax, aCount > 0 ? aSum / aCount : 0, inside, crossing, through);
+    }
+
+    private static double distance(float[] p, int a, int b) {
+        double dx = p[3 * a] - p[3 * b], dy = p[3 * a + 1] - p[3 * b + 1], dz = p[3 * a + 2] - p[3 * b + 2];
+        return Math.sqrt(dx * dx + dy * dy + dz * dz);
+    }
+
+    private static double[] frontNormal(float[] p, int a, int b, int c) {
+        double ux = p[3 * b] - p[3 * a], uy = p[3 * b + 1] - p[3 * a + 1], uz = p[3 * b + 2] - p[3 * a + 2];
+        double vx = p[3 * c] - p[3 * a], vy = p[3 * c + 1] - p[3 * a + 1], vz = p[3 * c + 2] - p[3 * a + 2];
+        return new double[] {uy * vz - uz * vy, uz * vx - ux * vz, ux * vy - uy * vx};
+    }
+
+    /** @return whether the figures meet the quality bars: no NaN, flip, penetrating vertex or crossing edge; edge strain max ≤ 10 %, mean ≤ 2 % */
+    public boolean meetsBars() {
+        return nanVertices == 0 && flippedTriangles == 0 && penetratingVertices == 0 && crossingEdges == 0
+                && edgeStrainMax <= 0.10 && edgeStrainMean <= 0.02;
+    }
+}

@@ -25,6 +25,10 @@ public final class Relaxer {
     private final float[] acc;
     /** 3 doubles of scratch for a degenerate triangle's frame. */
     private final double[] frame = new double[3];
+    /** #F triangles taking part, or null for all. */
+    private boolean[] activeTri;
+    /** #V vertices taking part in bending, or null for all. */
+    private boolean[] activeVertex;
 
     /**
      * @param model  the cloth
@@ -44,6 +48,18 @@ public final class Relaxer {
     /** @return the weights */
     public RelaxParams params() {
         return params;
+    }
+
+    /**
+     * Restricts the stretch and bending phases to part of the cloth, e.g. the part a wrap has placed
+     * so far. Pin the vertices outside it (their positions mean nothing yet).
+     *
+     * @param activeTri    #F, the triangles taking part, or null for all (the arrays are kept, not copied)
+     * @param activeVertex #V, the vertices whose hinges take part in bending, or null for all
+     */
+    public void setActive(boolean[] activeTri, boolean[] activeVertex) {
+        this.activeTri = activeTri;
+        this.activeVertex = activeVertex;
     }
 
     /**
@@ -84,10 +100,10 @@ public final class Relaxer {
         // gravity: every free vertex steps toward the ground
         gravity(p, s.pinned, n, params.gravityStep());
         // stretch: each triangle pulls toward its best-fit rest shape, turned front-out where flipped
-        shapeMatch(model, p, onBody ? s.closest : null, s.normal, params.unflipDistance(), acc, frame);
+        shapeMatch(model, activeTri, p, onBody ? s.closest : null, s.normal, params.unflipDistance(), acc, frame);
         apply(p, acc, model.invTriWeight, params.stiffness(), s.pinned, n);
         // bending: the two wings of each interior edge rotate toward a flat (180°) hinge
-        bend(model.bendPairs, p, acc);
+        bend(model.bendPairs, activeVertex, p, acc);
         apply(p, acc, model.invBendCount, params.bending(), s.pinned, n);
         if (onBody) {
             // friction: vertices touching the body keep only part of their tangential motion
@@ -119,17 +135,19 @@ public final class Relaxer {
      * A triangle near the body whose front faces the body is matched in the body's tangent plane with
      * its front toward the body normal instead, which turns it back over.
      *
+     * @param active  #F triangles taking part, or null for all
      * @param closest #V*3 tracked body points, or null without a body
      * @param normal  #V*3 tracked body normals (read only when closest is not null)
      * @param acc     #V*3 accumulator, added to
      * @param frame   3 doubles of scratch
      */
-    static void shapeMatch(ClothModel m, float[] p, float[] closest, float[] normal, float unflipDistance, float[] acc, double[] frame) {
+    static void shapeMatch(ClothModel m, boolean[] active, float[] p, float[] closest, float[] normal, float unflipDistance, float[] acc, double[] frame) {
         int[] t = m.tri;
         float[] r = m.restLocal;
         float[] area = m.restArea;
         int nf = t.length / 3;
         for (int f = 0; f < nf; f++) {
+            if (active != null && !active[f]) continue;
             int i0 = 3 * t[3 * f], i1 = 3 * t[3 * f + 1], i2 = 3 * t[3 * f + 2];
             double x0 = p[i0], y0 = p[i0 + 1], z0 = p[i0 + 2];
             double x1 = p[i1], y1 = p[i1 + 1], z1 = p[i1 + 2];
@@ -253,12 +271,14 @@ public final class Relaxer {
      * the opposite of the mean, so the correction neither translates the cloth nor inflates a closed
      * tube, and a sharp crease spreads out into a smooth bend.
      *
-     * @param pairs #B*4 (a, b, c, d)
+     * @param pairs  #B*4 (a, b, c, d)
+     * @param active #V vertices taking part (a hinge with any other is skipped), or null for all
      * @param acc   #V*3 accumulator, added to
      */
-    static void bend(int[] pairs, float[] p, float[] acc) {
+    static void bend(int[] pairs, boolean[] active, float[] p, float[] acc) {
         int nb = pairs.length / 4;
         for (int e = 0; e < nb; e++) {
+            if (active != null && !(active[pairs[4 * e]] && active[pairs[4 * e + 1]] && active[pairs[4 * e + 2]] && active[pairs[4 * e + 3]])) continue;
             int ia = 3 * pairs[4 * e], ib = 3 * pairs[4 * e + 1], ic = 3 * pairs[4 * e + 2], id = 3 * pairs[4 * e + 3];
             double ox = p[ia], oy = p[ia + 1], oz = p[ia + 2];
             double hx = p[ib] - ox, hy = p[ib + 1] - oy, hz = p[ib + 2] - oz;

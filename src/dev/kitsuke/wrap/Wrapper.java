@@ -1,0 +1,145 @@
+package dev.kitsuke.wrap;
+
+import dev.kitsuke.body.Body;
+import dev.kitsuke.body.SurfacePoint;
+import dev.kitsuke.cloth.ClothModel;
+import dev.kitsuke.cloth.ClothQuality;
+import dev.kitsuke.cloth.ClothState;
+import dev.kitsuke.cloth.Relaxer;
+import dev.kitsuke.io.BadInputException;
+import dev.kitsuke.pattern.Pattern;
+import dev.kitsuke.pattern.PatternMesh;
+import dev.kitsuke.pattern.PatternMesher;
+import dev.kitsuke.pattern.Stroke2D;
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.Comparator;
+import java.util.List;
+import java.util.concurrent.CancellationException;
+
+/**
+ * The Wrap operation (PAPER.md Technique 1 and A1): mesh the pattern, place the triangles under each
+ * pattern stroke along its body stroke, grow the rest of the garment from the placed cloth while
+ * relaxing it, then relax it under gravity.
+ */
+public final class Wrapper {
+    /** Half-width of the band of triangles placed under a stroke, in edge lengths. */
+    public static final double BAND_EDGES = 1.5;
+    /** Rest distance the growth front advances between two relaxations, in edge lengths. */
+    public static final double RING_EDGES = 3;
+    /** Relaxation iterations after each ring of growth. */
+    public static final int RING_ITERATIONS = 15;
+
+    private Wrapper() {
+    }
+
+    /**
+     * Wraps a pattern onto a body. Nothing outside the result is changed, so a cancelled or refused
+     * wrap leaves the caller's garment as it was.
+     *
+     * @param request  what to wrap
+     * @param listener progress and cancel
+     * @return the dressed garment
+     * @throws BadInputException     when the strokes cannot give a sensible wrap (the message says why)
+     * @throws CancellationException when the listener cancelled
+     */
+    public static WrapResult wrap(WrapRequest request, WrapListener listener) {
+        long start = System.nanoTime();
+        Body body = request.body();
+        Pattern pattern = sorted(request.pattern());
+        List<BodyStroke> onBody = new ArrayList<>();
+        List<float[]> offBody = new ArrayList<>();
+        for (int k = 0; k < request.bodyStrokes().size(); k++) {
+            float[] raw = request.bodyStrokes().get(k);
+            float[] off = new float[raw.length / 3];
+            try {
+                onBody.add(BodyStroke.onSurface(body, raw, request.edgeLength() / 2, off));
+            } catch (IllegalArgumentException e) {
+                throw new BadInputException("body stroke " + (k + 1), e.getMessage());
+            }
+            offBody.add(off);
+        }
+        StrokeCheck.check(pattern, onBody, offBody);
+
+        PatternMesh mesh = PatternMesher.mesh(pattern, request.edgeLength());
+        ClothModel model = ClothModel.builder().triangles(mesh.tri()).restCorners(mesh.cornerUv()).vertexCount(mesh.vertexCount()).build();
+        ClothState state = new ClothState(model.vertexCount);
+        int nv = model.vertexCount, nf = model.triangleCount();
+        boolean[] placedVertex = new boolean[nv];
+        boolean[] placedTri = new boolean[nf];
+        float offset = request.params().clothOffset();
+        for (int k = 0; k < onBody.size(); k++) {
+            Stroke2D s = pattern.strokes().get(k);
+            int placed = StrokePlacer.place(mesh, s, onBody.get(k), body, BAND_EDGES * request.edgeLength(), offset,
+                    state.pos, placedVertex, placedTri);
+            if (placed == 0 && !anyOf(placedTri, mesh, s.piece())) {
+                throw new BadInputException("stroke " + (k + 1), "covers no triangle of piece '"
+                        + pattern.pieces().get(s.piece()).name() + "': draw it inside the piece, away from its edge");
+            }
+        }
+        if (!listener.progress("placing", 0.05, state.pos, placedTri)) throw new CancellationException();
+
+        Relaxer relaxer = new Relaxer(model, body, request.bones(), request.params());
+        grow(request, model, state, relaxer, placedVertex, placedTri, listener);
+
+        // everything placed: relax the whole garment under gravity
+        relaxer.setActive(null, null);
+        int iterations = request.relaxIterations();
+        for (int done = 0; done < iterations; ) {
+            int step = Math.min(10, iterations - done);
+            relaxer.relax(state, step);
+            done += step;
+            if (!listener.progress("relaxing", 0.5 + 0.5 * done / iterations, state.pos, null)) throw new CancellationException();
+        }
+        ClothQuality quality = ClothQuality.measure(model, state.pos, body, request.bones());
+        return new WrapResult(mesh, model, state, quality, (System.nanoTime() - start) / 1_000_000);
+    }
+
+    /** Grows from the placed triangles; unplaced vertices are held still while the placed part relaxes. */
+    private static void grow(WrapRequest request, ClothModel model, ClothState state, Relaxer relaxer,
+                             boolean[] placedVertex, boolean[] placedTri, WrapListener listener) {
+        Body body = request.body();
+        float offset = request.params().clothOffset();
+        int nv = model.vertexCount, nf = model.triangleCount();
+        SurfacePoint sp = new SurfacePoint();
+        ClothGrower.Projector projector = (pos, v, onto) -> {
+            body.nearest(pos[3 * v], pos[3 * v + 1], pos[3 * v + 2], sp);
+            // seed the tracker here, so its next walk starts next to the vertex
+            state.bodyTri[v] = sp.tri;
+            if (onto || !sp.outside(pos[3 * v], pos[3 * v + 1], pos[3 * v + 2]) || sp.distance < offset) {
+                pos[3 * v] = sp.x + offset * sp.nx;
+                pos[3 * v + 1] = sp.y + offset * sp.ny;
+                pos[3 * v + 2] = sp.z + offset * sp.nz;
+            }
+        };
+        ClothGrower.RingListener ring = (ptri, pvert, placed) -> {
+            for (int v = 0; v < nv; v++) state.pinned[v] = !pvert[v];
+            relaxer.setActive(ptri, pvert);
+            relaxer.relax(state, RING_ITERATIONS);
+            return listener.progress("growing", 0.05 + 0.45 * placed / nf, state.pos, ptri);
+        };
+        int placed = ClothGrower.grow(model.tri, model.restUv, model.topology, state.pos, placedVertex, placedTri,
+                request.growth(), RING_EDGES * request.edgeLength(), projector, ring);
+        Arrays.fill(state.pinned, false);
+        if (placed < 0) throw new CancellationException();
+        for (int v = 0; v < nv; v++) {
+            if (!placedVertex[v]) {
+                throw new BadInputException("pattern", "part of the garment is joined to no stroked piece by a seam: sew it or draw a stroke on it");
+            }
+        }
+    }
+
+    private static boolean anyOf(boolean[] placedTri, PatternMesh mesh, int piece) {
+        for (int f = mesh.pieceTriangleStart(piece); f < mesh.pieceTriangleStart(piece + 1); f++) {
+            if (placedTri[f]) return true;
+        }
+        return false;
+    }
+
+    /** The pattern with its strokes in order of their numbers (pair k is the k-th). */
+    private static Pattern sorted(Pattern p) {
+        List<Stroke2D> s = new ArrayList<>(p.strokes());
+        s.sort(Comparator.comparingInt(Stroke2D::order));
+        return p.withStrokes(s);
+    }
+}

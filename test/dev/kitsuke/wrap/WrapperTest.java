@@ -1,0 +1,111 @@
+package dev.kitsuke.wrap;
+
+import static org.assertj.core.api.Assertions.assertThat;
+import static org.assertj.core.api.Assertions.assertThatThrownBy;
+
+import dev.kitsuke.body.Body;
+import dev.kitsuke.body.BodyLoader;
+import dev.kitsuke.body.BoneSet;
+import dev.kitsuke.io.BadInputException;
+import dev.kitsuke.pattern.DefaultScene;
+import dev.kitsuke.pattern.Pattern;
+import dev.kitsuke.pattern.Stroke2D;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.concurrent.CancellationException;
+import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.Test;
+
+class WrapperTest {
+    private static Body body;
+    private static DefaultScene scene;
+
+    @BeforeAll
+    static void load() {
+        body = BodyLoader.loadDefault(new ArrayList<>());
+        scene = DefaultScene.create();
+    }
+
+    private static WrapRequest request(Pattern pattern, List<float[]> strokes) {
+        return WrapRequest.of(body, BoneSet.none(), pattern, strokes, 0.02).withRelaxIterations(20);
+    }
+
+    @Test
+    void theDefaultTshirtWrapsWithEveryVertexPlacedOutsideTheBodyAndNoNaN() {
+        List<String> phases = new ArrayList<>();
+        WrapResult r = Wrapper.wrap(request(scene.pattern(), scene.bodyStrokes()), (phase, f, pos, placed) -> {
+            if (phases.isEmpty() || !phases.get(phases.size() - 1).equals(phase)) phases.add(phase);
+            return true;
+        });
+        assertThat(phases).containsExactly("placing", "growing", "relaxing");
+        assertThat(r.quality().nanVertices()).isZero();
+        assertThat(r.quality().penetratingVertices()).isZero();
+        assertThat(r.model().vertexCount).isEqualTo(r.mesh().vertexCount());
+        float[] bounds = new float[6];
+        float[] p = r.state().pos;
+        for (int v = 0; v < r.model().vertexCount; v++) {
+            // on the torso and arms, nowhere near the origin where unplaced vertices start
+            assertThat(p[3 * v + 1]).isBetween(0.7f, 1.6f);
+        }
+        assertThat(body.mesh().bounds(bounds)[4]).isGreaterThan(1.5f);
+    }
+
+    @Test
+    void wrappingTwiceGivesBitIdenticalPositions() {
+        WrapRequest req = request(scene.pattern(), scene.bodyStrokes()).withRelaxIterations(5);
+        float[] a = Wrapper.wrap(req, WrapListener.NONE).state().pos;
+        float[] b = Wrapper.wrap(req, WrapListener.NONE).state().pos;
+        assertThat(b).containsExactly(a);
+    }
+
+    @Test
+    void cancellingStopsTheWrap() {
+        assertThatThrownBy(() -> Wrapper.wrap(request(scene.pattern(), scene.bodyStrokes()), (phase, f, pos, placed) -> !phase.equals("growing")))
+                .isInstanceOf(CancellationException.class);
+    }
+
+    @Test
+    void differentStrokeCountsAreRefused() {
+        assertThatThrownBy(() -> Wrapper.wrap(request(scene.pattern(), scene.bodyStrokes().subList(0, 3)), WrapListener.NONE))
+                .isInstanceOf(BadInputException.class)
+                .hasMessageContaining("4 on the pattern but 3 on the body");
+    }
+
+    @Test
+    void aBodyStrokeOffTheBodyIsRefused() {
+        List<float[]> strokes = new ArrayList<>(scene.bodyStrokes());
+        strokes.set(1, new float[] {0, 1.2f, -0.6f, 0, 1.0f, -0.6f});
+        assertThatThrownBy(() -> Wrapper.wrap(request(scene.pattern(), strokes), WrapListener.NONE))
+                .isInstanceOf(BadInputException.class)
+                .hasMessageStartingWith("stroke 2: body point 1 is")
+                .hasMessageContaining("from the body surface");
+    }
+
+    @Test
+    void aPatternStrokeOffItsPieceIsRefused() {
+        List<Stroke2D> strokes = new ArrayList<>(scene.pattern().strokes());
+        strokes.set(0, new Stroke2D(0, new float[] {0, 0.40f, 0.9f, 0.40f}, 1));
+        assertThatThrownBy(() -> Wrapper.wrap(request(scene.pattern().withStrokes(strokes), scene.bodyStrokes()), WrapListener.NONE))
+                .isInstanceOf(BadInputException.class)
+                .hasMessageStartingWith("stroke 1: point 2 lies")
+                .hasMessageContaining("outside piece 'front'");
+    }
+
+    @Test
+    void strokePairsOfVeryDifferentLengthsAreRefused() {
+        List<Stroke2D> strokes = new ArrayList<>(scene.pattern().strokes());
+        strokes.set(2, new Stroke2D(2, new float[] {0, 0.20f, 0, 0.19f}, 3));
+        assertThatThrownBy(() -> Wrapper.wrap(request(scene.pattern().withStrokes(strokes), scene.bodyStrokes()), WrapListener.NONE))
+                .isInstanceOf(BadInputException.class)
+                .hasMessageStartingWith("stroke 3: the body stroke")
+                .hasMessageContaining("differ");
+    }
+
+    @Test
+    void aPieceWithNoStrokeAndNoSeamToOneIsRefused() {
+        Pattern p = scene.pattern().withSeams(scene.pattern().seams().subList(0, 4)).withStrokes(scene.pattern().strokes().subList(0, 2));
+        assertThatThrownBy(() -> Wrapper.wrap(request(p, scene.bodyStrokes().subList(0, 2)), WrapListener.NONE))
+                .isInstanceOf(BadInputException.class)
+                .hasMessageStartingWith("piece 'left sleeve': has no stroke and no seam path");
+    }
+}

@@ -201,7 +201,9 @@ public final class SvgPatternReader {
             double[] bb = bounds(o);
             double cx = 0.5 * (bb[0] + bb[2]), cy = 0.5 * (bb[1] + bb[3]);
             o = o.transformed(new double[] {1, 0, -cx, 0, 1, -cy});
-            pieces.add(new Piece(pieceName, ccw(o, where(path))).withLayout(cx, cy, 0));
+            // a group marked data-flipped (as SvgPatternWriter writes) shows the piece's back
+            boolean flipped = path.getParentNode() instanceof Element && "true".equals(((Element) path.getParentNode()).getAttribute("data-flipped"));
+            pieces.add(new Piece(pieceName, ccw(o, where(path))).withLayout(cx, cy, 0).withFlipped(flipped));
         }
     }
 

@@ -15,6 +15,7 @@ public final class Body {
     private final TriMesh mesh;
     private final MeshTopology topology;
     private final float[] faceNormals;
+    private final double[] faceOffsets;
     private final float[] vertexNormals;
     private final float[] vertexPseudoNormals;
     private final float[] edgePseudoNormals;
@@ -25,6 +26,7 @@ public final class Body {
     final float[] triPos;
     final Bvh bvh;
     private volatile float[] clearance;
+    private volatile EdgeRises edgeRises;
 
     /**
      * Builds the BVH, topology and normals.
@@ -69,6 +71,12 @@ public final class Body {
             }
         }
         normalize(vp, vertexPseudoNormals);
+        faceOffsets = new double[nf];
+        for (int f = 0; f < nf; f++) {
+            // the plane through corner 0; the float normal tilts it by nanometres, far below any tolerance here
+            faceOffsets[f] = (double) faceNormals[3 * f] * triPos[9 * f] + (double) faceNormals[3 * f + 1] * triPos[9 * f + 1]
+                    + (double) faceNormals[3 * f + 2] * triPos[9 * f + 2];
+        }
         int ne = topology.edgeCount();
         double[] ep = new double[ne * 3];
         for (int e = 0; e < ne; e++) {
@@ -118,6 +126,11 @@ public final class Body {
     /** @return #F*3 unit face normals (zero for a degenerate triangle); shared, do not modify */
     public float[] faceNormals() {
         return faceNormals;
+    }
+
+    /** @return #F plane offsets: triangle f lies in the plane n(f) . x = offsets[f] */
+    double[] faceOffsets() {
+        return faceOffsets;
     }
 
     /** @return #V*3 unit area-weighted vertex normals (for shading); shared, do not modify */
@@ -273,6 +286,23 @@ public final class Body {
     public boolean segmentCrosses(float ax, float ay, float az, float bx, float by, float bz) {
         double dx = (double) bx - ax, dy = (double) by - ay, dz = (double) bz - az;
         return bvh.segmentHits(0, ax, ay, az, dx, dy, dz, 1 / dx, 1 / dy, 1 / dz);
+    }
+
+    /**
+     * How far each triangle's edge neighbours leave its plane, for {@link SurfaceTracker} (see
+     * {@link EdgeRises}); computed on first use.
+     *
+     * @return the rises and altitudes
+     */
+    EdgeRises edgeRises() {
+        EdgeRises e = edgeRises;
+        if (e == null) {
+            synchronized (this) {
+                e = edgeRises;
+                if (e == null) edgeRises = e = new EdgeRises(this);
+            }
+        }
+        return e;
     }
 
     /**

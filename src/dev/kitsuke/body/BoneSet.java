@@ -1,6 +1,8 @@
 package dev.kitsuke.body;
 
+import dev.kitsuke.io.BadInputException;
 import java.io.IOException;
+import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
 
@@ -63,6 +65,39 @@ public final class BoneSet {
      */
     public static BoneSet fit(Body body) {
         return BoneFitter.fit(body);
+    }
+
+    /**
+     * The sidecar path for a body file: {@code name.obj} gives {@code name.bones.json} beside it.
+     *
+     * @param bodyFile the body's OBJ
+     * @return the sidecar path (which may not exist)
+     */
+    public static Path sidecarFor(Path bodyFile) {
+        return BoneSidecar.beside(bodyFile);
+    }
+
+    /**
+     * The bones for a body file: its sidecar when there is one, else a fit (with a warning), else none
+     * (with a warning saying why the fit failed).
+     *
+     * @param bodyFile the body's OBJ
+     * @param body     the body loaded from it
+     * @param warnings receives what was done
+     * @return the bones
+     * @throws dev.kitsuke.io.BadInputException when the sidecar exists but is bad
+     */
+    public static BoneSet loadOrFit(Path bodyFile, Body body, List<String> warnings) {
+        Path sidecar = sidecarFor(bodyFile);
+        if (Files.exists(sidecar)) return load(sidecar);
+        try {
+            BoneSet fitted = fit(body);
+            warnings.add(bodyFile + ": no bones sidecar " + sidecar.getFileName() + "; fitted " + fitted.bones().size() + " bones");
+            return fitted;
+        } catch (BadInputException e) {
+            warnings.add(bodyFile + ": " + e.reason() + "; going on without bones");
+            return none();
+        }
     }
 
     /** @return the empty set */

@@ -36,6 +36,10 @@ public final class SurfaceTracker {
     private final int[] vertexTriStart;
     private final int[] vertexTris;
     private final float[] clearance;
+    private final float[] faceNormals;
+    private final double[] faceOffsets;
+    private final float[] rises;
+    private final float[] altitudes;
     private final int triangleCount;
     private final SurfacePoint s = new SurfacePoint();
 
@@ -49,6 +53,11 @@ public final class SurfaceTracker {
         vertexTriStart = body.topology().vertexTriStart;
         vertexTris = body.topology().vertexTris;
         clearance = body.clearance();
+        faceNormals = body.faceNormals();
+        faceOffsets = body.faceOffsets();
+        EdgeRises er = body.edgeRises();
+        rises = er.rises;
+        altitudes = er.altitudes;
         triangleCount = body.mesh().triangleCount();
     }
 
@@ -122,7 +131,15 @@ public final class SurfaceTracker {
         return false;
     }
 
-    /** Greedy descent over adjacent triangles; false when it ran out of steps. */
+    /**
+     * Greedy descent over adjacent triangles to a local minimum of the distance, and on from there
+     * while a neighbour is nearer: at a minimum inside a face, those of the three triangles across its
+     * edges that rise enough toward the query to be nearer ({@link EdgeRises}); at a
+     * minimum on an edge, the triangle across it and the fans at both ends; at a corner, its fan.
+     * (Scanning the corner fans of a face minimum too would catch the last few in ten thousand that
+     * a crease meeting the face at a corner only makes nearer, at four times the cost.) False when it
+     * ran out of steps.
+     */
     private boolean walk(double px, double py, double pz, int t) {
         SurfacePoint s = this.s;
         s.bestD2 = body.closestOn(t, px, py, pz, s);
@@ -131,28 +148,64 @@ public final class SurfaceTracker {
         s.bv = s.sv;
         s.feature = s.sfeature;
         for (int step = 0; step < MAX_STEPS; step++) {
-            int f = s.feature, cur = s.tri;
-            if (f == Triangles.FACE) return true;
-            if (f >= Triangles.EDGE) {
-                // nearest point on an edge: only the triangle across it can be nearer nearby
-                int g = neighbors[3 * cur + f - Triangles.EDGE];
-                if (g < 0 || !tryTriangle(g, px, py, pz)) return true;
-            } else {
-                // nearest point at a corner: any triangle around that vertex can be nearer
-                int vtx = bodyTri[3 * cur + f - Triangles.VERTEX];
-                boolean moved = false;
-                for (int k = vertexTriStart[vtx], end = vertexTriStart[vtx + 1]; k < end; k++) {
-                    int g = vertexTris[k];
-                    if (g != cur && tryTriangle(g, px, py, pz)) moved = true;
-                }
+            int f = s.feature, cur = s.tri, o = 3 * cur;
+            if (f == Triangles.FACE) {
+                // a minimum inside the face: only a neighbour rising toward the query can be nearer
+                if (!acrossEdges(cur, px, py, pz)) return true;
+            } else if (f >= Triangles.EDGE) {
+                // nearest point on an edge: the triangle across it, then the fans at the edge's ends
+                int k = f - Triangles.EDGE, g = neighbors[o + k];
+                if (g >= 0 && tryTriangle(g, px, py, pz)) continue;
+                boolean moved = scanFan(bodyTri[o + (k + 1) % 3], cur, px, py, pz);
+                moved |= scanFan(bodyTri[o + (k + 2) % 3], cur, px, py, pz);
                 if (!moved) return true;
+            } else {
+                // nearest point at a corner: the triangles around that vertex
+                if (!scanFan(bodyTri[o + f - Triangles.VERTEX], cur, px, py, pz)) return true;
             }
         }
         return false;
     }
 
+    /**
+     * Tries the neighbours across triangle t's edges that can be nearer than its interior nearest
+     * point: the one across the edge opposite corner k is skipped when delta^2 &gt;= 2 d h, with delta
+     * the point's distance from that edge and h the neighbour's rise toward the query ({@link EdgeRises}).
+     * True when one was nearer.
+     */
+    private boolean acrossEdges(int t, double px, double py, double pz) {
+        SurfacePoint s = this.s;
+        double h = px * faceNormals[3 * t] + py * faceNormals[3 * t + 1] + pz * faceNormals[3 * t + 2] - faceOffsets[t];
+        int side = h >= 0 ? 0 : 1;
+        double bu = s.bu, bv = s.bv, d2 = s.bestD2;
+        boolean moved = false;
+        for (int k = 0; k < 3; k++) {
+            int g = neighbors[3 * t + k];
+            if (g < 0) continue;
+            double lambda = k == 0 ? 1 - bu - bv : k == 1 ? bu : bv;
+            double delta = lambda * altitudes[3 * t + k], dd = delta * delta, rise = 2 * rises[6 * t + 2 * k + side];
+            // delta^4 >= 4 d^2 h^2, without the square root
+            if (dd * dd >= rise * rise * d2) continue;
+            if (tryTriangle(g, px, py, pz)) moved = true;
+        }
+        return moved;
+    }
+
+    /** Tries every triangle around vertex v but {@code skip}; true when one was nearer. */
+    private boolean scanFan(int v, int skip, double px, double py, double pz) {
+        boolean moved = false;
+        for (int k = vertexTriStart[v], end = vertexTriStart[v + 1]; k < end; k++) {
+            int g = vertexTris[k];
+            if (g != skip && tryTriangle(g, px, py, pz)) moved = true;
+        }
+        return moved;
+    }
+
     /** Takes triangle g as the candidate when it is strictly nearer. */
     private boolean tryTriangle(int g, double px, double py, double pz) {
+        // the distance to g's plane bounds the distance to g from below: a cheap rejection
+        double h = px * faceNormals[3 * g] + py * faceNormals[3 * g + 1] + pz * faceNormals[3 * g + 2] - faceOffsets[g];
+        if (h * h >= s.bestD2) return false;
         double d2 = body.closestOn(g, px, py, pz, s);
         if (!(d2 < s.bestD2)) return false;
         s.bestD2 = d2;

@@ -12,6 +12,8 @@ final class Triangles {
     static final int VERTEX = 1;
     /** Nearest feature: the edge opposite corner k is {@code EDGE + k}. */
     static final int EDGE = 4;
+    /** Barycentric slack of the ray test. */
+    private static final double SLACK = 1e-9;
 
     private Triangles() {
     }
@@ -128,10 +130,12 @@ final class Triangles {
         double inv = 1 / det;
         double sx = ox - ax, sy = oy - ay, sz = oz - az;
         double u = (sx * px + sy * py + sz * pz) * inv;
-        if (u < 0 || u > 1) return Double.NaN;
+        // a hair of slack, so a ray through an edge or vertex cannot slip between two triangles
+        // (the duplicate hits this gives are merged by the caller)
+        if (u < -SLACK || u > 1 + SLACK) return Double.NaN;
         double qx = sy * e1z - sz * e1y, qy = sz * e1x - sx * e1z, qz = sx * e1y - sy * e1x;
         double v = (dx * qx + dy * qy + dz * qz) * inv;
-        if (v < 0 || u + v > 1) return Double.NaN;
+        if (v < -SLACK || u + v > 1 + SLACK) return Double.NaN;
         return (e2x * qx + e2y * qy + e2z * qz) * inv;
     }
 

@@ -1,0 +1,89 @@
+package dev.kitsuke.body;
+
+import static org.assertj.core.api.Assertions.assertThat;
+import static org.assertj.core.api.Assertions.assertThatThrownBy;
+import static org.assertj.core.api.Assertions.within;
+
+import dev.kitsuke.io.BadInputException;
+import dev.kitsuke.mesh.LengthUnit;
+import dev.kitsuke.mesh.ObjWriter;
+import dev.kitsuke.mesh.TriMesh;
+import java.io.IOException;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.CsvSource;
+
+class BodyLoaderTest {
+    private static final Path DEFAULT = TestBodies.root().resolve("models/makehuman-default-apose.obj");
+
+    @Test
+    void theDefaultBodyKeepsItsInnerShellsAndSaysSo() {
+        List<String> warnings = new ArrayList<>();
+        Body body = BodyLoader.load(DEFAULT, LengthUnit.AUTO, warnings);
+        assertThat(body.shellCount()).isEqualTo(4);
+        assertThat(body.mesh().triangleCount()).isEqualTo(27420);
+        assertThat(warnings).hasSize(1);
+        assertThat(warnings.get(0)).contains("3 closed and 0 open shells besides the outer one kept").contains("eyes");
+        // points in the eyes count as inside the body
+        float[] b = body.bounds(new float[6]);
+        assertThat(LengthUnit.height(body.mesh())).isEqualTo(b[4] - b[1], within(1e-6));
+        List<String> again = new ArrayList<>();
+        assertThat(BodyLoader.loadDefault(again).mesh().triangleCount()).isEqualTo(27420);
+        assertThat(again).isEqualTo(warnings.stream().map(w -> w.replace(DEFAULT.toString(), "models/makehuman-default-apose.obj")).toList());
+    }
+
+    @ParameterizedTest
+    @CsvSource({"100, CM, cm", "1000, MM, mm", "10, DM, dm"})
+    void scaledCopiesAreDetectedAndBroughtBackToMetres(float scale, LengthUnit unit, String symbol, @TempDir Path dir) throws IOException {
+        TriMesh metres = BodyLoader.load(DEFAULT, LengthUnit.M, new ArrayList<>()).mesh();
+        Path copy = dir.resolve("scaled.obj");
+        ObjWriter.write(metres.scaled(scale), copy, new String[] {"scaled copy"}, null);
+        List<String> warnings = new ArrayList<>();
+        Body body = BodyLoader.load(copy, LengthUnit.AUTO, warnings);
+        assertThat(LengthUnit.height(body.mesh())).isEqualTo(LengthUnit.height(metres), within(1e-4));
+        assertThat(warnings.get(0)).contains("scaled.obj").contains("read as " + symbol).contains("1.63 m");
+        // the unit given explicitly: no warning about the scale
+        List<String> quiet = new ArrayList<>();
+        Body explicit = BodyLoader.load(copy, unit, quiet);
+        assertThat(LengthUnit.height(explicit.mesh())).isEqualTo(LengthUnit.height(metres), within(1e-4));
+        assertThat(quiet).noneMatch(w -> w.contains("read as"));
+    }
+
+    @Test
+    void anImplausibleHeightIsReported(@TempDir Path dir) throws IOException {
+        TriMesh metres = BodyLoader.load(DEFAULT, LengthUnit.M, new ArrayList<>()).mesh();
+        Path copy = dir.resolve("cm.obj");
+        ObjWriter.write(metres.scaled(100), copy, new String[] {"in cm"}, null);
+        List<String> warnings = new ArrayList<>();
+        BodyLoader.load(copy, LengthUnit.M, warnings);
+        assertThat(warnings).anyMatch(w -> w.contains("163 m tall in m, outside a human's 1.0 to 2.2 m"));
+    }
+
+    @Test
+    void inwardFacingShellsAreTurnedOut(@TempDir Path dir) throws IOException {
+        // a tetrahedron wound inward
+        Path f = dir.resolve("inward.obj");
+        Files.writeString(f, "v 0 0 0\nv 1 0 0\nv 0 1.5 0\nv 0 0 1\nf 1 4 2\nf 1 3 4\nf 1 2 3\nf 2 4 3\n", StandardCharsets.UTF_8);
+        List<String> warnings = new ArrayList<>();
+        Body body = BodyLoader.load(f, LengthUnit.M, warnings);
+        assertThat(warnings).anyMatch(w -> w.contains("1 shell faced inward (negative volume) and was turned outward"));
+        assertThat(body.inside(0.1f, 0.1f, 0.1f)).isTrue();
+        assertThat(body.inside(1, 1, 1)).isFalse();
+    }
+
+    @Test
+    void badFilesGiveOneLine(@TempDir Path dir) throws IOException {
+        Path f = dir.resolve("bad.obj");
+        Files.writeString(f, "v 0 0 0\nv 1 0 0\nf 1 2 7\n", StandardCharsets.UTF_8);
+        assertThatThrownBy(() -> BodyLoader.load(f, LengthUnit.AUTO, new ArrayList<>()))
+                .isInstanceOf(BadInputException.class).hasMessageStartingWith(f + ":3");
+        assertThatThrownBy(() -> BodyLoader.load(dir.resolve("none.obj"), LengthUnit.AUTO, new ArrayList<>()))
+                .isInstanceOf(BadInputException.class).hasMessageContaining("none.obj");
+    }
+}

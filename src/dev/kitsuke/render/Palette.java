@@ -15,6 +15,8 @@ public final class Palette {
     public static final int BACKGROUND_3D = 0x3B3F46;
     /** Correspondence strokes, on the pattern and on the body. */
     public static final int STROKE = 0xE040FB;
+    /** Bones (capsules inside the body), seen through it. */
+    public static final int BONE = 0xE8D36A;
     /** Wireframe lines drawn over cloth. */
     public static final int WIREFRAME = 0x1E2228;
 

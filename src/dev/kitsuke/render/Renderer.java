@@ -31,6 +31,8 @@ public final class Renderer implements AutoCloseable {
     private Overlay overlay = Overlay.EMPTY;
     private boolean overlayDirty;
     private boolean wireframe;
+    private float[] bones;
+    private boolean bonesDirty;
 
     private Renderer(GlThread gl, Scene scene) {
         this.gl = gl;
@@ -140,7 +142,24 @@ public final class Renderer implements AutoCloseable {
         }
     }
 
-    /** @param on whether to draw the cloth's edges over it */
+    /**
+     * Shows bones: capsules drawn over the body, translucent (they lie inside it).
+     *
+     * @param capsules #B*7: ax, ay, az, bx, by, bz, radius per bone, metres (copied); null hides them
+     * @throws IllegalArgumentException when the length is not a multiple of 7 or a value is not finite
+     */
+    public void setBones(float[] capsules) {
+        if (capsules != null) {
+            if (capsules.length % 7 != 0) throw new IllegalArgumentException("need 7 floats per bone, got " + capsules.length);
+            for (float f : capsules) if (!Float.isFinite(f)) throw new IllegalArgumentException("bone value is not finite");
+        }
+        synchronized (lock) {
+            bones = capsules == null ? null : capsules.clone();
+            bonesDirty = true;
+        }
+    }
+
+    /** @param on whether to draw the edges of the body and the cloth over them */
     public void setWireframe(boolean on) {
         synchronized (lock) {
             wireframe = on;
@@ -188,7 +207,8 @@ public final class Renderer implements AutoCloseable {
         TriMesh newBody = null;
         int[] newTri = null, newColors = null;
         Overlay newOverlay = null;
-        boolean b, t, p, c, wire;
+        float[] newBones = null;
+        boolean b, t, p, c, wire, bn;
         synchronized (lock) {
             b = bodyDirty;
             t = clothTriDirty;
@@ -205,6 +225,9 @@ public final class Renderer implements AutoCloseable {
             if (c) newColors = triangleColors;
             if (overlayDirty) newOverlay = overlay;
             wire = wireframe;
+            bn = bonesDirty;
+            if (bn) newBones = bones;
+            bonesDirty = false;
             bodyDirty = clothTriDirty = clothPosDirty = triangleColorsDirty = overlayDirty = false;
         }
         if (b) scene.setBody(newBody);
@@ -212,6 +235,7 @@ public final class Renderer implements AutoCloseable {
         if (p) scene.setClothPositions(clothPosUpload);
         if (c) scene.setTriangleColors(newColors);
         if (newOverlay != null) scene.setOverlay(newOverlay);
+        if (bn) scene.setBones(newBones);
         scene.setWireframe(wire);
     }
 

@@ -19,6 +19,7 @@ final class Scene implements AutoCloseable {
     private final int shadedBack = shaded.uniform("uBackColor");
     private final int shadedTriangleColors = shaded.uniform("uTriangleColors");
     private final int shadedTriangleColor = shaded.uniform("uTriangleColor");
+    private final int shadedAlpha = shaded.uniform("uAlpha");
 
     private final ShaderProgram flat = new ShaderProgram("flat");
     private final int flatView = flat.uniform("uView");
@@ -31,6 +32,8 @@ final class Scene implements AutoCloseable {
 
     private final MeshBuffers body = new MeshBuffers(false);
     private boolean hasBody;
+    private final MeshBuffers bones = new MeshBuffers(false);
+    private boolean hasBones;
     private final MeshBuffers cloth = new MeshBuffers(true);
     private int[] clothTri;
     private float[] clothNormals = new float[0];
@@ -74,6 +77,15 @@ final class Scene implements AutoCloseable {
         if (mesh == null) return;
         body.setTriangles(mesh.tri);
         body.setVertices(mesh.pos, mesh.vertexNormals(new float[mesh.pos.length]));
+    }
+
+    /** @param capsules #B*7 (ax, ay, az, bx, by, bz, radius), or null for none */
+    void setBones(float[] capsules) {
+        hasBones = capsules != null && capsules.length >= 7;
+        if (!hasBones) return;
+        CapsuleMesh m = new CapsuleMesh(capsules);
+        bones.setTriangles(m.tri);
+        bones.setVertices(m.pos, m.normal);
     }
 
     /** @param tri #F*3 cloth triangles, counter-clockwise from the front side, or null for no cloth */
@@ -126,8 +138,8 @@ final class Scene implements AutoCloseable {
      */
     BufferedImage draw(Camera camera, BufferedImage dest) {
         target.bind(dest.getWidth(), dest.getHeight());
-        float r = ((Palette.BACKGROUND_3D >> 16) & 0xFF) / 255f, g = ((Palette.BACKGROUND_3D >> 8) & 0xFF) / 255f;
-        glClearColor(r, g, (Palette.BACKGROUND_3D & 0xFF) / 255f, 1f);
+        glClearColor(((Palette.BACKGROUND_3D >> 16) & 0xFF) / 255f, ((Palette.BACKGROUND_3D >> 8) & 0xFF) / 255f,
+                (Palette.BACKGROUND_3D & 0xFF) / 255f, 1f);
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
         glEnable(GL_DEPTH_TEST);
         glDisable(GL_CULL_FACE);
@@ -137,8 +149,13 @@ final class Scene implements AutoCloseable {
         ShaderProgram.set(shadedView, camera.view());
         ShaderProgram.set(shadedProjection, camera.projection());
         glUniform1i(shadedTriangleColor, 0);
+        glUniform1f(shadedAlpha, 1f);
         glActiveTexture(GL_TEXTURE0);
         glBindTexture(GL_TEXTURE_BUFFER, triangleColorTexture);
+        if (wireframe) {
+            glEnable(GL_POLYGON_OFFSET_FILL);
+            glPolygonOffset(1f, 1f);
+        }
         if (hasBody) {
             ShaderProgram.setColor(shadedFront, Palette.BODY);
             ShaderProgram.setColor(shadedBack, Palette.BODY);
@@ -149,12 +166,20 @@ final class Scene implements AutoCloseable {
             ShaderProgram.setColor(shadedFront, Palette.CLOTH_FRONT);
             ShaderProgram.setColor(shadedBack, Palette.CLOTH_BACK);
             glUniform1i(shadedTriangleColors, triangleColors ? 1 : 0);
-            if (wireframe) {
-                glEnable(GL_POLYGON_OFFSET_FILL);
-                glPolygonOffset(1f, 1f);
-            }
             cloth.draw();
-            glDisable(GL_POLYGON_OFFSET_FILL);
+        }
+        glDisable(GL_POLYGON_OFFSET_FILL);
+        if (hasBones) {
+            // bones lie inside the body: drawn over it, translucent, hiding only each other
+            glClear(GL_DEPTH_BUFFER_BIT);
+            glEnable(GL_BLEND);
+            glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+            ShaderProgram.setColor(shadedFront, Palette.BONE);
+            ShaderProgram.setColor(shadedBack, Palette.BONE);
+            glUniform1i(shadedTriangleColors, 0);
+            glUniform1f(shadedAlpha, 0.8f);
+            bones.draw();
+            glDisable(GL_BLEND);
         }
         glBindTexture(GL_TEXTURE_BUFFER, 0);
 
@@ -164,15 +189,17 @@ final class Scene implements AutoCloseable {
         ShaderProgram.set(flatProjection, camera.projection());
         glEnable(GL_BLEND);
         glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
-        if (wireframe && clothTri != null) {
+        if (wireframe) {
             glUniform1i(flatVertexColors, 0);
             glUniform1f(flatDepthBias, 0f);
             glUniform1i(flatRoundPoints, 0);
-            glUniform4f(flatColor, ((Palette.WIREFRAME >> 16) & 0xFF) / 255f, ((Palette.WIREFRAME >> 8) & 0xFF) / 255f,
-                    (Palette.WIREFRAME & 0xFF) / 255f, 0.55f);
             glLineWidth(1f);
             glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
-            cloth.draw();
+            float r = ((Palette.WIREFRAME >> 16) & 0xFF) / 255f, g = ((Palette.WIREFRAME >> 8) & 0xFF) / 255f, b = (Palette.WIREFRAME & 0xFF) / 255f;
+            glUniform4f(flatColor, r, g, b, 0.3f);
+            if (hasBody) body.draw();
+            glUniform4f(flatColor, r, g, b, 0.55f);
+            if (clothTri != null) cloth.draw();
             glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
         }
         drawOverlay();
@@ -208,6 +235,7 @@ final class Scene implements AutoCloseable {
     public void close() {
         target.close();
         body.close();
+        bones.close();
         cloth.close();
         glDeleteBuffers(new int[] {triangleColorBuffer, overlayPositions, overlayColors});
         glDeleteTextures(triangleColorTexture);

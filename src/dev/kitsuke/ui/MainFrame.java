@@ -3,6 +3,8 @@ package dev.kitsuke.ui;
 import com.formdev.flatlaf.FlatDarkLaf;
 import dev.kitsuke.body.Body;
 import dev.kitsuke.body.BodyLoader;
+import dev.kitsuke.body.Bone;
+import dev.kitsuke.body.BoneSet;
 import dev.kitsuke.io.BadInputException;
 import dev.kitsuke.mesh.LengthUnit;
 import dev.kitsuke.mesh.TriMesh;
@@ -20,6 +22,7 @@ import java.awt.event.KeyEvent;
 import java.awt.event.WindowAdapter;
 import java.awt.event.WindowEvent;
 import java.io.File;
+import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
@@ -27,6 +30,7 @@ import java.util.Locale;
 import java.util.concurrent.ExecutionException;
 import javax.swing.AbstractAction;
 import javax.swing.Action;
+import javax.swing.JCheckBoxMenuItem;
 import javax.swing.JFileChooser;
 import javax.swing.JFrame;
 import javax.swing.JMenu;
@@ -58,6 +62,8 @@ public final class MainFrame extends JFrame {
     private final transient Action side = viewAction("Side", ViewPreset.SIDE, KeyEvent.VK_3);
     private final transient Action reset;
     private transient Body body;
+    private transient Path bodyFile;
+    private boolean bonesShown;
     private transient BodyStrokes bodyStrokes;
     private File lastDirectory;
 
@@ -161,6 +167,11 @@ public final class MainFrame extends JFrame {
         view.add(side);
         view.addSeparator();
         view.add(reset);
+        view.addSeparator();
+        view.add(toggle("Wireframe", "Draw the edges of the body and the cloth",
+                KeyStroke.getKeyStroke(KeyEvent.VK_W, InputEvent.CTRL_DOWN_MASK), this::setWireframe));
+        view.add(toggle("Bones", "Show the capsule bones that keep cloth out of thin body parts",
+                KeyStroke.getKeyStroke(KeyEvent.VK_B, InputEvent.CTRL_DOWN_MASK), this::setBonesShown));
         bar.add(file);
         bar.add(view);
         return bar;
@@ -232,7 +243,9 @@ public final class MainFrame extends JFrame {
                 try {
                     Body loaded = get();
                     status.show("Opened " + file);
+                    bodyFile = file;
                     showBody(loaded, file.getFileName().toString(), warnings);
+                    setBonesShown(bonesShown);
                     // strokes drawn on the old body do not lie on the new one
                     showStrokes(List.of());
                 } catch (ExecutionException e) {
@@ -257,6 +270,67 @@ public final class MainFrame extends JFrame {
 
     private void view3dSetView(ViewPreset preset) {
         view3d.setView(preset);
+    }
+
+    private static JCheckBoxMenuItem toggle(String name, String tip, KeyStroke key, java.util.function.Consumer<Boolean> set) {
+        JCheckBoxMenuItem item = new JCheckBoxMenuItem(name);
+        item.setToolTipText(tip);
+        item.setAccelerator(key);
+        item.addActionListener(e -> set.accept(item.isSelected()));
+        return item;
+    }
+
+    private void setWireframe(boolean on) {
+        if (view3d.renderer() == null) return;
+        view3d.renderer().setWireframe(on);
+        view3d.requestFrame();
+    }
+
+    /**
+     * Shows or hides the body's bones: those of its sidecar ({@code NAME.bones.json} beside the OBJ)
+     * when there is one, else bones fitted to the body.
+     *
+     * @param on whether to show them
+     */
+    public void setBonesShown(boolean on) {
+        bonesShown = on;
+        if (view3d.renderer() == null) return;
+        if (!on) {
+            view3d.renderer().setBones(null);
+            view3d.requestFrame();
+            return;
+        }
+        Body of = body;
+        Path file = bodyFile;
+        new SwingWorker<BoneSet, Void>() {
+            @Override
+            protected BoneSet doInBackground() {
+                Path sidecar = file == null ? null
+                        : file.resolveSibling(file.getFileName().toString().replaceFirst("(?i)\\.obj$", "") + ".bones.json");
+                return sidecar != null && Files.exists(sidecar) ? BoneSet.load(sidecar) : BoneSet.fit(of);
+            }
+
+            @Override
+            protected void done() {
+                if (!bonesShown || body != of) return;
+                try {
+                    List<Bone> list = get().bones();
+                    float[] capsules = new float[list.size() * 7];
+                    for (int i = 0; i < list.size(); i++) {
+                        Bone b = list.get(i);
+                        System.arraycopy(new float[] {b.ax(), b.ay(), b.az(), b.bx(), b.by(), b.bz(), b.radius()}, 0, capsules, 7 * i, 7);
+                    }
+                    view3d.renderer().setBones(capsules);
+                    view3d.requestFrame();
+                    status.show(list.size() + " bones");
+                } catch (ExecutionException e) {
+                    status.error(e.getCause() instanceof BadInputException ? e.getCause().getMessage()
+                            : "bones: " + e.getCause().getClass().getSimpleName() + ": " + e.getCause().getMessage());
+                } catch (InterruptedException e) {
+                    Thread.currentThread().interrupt();
+                }
+            }
+        }.execute();
     }
 
     private static Action action(String name, String tip, KeyStroke key, Runnable run) {

@@ -109,6 +109,33 @@ class RendererTest {
         assertThat(countDifferent(front, back)).isGreaterThan(1000);
     }
 
+    @Test
+    void bonesShowThroughTheBodyLitFromOutside() throws Exception {
+        renderer.clearCloth();
+        renderer.setOverlay(Overlay.EMPTY);
+        renderer.setBody(body);
+        float[] b = body.bounds(new float[6]);
+        Camera cam = camera(b, ViewPreset.FRONT);
+        BufferedImage plain = renderer.renderImage(cam, W, H);
+        // a vertical spine capsule through the torso, 6 cm thick
+        renderer.setBones(new float[] {0f, 0.95f, 0.02f, 0f, 1.35f, 0.02f, 0.03f});
+        renderer.setWireframe(true);
+        BufferedImage bones = renderer.renderImage(cam, W, H);
+        renderer.setBones(null);
+        renderer.setWireframe(false);
+        PngCapture.write(bones, Path.of("target/render-test-bones.png"));
+        org.joml.Vector3f chest = cam.project(0f, 1.15f, 0.02f, new org.joml.Vector3f());
+        int c = rgb(bones, Math.round(chest.x), Math.round(chest.y));
+        int r = (c >> 16) & 0xFF, g = (c >> 8) & 0xFF, bl = c & 0xFF;
+        // yellow, and bright where its outward normal faces the light (a wrong winding would be dark)
+        assertThat(r).as("%06x", c).isGreaterThan(bl + 60);
+        assertThat(g).as("%06x", c).isGreaterThan(bl + 40);
+        assertThat(r + g + bl).isGreaterThan(3 * 120);
+        assertThat(c).isNotEqualTo(rgb(plain, Math.round(chest.x), Math.round(chest.y)));
+        // the wireframe darkens some body pixels
+        assertThat(countDark(bones)).isGreaterThan(countDark(plain) + 100);
+    }
+
     private static int countDifferent(BufferedImage a, BufferedImage b) {
         int n = 0;
         for (int y = 0; y < a.getHeight(); y++) for (int x = 0; x < a.getWidth(); x++) if (a.getRGB(x, y) != b.getRGB(x, y)) n++;

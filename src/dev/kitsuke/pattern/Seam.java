@@ -21,7 +21,20 @@ public record Seam(int pieceA, int edgeA, double a0, double a1, int pieceB, int 
     /** Relative length difference above which the editor warns. */
     public static final double MISMATCH_WARNING = 0.01;
 
-    /** @throws IllegalArgumentException on negative indices or spans outside 0 <= start < end <= 1 */
+    /**
+     * Checks the seam.
+     *
+     * @param pieceA   index of piece A
+     * @param edgeA    edge on A
+     * @param a0       span start on A
+     * @param a1       span end on A
+     * @param pieceB   index of piece B
+     * @param edgeB    edge on B
+     * @param b0       span start on B
+     * @param b1       span end on B
+     * @param reversed true when A's start meets B's end
+     * @throws IllegalArgumentException on negative indices or spans outside {@code 0 <= start < end <= 1}
+     */
     public Seam {
         if (pieceA < 0 || edgeA < 0 || pieceB < 0 || edgeB < 0) throw new IllegalArgumentException("seam indices must be >= 0");
         if (!(0 <= a0 && a0 < a1 && a1 <= 1) || !(0 <= b0 && b0 < b1 && b1 <= 1)) {

@@ -117,4 +117,24 @@ class PatternMesherTest {
         Pattern p = new Pattern(List.of(new Piece("disc", disc)));
         MeshInvariants.check(p, PatternMesher.mesh(p, 0.01));
     }
+
+    @Test
+    void dartSewnShutWeldsIntoAConeWithoutCollapsedTriangles() {
+        // a 40 x 30 cm piece with a V dart cut into its top edge, the dart legs sewn together
+        Piece p = new Piece("dart", Outline.polygon(0, 0, 0.4, 0, 0.4, 0.3, 0.23, 0.3, 0.2, 0.15, 0.17, 0.3, 0, 0.3));
+        // edge 3 runs into the dart tip, edge 4 out of it: the mouths meet, so reversed
+        Pattern pattern = new Pattern(List.of(p), List.of(Seam.of(0, 3, 0, 4, true)), List.of());
+        PatternMesh m = PatternMesher.mesh(pattern, 0.01);
+        int[] t = m.tri();
+        for (int f = 0; f < m.triangleCount(); f++) {
+            assertThat(t[3 * f]).isNotEqualTo(t[3 * f + 1]);
+            assertThat(t[3 * f + 1]).isNotEqualTo(t[3 * f + 2]);
+            assertThat(t[3 * f]).isNotEqualTo(t[3 * f + 2]);
+        }
+        MeshTopology topo = new MeshTopology(m.toLayoutMesh());
+        assertThat(topo.nonManifoldEdges).isZero();
+        // one opening left: the outline less the dart
+        assertThat(topo.boundaryLoops(m.toLayoutMesh())).hasSize(1);
+        assertThat(Math.abs(m.restArea(0) - p.outline().area()) / p.outline().area()).isLessThan(0.002);
+    }
 }

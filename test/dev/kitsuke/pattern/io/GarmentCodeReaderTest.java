@@ -100,6 +100,17 @@ class GarmentCodeReaderTest {
     }
 
     @Test
+    void absoluteCurvatureAndOtherUnitsAreRead() {
+        // millimetres, absolute control point at (200, 250) mm: the quadratic top's midpoint is (0.2, 0.275) m
+        Pattern p = gc("{'pattern': {'panels': {'a': {'vertices': [[0,0],[400,0],[400,300],[0,300]], 'edges': [{'endpoints':[0,1]},"
+                + "{'endpoints':[1,2]},{'endpoints':[2,3], 'curvature': {'type': 'quadratic', 'params': [[200, 250]]}},{'endpoints':[3,0]}]}}},"
+                + "'properties': {'units_in_meter': 1000, 'curvature_coords': 'absolute'}}");
+        double[] mid = p.pieces().get(0).outline().edge(2).point(0.5, new double[2]);
+        assertThat(mid[0]).isCloseTo(0.2, within(1e-12));
+        assertThat(mid[1]).isCloseTo(0.275, within(1e-12));
+    }
+
+    @Test
     void circleArcsBecomeCubicsAndSplitTheirSeams() {
         // a half-disc top (radius 20 cm, 180 degrees) sewn to a straight edge of another panel of the same length
         String arc = ", 'curvature': {'type': 'circle', 'params': [20, 0, 1]}";

@@ -231,6 +231,32 @@ public final class EditCommands {
     }
 
     /**
+     * Renames the single selected piece; the name must be new and not blank.
+     *
+     * @param ctx  the editor
+     * @param name the new name (trimmed)
+     * @return true when renamed
+     */
+    public static boolean rename(EditorContext ctx, String name) {
+        List<Integer> sel = ctx.selection().pieces();
+        if (sel.size() != 1) {
+            ctx.status("Select one piece to rename");
+            return false;
+        }
+        Pattern p = ctx.document().pattern();
+        String n = name == null ? "" : name.trim();
+        int other = p.indexOf(n);
+        if (n.isEmpty() || other >= 0 && other != sel.get(0)) {
+            ctx.refuse(n.isEmpty() ? "A piece needs a name" : "There is already a piece named '" + n + "'");
+            return false;
+        }
+        Piece pc = p.pieces().get(sel.get(0));
+        if (!apply(ctx, "Rename piece", p.withPiece(sel.get(0), pc.withName(n)))) return false;
+        ctx.status("Renamed '" + pc.name() + "' to '" + n + "'");
+        return true;
+    }
+
+    /**
      * @param p a pattern
      * @return the order numbers of its strokes in list order
      */

@@ -87,16 +87,17 @@ public final class MeshOverlay implements CanvasLayer {
         wanted = pattern;
         if (running != null) return;
         running = pattern;
+        Pattern job = pattern;
         double s = edgeLength;
         new SwingWorker<PatternMesh, Void>() {
             @Override
             protected PatternMesh doInBackground() {
-                return PatternMesher.mesh(running, s);
+                return PatternMesher.mesh(job, s);
             }
 
             @Override
             protected void done() {
-                Pattern made = running;
+                Pattern made = job;
                 running = null;
                 try {
                     accept(made, s, get());

@@ -24,6 +24,7 @@ import javax.swing.InputMap;
 import javax.swing.JButton;
 import javax.swing.JComponent;
 import javax.swing.JLabel;
+import javax.swing.JOptionPane;
 import javax.swing.JPanel;
 import javax.swing.JSpinner;
 import javax.swing.JToggleButton;
@@ -193,6 +194,7 @@ public final class PatternEditor extends JPanel implements EditorContext {
         bind(in, KeyStroke.getKeyStroke(KeyEvent.VK_G, 0), "snap", () -> setSnapping(!snapper.isEnabled()));
         bind(in, KeyStroke.getKeyStroke(KeyEvent.VK_M, 0), "wireframe", () -> setWireframe(!mesh.isEnabled()));
         bind(in, KeyStroke.getKeyStroke(KeyEvent.VK_HOME, 0), "fit", this::fitToPattern);
+        bind(in, KeyStroke.getKeyStroke(KeyEvent.VK_F2, 0), "rename", this::askRename);
         int[][] arrows = {{KeyEvent.VK_LEFT, -1, 0}, {KeyEvent.VK_RIGHT, 1, 0}, {KeyEvent.VK_UP, 0, 1}, {KeyEvent.VK_DOWN, 0, -1}};
         for (int[] a : arrows) {
             bind(in, KeyStroke.getKeyStroke(a[0], 0), "nudge " + a[0], () -> EditCommands.nudge(this, a[1] * NUDGE, a[2] * NUDGE));
@@ -203,6 +205,16 @@ public final class PatternEditor extends JPanel implements EditorContext {
     private void bind(InputMap in, KeyStroke key, String name, Runnable r) {
         in.put(key, name);
         getActionMap().put(name, action(name, name, r));
+    }
+
+    private void askRename() {
+        if (selection.pieces().size() != 1) {
+            status("Select one piece to rename");
+            return;
+        }
+        String old = document.pattern().pieces().get(selection.pieces().get(0)).name();
+        Object n = JOptionPane.showInputDialog(this, "Name of the piece:", "Rename piece", JOptionPane.PLAIN_MESSAGE, null, null, old);
+        if (n != null) EditCommands.rename(this, n.toString());
     }
 
     private void deleteKey() {

@@ -42,13 +42,12 @@ public final class PatternLayer implements CanvasLayer {
     public void paint(Graphics2D g, ViewTransform view) {
         Pattern p = ctx.pattern();
         Selection sel = ctx.selection().validIn(p);
-        boolean previewing = ctx.preview() != null;
+        // a drag that would be refused shows the selected pieces in the warning colour
+        boolean invalid = ctx.preview() != null && PatternDocument.problem(ctx.document().pattern(), p).isPresent();
         for (int i = 0; i < p.pieces().size(); i++) paintFill(g, view, p.pieces().get(i));
         if (mesh.showsPattern(p)) mesh.paint(g, view);
-        for (int i = 0; i < p.pieces().size(); i++) {
-            boolean invalid = previewing && sel.hasPiece(i) && !PatternDocument.problem(ctx.document().pattern(), p).isEmpty();
-            paintOutline(g, view, p.pieces().get(i), sel.hasPiece(i), invalid);
-        }
+        for (int i = 0; i < p.pieces().size(); i++) paintOutline(g, view, p.pieces().get(i), sel.hasPiece(i), invalid && sel.hasPiece(i));
+        if (sel.pieces().size() == 1) paintEdgeNumbers(g, view, p.pieces().get(sel.pieces().get(0)));
         for (int s = 0; s < p.seams().size(); s++) paintSeam(g, view, p, s, s == sel.seam());
         for (int s = 0; s < p.strokes().size(); s++) paintStroke(g, view, p, p.strokes().get(s), s == sel.stroke());
         for (Piece pc : p.pieces()) paintName(g, view, pc);
@@ -71,6 +70,26 @@ public final class PatternLayer implements CanvasLayer {
             g.setStroke(new BasicStroke(1f));
             g.draw(segment(view, pc, gr));
         });
+    }
+
+    /** Numbers the edges of the selected piece (1-based, as the status bar names them), just inside each edge's middle. */
+    private static void paintEdgeNumbers(Graphics2D g, ViewTransform view, Piece pc) {
+        double[] q = new double[2], d = new double[2];
+        Point2D s = new Point2D.Double();
+        double inset = 12 / view.scale();
+        double sign = pc.outline().isCounterClockwise() ? 1 : -1;
+        for (int e = 0; e < pc.outline().size(); e++) {
+            Edge ed = pc.outline().edge(e);
+            double t = ed.parameterAt(0.5);
+            ed.point(t, q);
+            ed.derivative(t, d);
+            double len = Math.hypot(d[0], d[1]);
+            if (len == 0) continue;
+            // the left normal points inside a counter-clockwise loop
+            pc.toLayout(q[0] - sign * d[1] / len * inset, q[1] + sign * d[0] / len * inset, q);
+            view.toScreen(q[0], q[1], s);
+            EditorStyle.paintLabel(g, Integer.toString(e + 1), s.getX(), s.getY(), EditorStyle.SELECTION, EditorStyle.FONT);
+        }
     }
 
     private static Shape segment(ViewTransform view, Piece pc, Segment2D s) {

@@ -58,6 +58,16 @@ public abstract class PatternTool implements EditorTool {
         return false;
     }
 
+    /** @return the mouse cursor over the canvas while the tool is active */
+    public java.awt.Cursor cursor() {
+        return java.awt.Cursor.getPredefinedCursor(java.awt.Cursor.CROSSHAIR_CURSOR);
+    }
+
+    @Override
+    public void activated(PatternCanvas canvas) {
+        canvas.setCursor(cursor());
+    }
+
     @Override
     public void deactivated() {
         cancel();

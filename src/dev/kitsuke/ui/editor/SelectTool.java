@@ -57,6 +57,11 @@ public final class SelectTool extends PatternTool {
     }
 
     @Override
+    public java.awt.Cursor cursor() {
+        return java.awt.Cursor.getDefaultCursor();
+    }
+
+    @Override
     public void pressed(MouseEvent e, Point2D p) {
         if (!SwingUtilities.isLeftMouseButton(e)) return;
         Pattern pat = ctx.document().pattern();
@@ -102,7 +107,7 @@ public final class SelectTool extends PatternTool {
         anchorX = q[0];
         anchorY = q[1];
         Piece pc = pat.pieces().get(piece);
-        ctx.status(String.format("Selected %s: %.1f cm\u00b2, %s side up (drag to move)", describe(pat, ctx.selection().pieces()),
+        ctx.status(String.format("Selected %s: %.1f cm\u00b2, %s side up (drag to move, F2 renames)", describe(pat, ctx.selection().pieces()),
                 pc.outline().area() * 1e4, pc.flipped() ? "back" : "front"));
     }
 

@@ -79,4 +79,16 @@ class EditCommandsTest {
         assertThat(ed2.lastRefusal()).startsWith("Nudge point: piece 'thin' outline");
         assertThat(ed2.current()).isEqualTo(thin);
     }
+
+    @Test
+    void renameNeedsANewNonBlankName() {
+        FakeEditor ed = new FakeEditor(sewn());
+        ed.select(Selection.ofPiece(1));
+        assertThat(EditCommands.rename(ed, "front")).isFalse();
+        assertThat(ed.lastRefusal()).isEqualTo("There is already a piece named 'front'");
+        assertThat(EditCommands.rename(ed, "  ")).isFalse();
+        assertThat(EditCommands.rename(ed, " back panel ")).isTrue();
+        assertThat(ed.current().pieces()).extracting(Piece::name).containsExactly("front", "back panel");
+        assertThat(ed.current().seams()).isEqualTo(sewn().seams());
+    }
 }

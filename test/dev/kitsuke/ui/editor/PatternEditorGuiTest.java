@@ -177,6 +177,9 @@ class PatternEditorGuiTest {
         // every tool button and command has a tooltip
         assertThat(onEdt(() -> allTooltips(editor))).isTrue();
 
+        key(KeyEvent.VK_A, 0);
+        click(0.4, 0.1);
+        save(Path.of("target/editor-points.png"));
         key(KeyEvent.VK_V, 0);
         click(0.1, 0.1);
         save(Path.of("target/editor.png"));

@@ -22,7 +22,6 @@ import java.awt.event.KeyEvent;
 import java.awt.event.WindowAdapter;
 import java.awt.event.WindowEvent;
 import java.io.File;
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
@@ -288,7 +287,7 @@ public final class MainFrame extends JFrame {
 
     /**
      * Shows or hides the body's bones: those of its sidecar ({@code NAME.bones.json} beside the OBJ)
-     * when there is one, else bones fitted to the body.
+     * when there is one, else bones fitted to the body (the default body's are fitted).
      *
      * @param on whether to show them
      */
@@ -302,12 +301,11 @@ public final class MainFrame extends JFrame {
         }
         Body of = body;
         Path file = bodyFile;
+        List<String> warnings = new ArrayList<>();
         new SwingWorker<BoneSet, Void>() {
             @Override
             protected BoneSet doInBackground() {
-                Path sidecar = file == null ? null
-                        : file.resolveSibling(file.getFileName().toString().replaceFirst("(?i)\\.obj$", "") + ".bones.json");
-                return sidecar != null && Files.exists(sidecar) ? BoneSet.load(sidecar) : BoneSet.fit(of);
+                return file == null ? BoneSet.fit(of) : BoneSet.loadOrFit(file, of, warnings);
             }
 
             @Override
@@ -322,7 +320,7 @@ public final class MainFrame extends JFrame {
                     }
                     view3d.renderer().setBones(capsules);
                     view3d.requestFrame();
-                    status.show(list.size() + " bones");
+                    status.show(warnings.isEmpty() ? list.size() + " bones" : warnings.get(0));
                 } catch (ExecutionException e) {
                     status.error(e.getCause() instanceof BadInputException ? e.getCause().getMessage()
                             : "bones: " + e.getCause().getClass().getSimpleName() + ": " + e.getCause().getMessage());

@@ -84,6 +84,33 @@ class MainFrameGuiTest {
     }
 
     @Test
+    void bonesFittedToTheDefaultBodyShowAndHide() throws Exception {
+        Assumptions.assumeTrue(frame.view3d().unavailableReason() == null, "no GL");
+        SwingUtilities.invokeAndWait(() -> frame.setBonesShown(true));
+        String message = "";
+        for (int i = 0; i < 200 && !message.endsWith(" bones"); i++) {
+            Thread.sleep(100);
+            message = onEdt(() -> frame.status().message());
+        }
+        assertThat(message).isEqualTo("10 bones");
+        int yellow = 0;
+        for (int i = 0; i < 100 && yellow < 500; i++) {
+            Thread.sleep(100);
+            BufferedImage view = onEdt(() -> frame.view3d().snapshot());
+            yellow = 0;
+            for (int y = 0; y < view.getHeight(); y++) {
+                for (int x = 0; x < view.getWidth(); x++) {
+                    int c = view.getRGB(x, y);
+                    if (((c >> 16) & 0xFF) > (c & 0xFF) + 70 && ((c >> 8) & 0xFF) > (c & 0xFF) + 50) yellow++;
+                }
+            }
+        }
+        assertThat(yellow).as("bone pixels").isGreaterThanOrEqualTo(500);
+        ImageIO.write(onEdt(() -> frame.view3d().snapshot()), "png", Path.of("target/gui-bones.png").toFile());
+        SwingUtilities.invokeAndWait(() -> frame.setBonesShown(false));
+    }
+
+    @Test
     void aBadBodyFileIsReportedInOneLineAndChangesNothing(@TempDir Path dir) throws Exception {
         Path bad = dir.resolve("broken.obj");
         Files.writeString(bad, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 7\n");

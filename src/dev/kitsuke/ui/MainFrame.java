@@ -172,6 +172,7 @@ public final class MainFrame extends JFrame {
         view.add(toggle("Bones", "Show the capsule bones that keep cloth out of thin body parts",
                 KeyStroke.getKeyStroke(KeyEvent.VK_B, InputEvent.CTRL_DOWN_MASK), this::setBonesShown));
         bar.add(file);
+        bar.add(editor.editMenu());
         bar.add(view);
         return bar;
     }

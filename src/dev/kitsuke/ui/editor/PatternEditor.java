@@ -24,6 +24,9 @@ import javax.swing.InputMap;
 import javax.swing.JButton;
 import javax.swing.JComponent;
 import javax.swing.JLabel;
+import javax.swing.JMenu;
+import javax.swing.JMenuItem;
+import javax.swing.JPopupMenu;
 import javax.swing.JOptionPane;
 import javax.swing.JPanel;
 import javax.swing.JSpinner;
@@ -58,6 +61,7 @@ public final class PatternEditor extends JPanel implements EditorContext {
     private final Action undoAction, redoAction;
     private final JToggleButton snapButton, wireButton;
     private final transient List<Consumer<Selection>> selectionListeners = new ArrayList<>();
+    private final Map<String, Action> commands = new LinkedHashMap<>();
 
     /** @param pattern the pattern to edit */
     public PatternEditor(Pattern pattern) {
@@ -72,6 +76,19 @@ public final class PatternEditor extends JPanel implements EditorContext {
                 new ScaleTool(this), new SewTool(this), new StrokeTool(this))) {
             tools.put(t.label(), t);
         }
+        command("Duplicate", "<html><b>Duplicate (Ctrl+D)</b><br>Copy the selected pieces, offset by 3 cm.</html>", () -> EditCommands.duplicate(this));
+        command("Mirror left-right", "<html><b>Mirror (H)</b><br>Mirror the selected pieces left-right; Shift+H mirrors top-bottom.</html>",
+                () -> EditCommands.mirror(this, true));
+        command("Mirror top-bottom", "<html><b>Mirror top-bottom (Shift+H)</b><br>Mirror the selected pieces top-bottom.</html>",
+                () -> EditCommands.mirror(this, false));
+        command("Flip", "<html><b>Flip (F)</b><br>Turn the selected pieces over: the fill shows which side faces you<br>"
+                + "(blue: front / outer side, amber: back / inner side), as on the body.</html>", () -> EditCommands.flip(this));
+        command("Rename\u2026", "<html><b>Rename (F2)</b><br>Rename the selected piece.</html>", this::askRename);
+        command("Delete", "<html><b>Delete (Del)</b><br>Delete the selected pieces, point, seam or stroke.</html>", () -> EditCommands.deleteSelection(this));
+        command("Select all", "<html><b>Select all (Ctrl+A)</b><br>Select every piece.</html>", () -> EditCommands.selectAll(this));
+        command("Renumber strokes", "<html><b>Renumber strokes (Ctrl+R)</b><br>Number the strokes 1, 2, 3... again, closing gaps.</html>",
+                () -> EditCommands.renumberStrokes(this));
+        command("Reverse seam", "<html><b>Reverse seam (O)</b><br>Turn the selected seam so the other ends meet.</html>", () -> EditCommands.reverseSeam(this));
         undoAction = action("Undo", "Undo the last edit (Ctrl+Z)", this::undo);
         redoAction = action("Redo", "Redo the edit undone (Ctrl+Shift+Z, Ctrl+Y)", this::redo);
         snapButton = new JToggleButton(new ToolIcons(ToolIcons.Glyph.SNAP), true);
@@ -85,6 +102,17 @@ public final class PatternEditor extends JPanel implements EditorContext {
         add(canvas, BorderLayout.CENTER);
         add(statusBar(), BorderLayout.SOUTH);
         bindKeys();
+        canvas.addMouseListener(new MouseAdapter() {
+            @Override
+            public void mousePressed(MouseEvent e) {
+                if (e.isPopupTrigger()) popup(e);
+            }
+
+            @Override
+            public void mouseReleased(MouseEvent e) {
+                if (e.isPopupTrigger()) popup(e);
+            }
+        });
         canvas.addMouseMotionListener(new MouseAdapter() {
             @Override
             public void mouseMoved(MouseEvent e) {
@@ -114,15 +142,11 @@ public final class PatternEditor extends JPanel implements EditorContext {
             toolButtons.put(t.label(), b);
         }
         bar.addSeparator();
-        bar.add(button(ToolIcons.Glyph.DUPLICATE, action("Duplicate", "<html><b>Duplicate (Ctrl+D)</b><br>Copy the selected pieces, offset by 3 cm.</html>", () -> EditCommands.duplicate(this))));
-        bar.add(button(ToolIcons.Glyph.MIRROR, action("Mirror", "<html><b>Mirror (H)</b><br>Mirror the selected pieces left-right; Shift+H mirrors top-bottom.</html>",
-                () -> EditCommands.mirror(this, true))));
-        bar.add(button(ToolIcons.Glyph.FLIP, action("Flip", "<html><b>Flip (F)</b><br>Turn the selected pieces over: the fill shows which side faces you<br>"
-                + "(blue: front / outer side, amber: back / inner side), as on the body.</html>", () -> EditCommands.flip(this))));
-        bar.add(button(ToolIcons.Glyph.DELETE, action("Delete", "<html><b>Delete (Del)</b><br>Delete the selected pieces, point, seam or stroke.</html>",
-                () -> EditCommands.deleteSelection(this))));
-        bar.add(button(ToolIcons.Glyph.RENUMBER, action("Renumber", "<html><b>Renumber strokes (Ctrl+R)</b><br>Number the strokes 1, 2, 3... again, closing gaps.</html>",
-                () -> EditCommands.renumberStrokes(this))));
+        bar.add(button(ToolIcons.Glyph.DUPLICATE, commands.get("Duplicate")));
+        bar.add(button(ToolIcons.Glyph.MIRROR, commands.get("Mirror left-right")));
+        bar.add(button(ToolIcons.Glyph.FLIP, commands.get("Flip")));
+        bar.add(button(ToolIcons.Glyph.DELETE, commands.get("Delete")));
+        bar.add(button(ToolIcons.Glyph.RENUMBER, commands.get("Renumber strokes")));
         bar.addSeparator();
         bar.add(button(ToolIcons.Glyph.UNDO, undoAction));
         bar.add(button(ToolIcons.Glyph.REDO, redoAction));
@@ -141,6 +165,63 @@ public final class PatternEditor extends JPanel implements EditorContext {
         bar.add(edge);
         bar.add(new JLabel(" cm "));
         return bar;
+    }
+
+    private void command(String name, String tip, Runnable r) {
+        commands.put(name, action(name, tip, r));
+    }
+
+    /**
+     * The editor's commands for a menu bar: Undo and Redo (with their accelerators, which work from
+     * anywhere in the window), then the commands on the selection (their keys work while the editor has
+     * the focus; the tooltips name them).
+     *
+     * @return a new Edit menu
+     */
+    public JMenu editMenu() {
+        JMenu menu = new JMenu("Edit");
+        menu.setMnemonic(KeyEvent.VK_E);
+        JMenuItem u = menu.add(undoAction);
+        u.setAccelerator(KeyStroke.getKeyStroke(KeyEvent.VK_Z, InputEvent.CTRL_DOWN_MASK));
+        JMenuItem r = menu.add(redoAction);
+        r.setAccelerator(KeyStroke.getKeyStroke(KeyEvent.VK_Z, InputEvent.CTRL_DOWN_MASK | InputEvent.SHIFT_DOWN_MASK));
+        menu.addSeparator();
+        for (Map.Entry<String, Action> c : commands.entrySet()) {
+            if (c.getKey().equals("Select all") || c.getKey().equals("Renumber strokes")) menu.addSeparator();
+            menu.add(c.getValue());
+        }
+        return menu;
+    }
+
+    /** @return the commands on the selection by name, in menu order */
+    public Map<String, Action> commands() {
+        return commands;
+    }
+
+    private void popup(MouseEvent e) {
+        Point2D p = canvas.view().toPattern(e.getX(), e.getY(), new Point2D.Double());
+        Pattern pat = document.pattern();
+        double tol = metres(PatternTool.HIT_PX);
+        int stroke = HitTester.strokeAt(pat, p.getX(), p.getY(), tol);
+        int seam = stroke < 0 ? HitTester.seamAt(pat, p.getX(), p.getY(), tol) : -1;
+        int piece = HitTester.pieceAt(pat, p.getX(), p.getY());
+        if (stroke >= 0) select(Selection.ofStroke(stroke));
+        else if (seam >= 0) select(Selection.ofSeam(seam));
+        else if (piece >= 0 && !selection.hasPiece(piece)) select(Selection.ofPiece(piece));
+        JPopupMenu menu = new JPopupMenu();
+        boolean pieces = !selection.pieces().isEmpty();
+        for (String name : List.of("Duplicate", "Mirror left-right", "Mirror top-bottom", "Flip", "Rename\u2026")) {
+            if (pieces) menu.add(commands.get(name));
+        }
+        if (selection.seam() >= 0) menu.add(commands.get("Reverse seam"));
+        if (!selection.isEmpty()) {
+            if (menu.getComponentCount() > 0) menu.addSeparator();
+            menu.add(commands.get("Delete"));
+        } else {
+            menu.add(commands.get("Select all"));
+            menu.add(commands.get("Renumber strokes"));
+        }
+        menu.show(canvas, e.getX(), e.getY());
     }
 
     private static JButton button(ToolIcons.Glyph glyph, Action a) {

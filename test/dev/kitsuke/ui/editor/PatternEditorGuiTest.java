@@ -139,6 +139,32 @@ class PatternEditorGuiTest {
         assertThat(s.lengthA(p)).isEqualTo(s.lengthB(p));
         assertThat(s.reversed()).isTrue();
 
+        // right-click the seam: its menu reverses it; Ctrl+Z turns it back
+        SwingUtilities.invokeAndWait(() -> {
+            PatternCanvas c = editor.canvas();
+            Point2D sp = c.view().toScreen(0.3, 0.15, new Point2D.Double());
+            c.dispatchEvent(new MouseEvent(c, MouseEvent.MOUSE_PRESSED, System.currentTimeMillis(), InputEvent.BUTTON3_DOWN_MASK,
+                    (int) sp.getX(), (int) sp.getY(), 1, true, MouseEvent.BUTTON3));
+        });
+        javax.swing.JMenuItem reverse = onEdt(() -> {
+            for (java.awt.Window w : java.awt.Window.getWindows()) {
+                for (javax.swing.JPopupMenu m : findAll(w, javax.swing.JPopupMenu.class)) {
+                    for (java.awt.Component k : m.getComponents()) {
+                        if (k instanceof javax.swing.JMenuItem i && "Reverse seam".equals(i.getText()) && m.isShowing()) return i;
+                    }
+                }
+            }
+            return null;
+        });
+        assertThat(reverse).as("seam menu shown").isNotNull();
+        SwingUtilities.invokeAndWait(() -> {
+            reverse.doClick();
+            javax.swing.MenuSelectionManager.defaultManager().clearSelectedPath();
+        });
+        assertThat(onEdt(() -> editor.document().pattern().seams().get(0).reversed())).isFalse();
+        key(KeyEvent.VK_Z, InputEvent.CTRL_DOWN_MASK);
+        assertThat(onEdt(() -> editor.document().pattern().seams().get(0).reversed())).isTrue();
+
         // select the back and flip it with F
         key(KeyEvent.VK_V, 0);
         click(0.4, 0.1);
@@ -183,6 +209,13 @@ class PatternEditorGuiTest {
         key(KeyEvent.VK_V, 0);
         click(0.1, 0.1);
         save(Path.of("target/editor.png"));
+    }
+
+    private static <T> List<T> findAll(java.awt.Container c, Class<T> type) {
+        List<T> out = new java.util.ArrayList<>();
+        if (type.isInstance(c)) out.add(type.cast(c));
+        for (java.awt.Component k : c.getComponents()) if (k instanceof java.awt.Container sub) out.addAll(findAll(sub, type));
+        return out;
     }
 
     private static boolean allTooltips(java.awt.Container c) {

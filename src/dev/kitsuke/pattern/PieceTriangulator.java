@@ -1,6 +1,7 @@
 package dev.kitsuke.pattern;
 
 import java.util.Arrays;
+import java.util.Collection;
 import org.locationtech.jts.algorithm.locate.IndexedPointInAreaLocator;
 import org.locationtech.jts.geom.Coordinate;
 import org.locationtech.jts.geom.Geometry;
@@ -81,27 +82,35 @@ final class PieceTriangulator {
         for (Integer i : order) dt.insertSite(new IndexedVertex(pts[2 * i], pts[2 * i + 1], i));
         // keep triangles with their centroid inside, wound as asked
         IndexedPointInAreaLocator inside = new IndexedPointInAreaLocator(poly);
-        int[][] out = {new int[2 * n * 3]};
-        int[] count = {0};
+        // each triangle once: from its edge leaving its smallest vertex index (no visited-set hashing)
+        @SuppressWarnings("unchecked")
+        Collection<QuadEdge> edges = sub.getEdges();
+        int[] tri = new int[2 * n * 3];
+        int count = 0;
         Coordinate centroid = new Coordinate();
-        sub.visitTriangles((QuadEdge[] e) -> {
-            if (!(e[0].orig() instanceof IndexedVertex) || !(e[1].orig() instanceof IndexedVertex) || !(e[2].orig() instanceof IndexedVertex)) return;
-            int i0 = ((IndexedVertex) e[0].orig()).index, i1 = ((IndexedVertex) e[1].orig()).index, i2 = ((IndexedVertex) e[2].orig()).index;
-            double ax = p[2 * i0], ay = p[2 * i0 + 1];
-            double area2 = (p[2 * i1] - ax) * (p[2 * i2 + 1] - ay) - (p[2 * i2] - ax) * (p[2 * i1 + 1] - ay);
-            // skip slivers of collinear boundary points
-            if (Math.abs(area2) < 1e-12 * s * s) return;
-            centroid.x = (ax + p[2 * i1] + p[2 * i2]) / 3;
-            centroid.y = (ay + p[2 * i1 + 1] + p[2 * i2 + 1]) / 3;
-            if (inside.locate(centroid) != Location.INTERIOR) return;
-            boolean ccw = area2 > 0;
-            int f = count[0];
-            if (f + 3 > out[0].length) out[0] = Arrays.copyOf(out[0], out[0].length * 2);
-            out[0][f] = i0;
-            out[0][f + 1] = ccw != clockwise ? i1 : i2;
-            out[0][f + 2] = ccw != clockwise ? i2 : i1;
-            count[0] = f + 3;
-        }, false);
-        return new PieceTriangulator(pts, Arrays.copyOf(out[0], count[0]));
+        for (QuadEdge q : edges) {
+            for (int side = 0; side < 2; side++) {
+                QuadEdge e = side == 0 ? q : q.sym();
+                QuadEdge e1 = e.lNext(), e2 = e1.lNext();
+                if (e2.lNext() != e) continue;
+                if (!(e.orig() instanceof IndexedVertex) || !(e1.orig() instanceof IndexedVertex) || !(e2.orig() instanceof IndexedVertex)) continue;
+                int i0 = ((IndexedVertex) e.orig()).index, i1 = ((IndexedVertex) e1.orig()).index, i2 = ((IndexedVertex) e2.orig()).index;
+                if (i0 > i1 || i0 > i2) continue;
+                double ax = pts[2 * i0], ay = pts[2 * i0 + 1];
+                double area2 = (pts[2 * i1] - ax) * (pts[2 * i2 + 1] - ay) - (pts[2 * i2] - ax) * (pts[2 * i1 + 1] - ay);
+                // skip slivers of collinear boundary points
+                if (Math.abs(area2) < 1e-12 * s * s) continue;
+                centroid.x = (ax + pts[2 * i1] + pts[2 * i2]) / 3;
+                centroid.y = (ay + pts[2 * i1 + 1] + pts[2 * i2 + 1]) / 3;
+                if (inside.locate(centroid) != Location.INTERIOR) continue;
+                boolean ccw = area2 > 0;
+                if (count + 3 > tri.length) tri = Arrays.copyOf(tri, tri.length * 2);
+                tri[count] = i0;
+                tri[count + 1] = ccw != clockwise ? i1 : i2;
+                tri[count + 2] = ccw != clockwise ? i2 : i1;
+                count += 3;
+            }
+        }
+        return new PieceTriangulator(pts, Arrays.copyOf(tri, count));
     }
 }

@@ -76,6 +76,17 @@ final class RenderTarget implements AutoCloseable {
      * @return dest
      */
     BufferedImage readInto(BufferedImage dest) {
+        readInto(((DataBufferInt) dest.getRaster().getDataBuffer()).getData());
+        return dest;
+    }
+
+    /**
+     * Resolves the samples and copies the frame into packed ARGB ints, top row first.
+     *
+     * @param argb at least width*height ints
+     * @return argb
+     */
+    int[] readInto(int[] argb) {
         glBindFramebuffer(GL_READ_FRAMEBUFFER, drawFbo);
         glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolveFbo);
         glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
@@ -83,10 +94,9 @@ final class RenderTarget implements AutoCloseable {
         glPixelStorei(GL_PACK_ALIGNMENT, 4);
         glReadPixels(0, 0, width, height, GL_BGRA, GL_UNSIGNED_INT_8_8_8_8_REV, pixels);
         glBindFramebuffer(GL_FRAMEBUFFER, 0);
-        int[] argb = ((DataBufferInt) dest.getRaster().getDataBuffer()).getData();
         // GL rows run bottom-up, image rows top-down
         for (int y = 0; y < height; y++) pixels.get((height - 1 - y) * width, argb, y * width, width);
-        return dest;
+        return argb;
     }
 
     @Override

@@ -191,6 +191,25 @@ public final class Renderer implements AutoCloseable {
     }
 
     /**
+     * Draws a frame into packed ints and waits for it (for code that has no use for images, such as
+     * benchmarks and pixel checks).
+     *
+     * @param camera the camera
+     * @param width  pixels
+     * @param height pixels
+     * @param argb   at least width*height ints; receives {@code 0xAARRGGBB}, top row first
+     * @return argb
+     */
+    public int[] renderArgb(Camera camera, int width, int height, int[] argb) {
+        if (argb.length < width * height) throw new IllegalArgumentException("need " + width * height + " ints, got " + argb.length);
+        camera.update(width, height);
+        return gl.submit(() -> {
+            sync();
+            return scene.draw(camera, width, height, argb);
+        }).join();
+    }
+
+    /**
      * Draws a frame into a new image and waits for it (for PNG capture).
      *
      * @param camera the camera

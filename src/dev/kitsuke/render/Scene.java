@@ -130,14 +130,33 @@ final class Scene implements AutoCloseable {
     }
 
     /**
-     * Draws a frame and reads it back.
+     * Draws a frame and reads it back into an image.
      *
      * @param camera the camera, {@link Camera#update updated} to the size of dest
      * @param dest   the image to fill
      * @return dest
      */
     BufferedImage draw(Camera camera, BufferedImage dest) {
-        target.bind(dest.getWidth(), dest.getHeight());
+        draw(camera, dest.getWidth(), dest.getHeight());
+        return target.readInto(dest);
+    }
+
+    /**
+     * Draws a frame and reads it back as packed ARGB.
+     *
+     * @param camera the camera, updated to the size given
+     * @param width  pixels
+     * @param height pixels
+     * @param argb   at least width*height ints
+     * @return argb
+     */
+    int[] draw(Camera camera, int width, int height, int[] argb) {
+        draw(camera, width, height);
+        return target.readInto(argb);
+    }
+
+    private void draw(Camera camera, int width, int height) {
+        target.bind(width, height);
         glClearColor(((Palette.BACKGROUND_3D >> 16) & 0xFF) / 255f, ((Palette.BACKGROUND_3D >> 8) & 0xFF) / 255f,
                 (Palette.BACKGROUND_3D & 0xFF) / 255f, 1f);
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -205,7 +224,6 @@ final class Scene implements AutoCloseable {
         drawOverlay();
         glDisable(GL_BLEND);
         glUseProgram(0);
-        return target.readInto(dest);
     }
 
     private void drawOverlay() {

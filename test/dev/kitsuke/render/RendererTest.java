@@ -191,6 +191,9 @@ class RendererTest {
         BufferedImage front = renderer.renderImage(camera(bounds, ViewPreset.FRONT), W, H);
         BufferedImage back = renderer.renderImage(camera(bounds, ViewPreset.BACK), W, H);
         int cf = rgb(front, W / 2, H / 2), cb = rgb(back, W / 2, H / 2);
+        // the int[] path gives the very same pixels as the image path
+        int[] argb = renderer.renderArgb(camera(bounds, ViewPreset.FRONT), W, H, new int[W * H]);
+        assertThat(argb).containsExactly(front.getRGB(0, 0, W, H, null, 0, W));
         assertThat(bluish(cf)).as("front %06x", cf).isTrue();
         assertThat(orangeish(cb)).as("back %06x", cb).isTrue();
     }

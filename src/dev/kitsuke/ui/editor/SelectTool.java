@@ -24,6 +24,7 @@ public final class SelectTool extends PatternTool {
     private double anchorX, anchorY;
     private boolean moving;
     private Rectangle2D.Double band;
+    private int hover = -1;
 
     /** @param ctx the editor */
     public SelectTool(EditorContext ctx) {
@@ -149,6 +150,15 @@ public final class SelectTool extends PatternTool {
     }
 
     @Override
+    public void moved(MouseEvent e, Point2D p) {
+        int h = HitTester.pieceAt(ctx.document().pattern(), p.getX(), p.getY());
+        if (h != hover) {
+            hover = h;
+            ctx.repaint();
+        }
+    }
+
+    @Override
     public boolean cancel() {
         if (start == null) return false;
         start = null;
@@ -161,6 +171,12 @@ public final class SelectTool extends PatternTool {
 
     @Override
     public void paint(Graphics2D g, ViewTransform view) {
+        Pattern pat = ctx.pattern();
+        if (band == null && start == null && hover >= 0 && hover < pat.pieces().size() && !ctx.selection().hasPiece(hover)) {
+            g.setColor(EditorStyle.alpha(EditorStyle.SELECTION, 130));
+            g.setStroke(new BasicStroke(2f));
+            g.draw(view.toScreen().createTransformedShape(HitTester.layoutPath(pat.pieces().get(hover))));
+        }
         if (band == null) return;
         Rectangle2D r = view.toScreen().createTransformedShape(band).getBounds2D();
         g.setColor(EditorStyle.alpha(EditorStyle.SELECTION, 40));

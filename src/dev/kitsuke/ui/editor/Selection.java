@@ -18,7 +18,14 @@ public record Selection(List<Integer> pieces, int point, int seam, int stroke) {
     /** Nothing selected. */
     public static final Selection NONE = new Selection(List.of(), -1, -1, -1);
 
-    /** Copies and sorts the piece indices. */
+    /**
+     * Copies and sorts the piece indices.
+     *
+     * @param pieces selected piece indices
+     * @param point  selected outline vertex, or -1
+     * @param seam   selected seam, or -1
+     * @param stroke selected stroke, or -1
+     */
     public Selection {
         pieces = List.copyOf(new TreeSet<>(pieces));
     }

@@ -25,8 +25,7 @@ public final class Body {
     /** #F*9 corners of each triangle, in the mesh's order. */
     final float[] triPos;
     final Bvh bvh;
-    private volatile float[] clearance;
-    private volatile EdgeRises edgeRises;
+    private volatile TrackerTables trackerTables;
 
     /**
      * Builds the BVH, topology and normals.
@@ -289,36 +288,20 @@ public final class Body {
     }
 
     /**
-     * How far each triangle's edge neighbours leave its plane, for {@link SurfaceTracker} (see
-     * {@link EdgeRises}); computed on first use.
+     * The packed per-triangle tables of {@link SurfaceTracker} (see {@link TrackerTables}), with the
+     * clearance radii; computed on first use, once per body.
      *
-     * @return the rises and altitudes
+     * @return the tables
      */
-    EdgeRises edgeRises() {
-        EdgeRises e = edgeRises;
-        if (e == null) {
+    TrackerTables trackerTables() {
+        TrackerTables t = trackerTables;
+        if (t == null) {
             synchronized (this) {
-                e = edgeRises;
-                if (e == null) edgeRises = e = new EdgeRises(this);
+                t = trackerTables;
+                if (t == null) trackerTables = t = new TrackerTables(this, MedialBalls.radii(this, vertexPseudoNormals));
             }
         }
-        return e;
+        return t;
     }
 
-    /**
-     * Per-vertex clearance for {@link SurfaceTracker}: radii of the largest empty balls touching the
-     * surface at each vertex on its outer and inner side; computed on first use.
-     *
-     * @return #V*2: outer radius, inner radius
-     */
-    float[] clearance() {
-        float[] c = clearance;
-        if (c == null) {
-            synchronized (this) {
-                c = clearance;
-                if (c == null) clearance = c = MedialBalls.radii(this, vertexPseudoNormals);
-            }
-        }
-        return c;
-    }
 }

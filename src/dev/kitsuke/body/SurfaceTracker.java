@@ -7,13 +7,18 @@ package dev.kitsuke.body;
  * vertex, that holds the current nearest point), which costs a few triangle tests when the cloth
  * moved a little.
  * <p>
- * A walk ends in a local minimum of the distance, which need not be the global one: in a concave
- * region, or across a thin limb or a crease, another part of the body can be nearer. The walk's
- * answer is trusted only when the point lies within {@link #TRUST} of the clearance at the triangle's
- * corners (the radius of the largest empty ball touching the surface there, on the point's side;
- * see {@link MedialBalls}): within that ball no other part of the surface can be nearer. Otherwise,
- * and when the walk takes more than {@link #MAX_STEPS} steps (the point jumped far), the exact BVH
- * query runs, seeded with the walk's result so it prunes at once.
+ * A walk ends in a local minimum of the distance, which need not be the global one. Two things make
+ * it trustworthy. Near the minimum, the discrete surface is bumpy (non-planar quads, creases): a
+ * neighbour can be nearer though the walk stopped, so the walk goes on to the neighbours that can be
+ * (those rising steeply enough toward the point, by {@link TrackerTables}; at an edge or corner, the
+ * fans there). Far from it, another part of the body (the other side of a thin limb, a fold, the
+ * opposite wall of a concave region) can be nearer: the answer is trusted only when the point lies
+ * within {@link #TRUST} of the clearance at the triangle's corners (the radius of the largest ball
+ * touching the surface there, on the point's side, that holds nothing but the corner's own fan; see
+ * {@link MedialBalls}). Otherwise, and when the walk takes more than {@link #MAX_STEPS} steps (the
+ * point jumped), the exact BVH query answers, seeded with the walk's result so it prunes at once.
+ * Over the benchmark's motion ({@code bench.TrackerBenchmark}) 99.96% of tracked points equal the
+ * exact nearest point within 1e-6 m, with under 1% of queries falling back.
  * <p>
  * Stateless between calls: the tracked state lives in the caller's arrays (a cloth state), so
  * snapshots and refinement can copy it. One tracker per thread (it keeps one scratch point).
@@ -35,11 +40,7 @@ public final class SurfaceTracker {
     private final int[] neighbors;
     private final int[] vertexTriStart;
     private final int[] vertexTris;
-    private final float[] clearance;
-    private final float[] faceNormals;
-    private final double[] faceOffsets;
-    private final float[] rises;
-    private final float[] altitudes;
+    private final float[] table;
     private final int triangleCount;
     private final SurfacePoint s = new SurfacePoint();
 
@@ -52,12 +53,7 @@ public final class SurfaceTracker {
         neighbors = body.topology().triNeighbors;
         vertexTriStart = body.topology().vertexTriStart;
         vertexTris = body.topology().vertexTris;
-        clearance = body.clearance();
-        faceNormals = body.faceNormals();
-        faceOffsets = body.faceOffsets();
-        EdgeRises er = body.edgeRises();
-        rises = er.rises;
-        altitudes = er.altitudes;
+        table = body.trackerTables().table;
         triangleCount = body.mesh().triangleCount();
     }
 
@@ -134,7 +130,7 @@ public final class SurfaceTracker {
     /**
      * Greedy descent over adjacent triangles to a local minimum of the distance, and on from there
      * while a neighbour is nearer: at a minimum inside a face, those of the three triangles across its
-     * edges that rise enough toward the query to be nearer ({@link EdgeRises}); at a
+     * edges that rise steeply enough toward the query to be nearer ({@link TrackerTables}); at a
      * minimum on an edge, the triangle across it and the fans at both ends; at a corner, its fan.
      * (Scanning the corner fans of a face minimum too would catch the last few in ten thousand that
      * a crease meeting the face at a corner only makes nearer, at four times the cost.) False when it
@@ -169,13 +165,15 @@ public final class SurfaceTracker {
 
     /**
      * Tries the neighbours across triangle t's edges that can be nearer than its interior nearest
-     * point: the one across the edge opposite corner k is skipped when delta^2 &gt;= 2 d h, with delta
-     * the point's distance from that edge and h the neighbour's rise toward the query ({@link EdgeRises}).
+     * point: the one across the edge opposite corner k is skipped when delta &gt;= d m, with delta the
+     * point's distance from that edge and m the neighbour's slope toward the query ({@link TrackerTables}).
      * True when one was nearer.
      */
     private boolean acrossEdges(int t, double px, double py, double pz) {
         SurfacePoint s = this.s;
-        double h = px * faceNormals[3 * t] + py * faceNormals[3 * t + 1] + pz * faceNormals[3 * t + 2] - faceOffsets[t];
+        float[] tb = table;
+        int o = TrackerTables.STRIDE * t;
+        double h = px * tb[o] + py * tb[o + 1] + pz * tb[o + 2] - tb[o + TrackerTables.OFFSET];
         int side = h >= 0 ? 0 : 1;
         double bu = s.bu, bv = s.bv, d2 = s.bestD2;
         boolean moved = false;
@@ -183,9 +181,9 @@ public final class SurfaceTracker {
             int g = neighbors[3 * t + k];
             if (g < 0) continue;
             double lambda = k == 0 ? 1 - bu - bv : k == 1 ? bu : bv;
-            double delta = lambda * altitudes[3 * t + k], dd = delta * delta, rise = 2 * rises[6 * t + 2 * k + side];
-            // delta^4 >= 4 d^2 h^2, without the square root
-            if (dd * dd >= rise * rise * d2) continue;
+            double delta = lambda * tb[o + TrackerTables.ALTITUDE + k], m = tb[o + TrackerTables.SLOPE + 2 * k + side];
+            // nearer only when delta < d m
+            if (delta * delta >= d2 * m * m) continue;
             if (tryTriangle(g, px, py, pz)) moved = true;
         }
         return moved;
@@ -204,8 +202,11 @@ public final class SurfaceTracker {
     /** Takes triangle g as the candidate when it is strictly nearer. */
     private boolean tryTriangle(int g, double px, double py, double pz) {
         // the distance to g's plane bounds the distance to g from below: a cheap rejection
-        double h = px * faceNormals[3 * g] + py * faceNormals[3 * g + 1] + pz * faceNormals[3 * g + 2] - faceOffsets[g];
-        if (h * h >= s.bestD2) return false;
+        int o = TrackerTables.STRIDE * g;
+        double h = px * table[o] + py * table[o + 1] + pz * table[o + 2] - table[o + TrackerTables.OFFSET];
+        // less the float plane offset's rounding (half an ulp of 2), so the bound stays below the distance
+        h = Math.abs(h) - 2.5e-7;
+        if (h > 0 && h * h >= s.bestD2) return false;
         double d2 = body.closestOn(g, px, py, pz, s);
         if (!(d2 < s.bestD2)) return false;
         s.bestD2 = d2;
@@ -218,11 +219,7 @@ public final class SurfaceTracker {
 
     /** Whether the walk's point lies well within the empty balls at its triangle's corners. */
     private boolean trusted(float px, float py, float pz) {
-        int side = s.outside(px, py, pz) ? 0 : 1;
-        int o = 3 * s.tri;
-        float r = Math.min(clearance[2 * bodyTri[o] + side],
-                Math.min(clearance[2 * bodyTri[o + 1] + side], clearance[2 * bodyTri[o + 2] + side]));
-        return s.distance <= TRUST * r;
+        return s.distance <= table[TrackerTables.STRIDE * s.tri + TrackerTables.TRUSTED + (s.outside(px, py, pz) ? 0 : 1)];
     }
 
     private void write(int i, int[] tri, float[] closest, float[] normal) {

@@ -60,6 +60,29 @@ class SurfaceTrackerTest {
     }
 
     @Test
+    void theSameInputsGiveBitIdenticalTracks() {
+        Body a = TestBodies.defaultBody();
+        Body b = new Body(a.mesh());
+        int[][] tris = new int[2][];
+        float[][] points = new float[2][];
+        int k = 0;
+        for (Body body : new Body[] {a, b}) {
+            TorsoCloud cloud = TorsoCloud.around(body, 500, 10, 9);
+            SurfaceTracker tracker = new SurfaceTracker(body);
+            int[] tri = new int[500];
+            float[] closest = new float[1500];
+            float[] normal = new float[1500];
+            tracker.init(cloud.at(0), 500, tri, closest, normal);
+            for (int step = 1; step < 25; step++) tracker.update(cloud.at(step), 500, tri, closest, normal);
+            tris[k] = tri;
+            points[k++] = closest;
+        }
+        assertThat(tris[1]).isEqualTo(tris[0]);
+        assertThat(points[1]).isEqualTo(points[0]);
+        assertThat(b.trackerTables().table).isEqualTo(a.trackerTables().table);
+    }
+
+    @Test
     void jumpsFallBackToTheExactQuery() {
         Body body = TestBodies.defaultBody();
         SurfaceTracker tracker = new SurfaceTracker(body);

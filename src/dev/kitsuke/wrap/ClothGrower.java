@@ -37,11 +37,6 @@ public final class ClothGrower {
         boolean ring(boolean[] placedTri, boolean[] placedVertex, int placed);
     }
 
-    /** Fraction of the placed cloth's bend that a new triangle keeps (growth from the cloth). */
-    public static final double CURVATURE_KEPT = 0.9;
-    /** Largest bend a new triangle takes from its neighbour (radians). */
-    public static final double MAX_BEND = Math.toRadians(45);
-
     private ClothGrower() {
     }
 
@@ -110,11 +105,8 @@ public final class ClothGrower {
             int ia = (k + 1) % 3, ib = (k + 2) % 3;
             int a = tri[3 * f + ia], b = tri[3 * f + ib], cv = tri[3 * f + k];
             if (placedVertex[cv]) return;
-            frontNormal(pos, tri, g, scratch);
-            double nx = scratch[0], ny = scratch[1], nz = scratch[2];
-            double bend = mode == GrowthMode.FROM_CLOTH ? CURVATURE_KEPT * neighbourBend(g, a, b, tri, topo, pos, placedTri, scratch) : 0;
             int d = tri[3 * g] + tri[3 * g + 1] + tri[3 * g + 2] - a - b;
-            unfold(pos, a, b, d, nx, ny, nz, bend, cornerUv, 6 * f, ia, ib, k, scratch);
+            unfold(pos, a, b, d, cornerUv, 6 * f, ia, ib, k, scratch);
             pos[3 * cv] = (float) scratch[0];
             pos[3 * cv + 1] = (float) scratch[1];
             pos[3 * cv + 2] = (float) scratch[2];
@@ -126,58 +118,13 @@ public final class ClothGrower {
     }
 
     /**
-     * How much the placed cloth bends at g: the mean signed dihedral angle between g and its placed
-     * neighbours across its edges other than AB (radians, positive where the cloth bends toward its
-     * back side, as cloth wrapped around a limb does), clamped to {@link #MAX_BEND}.
-     */
-    private static double neighbourBend(int g, int a, int b, int[] tri, MeshTopology topo, float[] pos, boolean[] placedTri, double[] scratch) {
-        frontNormal(pos, tri, g, scratch);
-        double gx = scratch[0], gy = scratch[1], gz = scratch[2];
-        double sum = 0;
-        int count = 0;
-        for (int k = 0; k < 3; k++) {
-            int p = tri[3 * g + (k + 1) % 3], q = tri[3 * g + (k + 2) % 3];
-            if ((p == a || p == b) && (q == a || q == b)) continue;
-            int h = topo.triNeighbors[3 * g + k];
-            if (h < 0 || !placedTri[h]) continue;
-            int r = tri[3 * h] + tri[3 * h + 1] + tri[3 * h + 2] - p - q;
-            frontNormal(pos, tri, h, scratch);
-            double cx = gy * scratch[2] - gz * scratch[1], cy = gz * scratch[0] - gx * scratch[2], cz = gx * scratch[1] - gy * scratch[0];
-            double angle = Math.atan2(Math.sqrt(cx * cx + cy * cy + cz * cz), gx * scratch[0] + gy * scratch[1] + gz * scratch[2]);
-            double below = (pos[3 * r] - pos[3 * p]) * gx + (pos[3 * r + 1] - pos[3 * p + 1]) * gy + (pos[3 * r + 2] - pos[3 * p + 2]) * gz;
-            sum += below < 0 ? angle : -angle;
-            count++;
-        }
-        double bend = count == 0 ? 0 : sum / count;
-        return Math.max(-MAX_BEND, Math.min(MAX_BEND, bend));
-    }
-
-    /** Unit front normal of triangle t (right-handed in its vertex order) into dest[0..2]; zero when degenerate. */
-    private static void frontNormal(float[] pos, int[] tri, int t, double[] dest) {
-        int a = 3 * tri[3 * t], b = 3 * tri[3 * t + 1], c = 3 * tri[3 * t + 2];
-        double ux = pos[b] - pos[a], uy = pos[b + 1] - pos[a + 1], uz = pos[b + 2] - pos[a + 2];
-        double vx = pos[c] - pos[a], vy = pos[c + 1] - pos[a + 1], vz = pos[c + 2] - pos[a + 2];
-        double nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
-        double l = Math.sqrt(nx * nx + ny * ny + nz * nz);
-        double inv = l > 0 ? 1 / l : 0;
-        dest[0] = nx * inv;
-        dest[1] = ny * inv;
-        dest[2] = nz * inv;
-    }
-
-    /**
-     * Where the rest triangle's corner C goes when the triangle is unfolded about AB out of the plane of
-     * the placed triangle ABD, on the far side from D, turned by {@code bend} about AB toward ABD's back
-     * side (0: flat, the plane of ABD continued).
+     * Where the rest triangle's corner C goes when the triangle is unfolded about AB into the plane of
+     * the placed triangle ABD, on the far side from D (the cloth continued flat, like paper).
      *
      * @param pos  #V*3 positions of A, B, D
      * @param a    vertex A
      * @param b    vertex B
      * @param d    vertex D (the placed neighbour's third vertex)
-     * @param nx   unit front normal of ABD, x
-     * @param ny   y
-     * @param nz   z
-     * @param bend turn about AB toward the back side (radians)
      * @param uv   rest corner coordinates, #F*6
      * @param base 6*f, the triangle's offset into {@code uv}
      * @param ia   corner of A
@@ -186,8 +133,7 @@ public final class ClothGrower {
      * @param dest at least 3 doubles, receives C
      * @return dest
      */
-    static double[] unfold(float[] pos, int a, int b, int d, double nx, double ny, double nz, double bend,
-                           float[] uv, int base, int ia, int ib, int ic, double[] dest) {
+    static double[] unfold(float[] pos, int a, int b, int d, float[] uv, int base, int ia, int ib, int ic, double[] dest) {
         double ux = uv[base + 2 * ib] - uv[base + 2 * ia], uy = uv[base + 2 * ib + 1] - uv[base + 2 * ia + 1];
         double wx = uv[base + 2 * ic] - uv[base + 2 * ia], wy = uv[base + 2 * ic + 1] - uv[base + 2 * ia + 1];
         double rest2 = ux * ux + uy * uy;
@@ -196,9 +142,9 @@ public final class ClothGrower {
         double ax = pos[3 * a], ay = pos[3 * a + 1], az = pos[3 * a + 2];
         double ex = pos[3 * b] - ax, ey = pos[3 * b + 1] - ay, ez = pos[3 * b + 2] - az;
         double dx = pos[3 * d] - ax, dy = pos[3 * d + 1] - ay, dz = pos[3 * d + 2] - az;
-        // the in-plane direction perpendicular to AB, away from D
-        double mx = ey * dz - ez * dy, my = ez * dx - ex * dz, mz = ex * dy - ey * dx;
-        double qx = my * ez - mz * ey, qy = mz * ex - mx * ez, qz = mx * ey - my * ex;
+        // normal of ABD, then the in-plane direction perpendicular to AB, away from D
+        double nx = ey * dz - ez * dy, ny = ez * dx - ex * dz, nz = ex * dy - ey * dx;
+        double qx = ny * ez - nz * ey, qy = nz * ex - nx * ez, qz = nx * ey - ny * ex;
         double ql = Math.sqrt(qx * qx + qy * qy + qz * qz);
         if (ql < 1e-18) {
             // D lies on AB: no plane to unfold out of; continue along any perpendicular
@@ -212,10 +158,9 @@ public final class ClothGrower {
         qx *= side / ql;
         qy *= side / ql;
         qz *= side / ql;
-        double co = Math.cos(bend) * height, si = Math.sin(bend) * height;
-        dest[0] = ax + along * ex + co * qx - si * nx;
-        dest[1] = ay + along * ey + co * qy - si * ny;
-        dest[2] = az + along * ez + co * qz - si * nz;
+        dest[0] = ax + along * ex + height * qx;
+        dest[1] = ay + along * ey + height * qy;
+        dest[2] = az + along * ez + height * qz;
         return dest;
     }
 

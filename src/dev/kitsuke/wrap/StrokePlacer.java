@@ -13,8 +13,9 @@ import org.locationtech.jts.linearref.LengthIndexedLine;
  * Places the triangles under a pattern stroke along its body stroke (PAPER.md A1 step 2).
  * <p>
  * A pattern point at arc length s and signed offset t from the 2D stroke goes to the body point at
- * the same fraction of the 3D stroke's length, offset by t perpendicular to the stroke in the
- * surface's tangent plane, then onto the surface at the cloth offset. The pattern's left side (seen
+ * arc length s of the 3D stroke, offset by t perpendicular to the stroke in the surface's tangent
+ * plane, then onto the surface at the cloth offset. Arc length is kept, not rescaled, so the band is
+ * placed unstretched; where one stroke is longer than the other, the band ends with the shorter. The pattern's left side (seen
  * from the piece's front) maps to the body stroke's left side seen from outside, so the front faces out.
  */
 public final class StrokePlacer {
@@ -45,7 +46,7 @@ public final class StrokePlacer {
         LineString line = GEOMETRY.createLineString(pts);
         LengthIndexedLine indexed = new LengthIndexedLine(line);
         double length2 = line.getLength();
-        double scale = onBody.length() / length2;
+        double length3 = onBody.length();
         int piece = stroke.piece();
         int[] tri = mesh.tri();
         float[] uv = mesh.cornerUv();
@@ -60,14 +61,14 @@ public final class StrokePlacer {
             double front = Math.signum(mesh.restSignedArea(f));
             boolean inBand = true;
             for (int k = 0; k < 3 && inBand; k++) {
-                inBand = offsetFrom(indexed, length2, uv[6 * f + 2 * k], uv[6 * f + 2 * k + 1], front, st) <= band;
+                inBand = offsetFrom(indexed, length2, uv[6 * f + 2 * k], uv[6 * f + 2 * k + 1], front, st) <= band && st[0] <= length3;
             }
             if (!inBand) continue;
             for (int k = 0; k < 3; k++) {
                 int v = tri[3 * f + k];
                 if (placedVertex[v]) continue;
                 offsetFrom(indexed, length2, uv[6 * f + 2 * k], uv[6 * f + 2 * k + 1], front, st);
-                onBody.frame(st[0] * scale, frame);
+                onBody.frame(st[0], frame);
                 // binormal = normal x tangent: the stroke's left seen from outside
                 double bx = frame[7] * frame[5] - frame[8] * frame[4];
                 double by = frame[8] * frame[3] - frame[6] * frame[5];

@@ -15,17 +15,40 @@ import java.util.List;
  * @param bodyStrokes     body stroke k at index k: #Q*3 raw points, each taken to the nearest surface point
  * @param edgeLength      target cloth edge length (metres)
  * @param growth          how the garment grows from the cloth placed under the strokes
+ * @param clearance       height above the body at which the garment is placed and grown (metres, at
+ *                        least the cloth offset); relaxation then lets it settle
  * @param params          relaxation weights
  * @param relaxIterations relaxation iterations after growth
  */
 public record WrapRequest(Body body, BoneSet bones, Pattern pattern, List<float[]> bodyStrokes, double edgeLength,
-                          GrowthMode growth, RelaxParams params, int relaxIterations) {
+                          GrowthMode growth, double clearance, RelaxParams params, int relaxIterations) {
     /** Relaxation iterations after growth unless a request says otherwise. */
     public static final int DEFAULT_RELAX_ITERATIONS = 200;
+    /**
+     * Default clearance: a garment with ease is wider than the body, and laid on the surface its ease
+     * would overlap itself; 1.5 cm of clearance adds about 9 cm of girth, the ease of a loose T-shirt.
+     */
+    public static final double DEFAULT_CLEARANCE = 0.015;
+    /**
+     * Default gravity step while wrapping: small against the stretch phase, so the garment settles
+     * without sagging (the relaxation moves positions directly; a large step stretches the cloth).
+     */
+    public static final float DEFAULT_GRAVITY_STEP = 2e-5f;
 
     /**
-     * A request with the defaults: growth from the cloth, default weights, {@value #DEFAULT_RELAX_ITERATIONS}
-     * iterations.
+     * Checks the values.
+     *
+     * @throws IllegalArgumentException when a length or count is out of range
+     */
+    public WrapRequest {
+        if (!(edgeLength > 0)) throw new IllegalArgumentException("edge length must be > 0, not " + edgeLength);
+        if (!(clearance >= 0 && clearance < 0.2)) throw new IllegalArgumentException("clearance must lie in [0, 0.2) m, not " + clearance);
+        if (relaxIterations < 0) throw new IllegalArgumentException("relaxation iterations must be >= 0, not " + relaxIterations);
+    }
+
+    /**
+     * A request with the defaults: growth along the body at {@link #DEFAULT_CLEARANCE}, default weights
+     * with full stiffness and {@link #DEFAULT_GRAVITY_STEP}, {@value #DEFAULT_RELAX_ITERATIONS} iterations.
      *
      * @param body        the body
      * @param bones       its bones
@@ -35,8 +58,8 @@ public record WrapRequest(Body body, BoneSet bones, Pattern pattern, List<float[
      * @return the request
      */
     public static WrapRequest of(Body body, BoneSet bones, Pattern pattern, List<float[]> bodyStrokes, double edgeLength) {
-        return new WrapRequest(body, bones, pattern, bodyStrokes, edgeLength, GrowthMode.FROM_CLOTH, RelaxParams.defaults(),
-                DEFAULT_RELAX_ITERATIONS);
+        return new WrapRequest(body, bones, pattern, bodyStrokes, edgeLength, GrowthMode.ALONG_BODY, DEFAULT_CLEARANCE,
+                RelaxParams.defaults().withStiffness(1f).withGravityStep(DEFAULT_GRAVITY_STEP), DEFAULT_RELAX_ITERATIONS);
     }
 
     /**
@@ -44,7 +67,23 @@ public record WrapRequest(Body body, BoneSet bones, Pattern pattern, List<float[
      * @return a copy growing that way
      */
     public WrapRequest withGrowth(GrowthMode mode) {
-        return new WrapRequest(body, bones, pattern, bodyStrokes, edgeLength, mode, params, relaxIterations);
+        return new WrapRequest(body, bones, pattern, bodyStrokes, edgeLength, mode, clearance, params, relaxIterations);
+    }
+
+    /**
+     * @param params relaxation weights
+     * @return a copy relaxing with them
+     */
+    public WrapRequest withParams(RelaxParams params) {
+        return new WrapRequest(body, bones, pattern, bodyStrokes, edgeLength, growth, clearance, params, relaxIterations);
+    }
+
+    /**
+     * @param metres clearance above the body while placing and growing
+     * @return a copy with that clearance
+     */
+    public WrapRequest withClearance(double metres) {
+        return new WrapRequest(body, bones, pattern, bodyStrokes, edgeLength, growth, metres, params, relaxIterations);
     }
 
     /**
@@ -52,6 +91,6 @@ public record WrapRequest(Body body, BoneSet bones, Pattern pattern, List<float[
      * @return a copy with that many
      */
     public WrapRequest withRelaxIterations(int iterations) {
-        return new WrapRequest(body, bones, pattern, bodyStrokes, edgeLength, growth, params, iterations);
+        return new WrapRequest(body, bones, pattern, bodyStrokes, edgeLength, growth, clearance, params, iterations);
     }
 }

@@ -67,7 +67,7 @@ public final class Wrapper {
         int nv = model.vertexCount, nf = model.triangleCount();
         boolean[] placedVertex = new boolean[nv];
         boolean[] placedTri = new boolean[nf];
-        float offset = request.params().clothOffset();
+        float offset = (float) Math.max(request.params().clothOffset(), request.clearance());
         for (int k = 0; k < onBody.size(); k++) {
             Stroke2D s = pattern.strokes().get(k);
             int placed = StrokePlacer.place(mesh, s, onBody.get(k), body, BAND_EDGES * request.edgeLength(), offset,
@@ -80,10 +80,9 @@ public final class Wrapper {
         if (!listener.progress("placing", 0.05, state.pos, placedTri)) throw new CancellationException();
 
         Relaxer relaxer = new Relaxer(model, body, request.bones(), request.params());
-        grow(request, model, state, relaxer, placedVertex, placedTri, listener);
+        grow(request, mesh, model, state, relaxer, placedVertex, placedTri, listener);
 
         // everything placed: relax the whole garment under gravity
-        relaxer.setActive(null, null);
         int iterations = request.relaxIterations();
         for (int done = 0; done < iterations; ) {
             int step = Math.min(10, iterations - done);
@@ -95,11 +94,54 @@ public final class Wrapper {
         return new WrapResult(mesh, model, state, quality, (System.nanoTime() - start) / 1_000_000);
     }
 
-    /** Grows from the placed triangles; unplaced vertices are held still while the placed part relaxes. */
-    private static void grow(WrapRequest request, ClothModel model, ClothState state, Relaxer relaxer,
+    /**
+     * Grows the garment in two phases: first every stroked piece on its own from its strokes (the
+     * seams cut open), then, with the seams welded at the mean of their sides, the pieces without
+     * strokes out through their seams.
+     */
+    private static void grow(WrapRequest request, PatternMesh mesh, ClothModel model, ClothState state, Relaxer relaxer,
                              boolean[] placedVertex, boolean[] placedTri, WrapListener listener) {
+        int nv = model.vertexCount, nf = model.triangleCount();
+        SeamSplit split = SeamSplit.of(model.tri, model.restUv, mesh.triPiece());
+        int nc = split.copyCount();
+        ClothModel splitModel = ClothModel.builder().triangles(split.tri).restCorners(model.restUv).vertexCount(nc).build();
+        ClothState splitState = new ClothState(nc);
+        boolean[] placedCopy = new boolean[nc];
+        for (int c = 0; c < 3 * nf; c++) {
+            if (!placedTri[c / 3]) continue;
+            int copy = split.tri[c], v = model.tri[c];
+            System.arraycopy(state.pos, 3 * v, splitState.pos, 3 * copy, 3);
+            placedCopy[copy] = true;
+        }
+        Relaxer splitRelaxer = new Relaxer(splitModel, request.body(), request.bones(), request.params());
+        growPhase(request, splitModel, splitState, splitRelaxer, placedCopy, placedTri, listener, 0.05, 0.3);
+
+        // sew: each welded vertex at the mean of its placed copies
+        int[] count = new int[nv];
+        Arrays.fill(state.pos, 0);
+        for (int c = 0; c < nc; c++) {
+            if (!placedCopy[c]) continue;
+            int v = split.vertexOf[c];
+            for (int k = 0; k < 3; k++) state.pos[3 * v + k] += splitState.pos[3 * c + k];
+            count[v]++;
+        }
+        for (int v = 0; v < nv; v++) {
+            placedVertex[v] = count[v] > 0;
+            for (int k = 0; k < 3 && count[v] > 1; k++) state.pos[3 * v + k] /= count[v];
+        }
+        growPhase(request, model, state, relaxer, placedVertex, placedTri, listener, 0.35, 0.15);
+        for (int v = 0; v < nv; v++) {
+            if (!placedVertex[v]) {
+                throw new BadInputException("pattern", "part of the garment is joined to no stroked piece by a seam: sew it or draw a stroke on it");
+            }
+        }
+    }
+
+    /** One phase of growth; vertices not yet placed are held still while the placed part relaxes. */
+    private static void growPhase(WrapRequest request, ClothModel model, ClothState state, Relaxer relaxer, boolean[] placedVertex,
+                                  boolean[] placedTri, WrapListener listener, double from, double span) {
         Body body = request.body();
-        float offset = request.params().clothOffset();
+        float offset = (float) Math.max(request.params().clothOffset(), request.clearance());
         int nv = model.vertexCount, nf = model.triangleCount();
         SurfacePoint sp = new SurfacePoint();
         ClothGrower.Projector projector = (pos, v, onto) -> {
@@ -116,17 +158,13 @@ public final class Wrapper {
             for (int v = 0; v < nv; v++) state.pinned[v] = !pvert[v];
             relaxer.setActive(ptri, pvert);
             relaxer.relax(state, RING_ITERATIONS);
-            return listener.progress("growing", 0.05 + 0.45 * placed / nf, state.pos, ptri);
+            return listener.progress("growing", from + span * placed / nf, state.pos, ptri);
         };
         int placed = ClothGrower.grow(model.tri, model.restUv, model.topology, state.pos, placedVertex, placedTri,
                 request.growth(), RING_EDGES * request.edgeLength(), projector, ring);
         Arrays.fill(state.pinned, false);
+        relaxer.setActive(null, null);
         if (placed < 0) throw new CancellationException();
-        for (int v = 0; v < nv; v++) {
-            if (!placedVertex[v]) {
-                throw new BadInputException("pattern", "part of the garment is joined to no stroked piece by a seam: sew it or draw a stroke on it");
-            }
-        }
     }
 
     private static boolean anyOf(boolean[] placedTri, PatternMesh mesh, int piece) {

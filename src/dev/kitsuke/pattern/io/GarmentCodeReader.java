@@ -16,10 +16,14 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.Arrays;
+import java.util.Comparator;
 import java.util.Iterator;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
+import org.locationtech.jts.geom.Coordinate;
+import org.locationtech.jts.geom.Geometry;
+import org.locationtech.jts.geom.GeometryFactory;
 
 /**
  * Reads a GarmentCode pattern specification ({@code *_specification.json}): panels become pieces, stitches
@@ -37,7 +41,8 @@ import java.util.Map;
  *     counter-clockwise seen from their outer sides meet end to start ({@code reversed}).</li>
  * </ul>
  * Pieces keep the file's panel order ({@code panel_order} when given) and are laid out as seen from the
- * front: panels at z >= 0 at their 3D x and y, those behind them moved to the right.
+ * front: panels at z >= 0 at their 3D x and y, moved sideways apart where they overlap, those behind
+ * them likewise and then moved to the right.
  */
 public final class GarmentCodeReader {
     private static final ObjectMapper JSON = new ObjectMapper();
@@ -286,17 +291,23 @@ public final class GarmentCodeReader {
         return Math.max(0, Math.min(1, Math.abs(t) < 1e-9 ? 0 : Math.abs(t - 1) < 1e-9 ? 1 : t));
     }
 
-    /** Front panels at their 3D x, y (and z rotation); panels behind them moved to the right. */
+    /**
+     * Front panels at their 3D x, y (and z rotation), each moved out sideways, 2 cm at a time, until it
+     * overlaps none placed before it (nearest the centre line first); panels behind moved to the right.
+     */
     private static List<Piece> layout(List<Panel> panels) {
+        for (Panel p : panels) {
+            Placement3D q = p.piece.placement3d().orElseThrow();
+            p.piece = p.piece.withLayout(q.tx(), q.ty(), Math.toRadians(q.rz()));
+        }
+        separate(panels, true);
+        separate(panels, false);
         double frontMaxX = -Double.MAX_VALUE, backMinX = Double.MAX_VALUE;
         double[] box = new double[4];
         for (Panel p : panels) {
-            Placement3D q = p.piece.placement3d().orElseThrow();
-            Piece placed = p.piece.withLayout(q.tx(), q.ty(), Math.toRadians(q.rz()));
-            layoutBounds(placed, box);
-            if (q.tz() >= 0) frontMaxX = Math.max(frontMaxX, box[2]);
+            layoutBounds(p.piece, box);
+            if (p.piece.placement3d().orElseThrow().tz() >= 0) frontMaxX = Math.max(frontMaxX, box[2]);
             else backMinX = Math.min(backMinX, box[0]);
-            p.piece = placed;
         }
         double shift = frontMaxX > -Double.MAX_VALUE && backMinX < Double.MAX_VALUE ? frontMaxX - backMinX + LAYOUT_GAP : 0;
         List<Piece> out = new ArrayList<>();
@@ -307,6 +318,41 @@ public final class GarmentCodeReader {
             out.add(q);
         }
         return out;
+    }
+
+    private static void separate(List<Panel> panels, boolean front) {
+        GeometryFactory gf = new GeometryFactory();
+        List<Panel> group = new ArrayList<>();
+        for (Panel p : panels) if ((p.piece.placement3d().orElseThrow().tz() >= 0) == front) group.add(p);
+        group.sort(Comparator.comparingDouble((Panel p) -> Math.abs(p.piece.tx())));
+        List<Geometry> placed = new ArrayList<>();
+        for (Panel p : group) {
+            double dir = p.piece.tx() >= 0 ? 1 : -1;
+            Geometry g = layoutPolygon(p.piece, gf);
+            for (int step = 0; step < 100 && overlaps(g, placed); step++) {
+                p.piece = p.piece.withLayout(p.piece.tx() + dir * 0.02, p.piece.ty(), p.piece.rotation());
+                g = layoutPolygon(p.piece, gf);
+            }
+            placed.add(g);
+        }
+    }
+
+    private static boolean overlaps(Geometry g, List<Geometry> placed) {
+        for (Geometry o : placed) if (g.intersects(o) && g.intersection(o).getArea() > 1e-6) return true;
+        return false;
+    }
+
+    private static Geometry layoutPolygon(Piece p, GeometryFactory gf) {
+        double[] xy = p.outline().densify(0.02, 8), l = new double[2];
+        for (int i = 0; i < xy.length; i += 2) {
+            p.toLayout(xy[i], xy[i + 1], l);
+            xy[i] = l[0];
+            xy[i + 1] = l[1];
+        }
+        Coordinate[] c = new Coordinate[xy.length / 2 + 1];
+        for (int i = 0; i < xy.length / 2; i++) c[i] = new Coordinate(xy[2 * i], xy[2 * i + 1]);
+        c[c.length - 1] = c[0].copy();
+        return gf.createPolygon(c);
     }
 
     private static void layoutBounds(Piece p, double[] box) {

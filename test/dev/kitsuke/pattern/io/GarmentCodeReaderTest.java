@@ -54,6 +54,22 @@ class GarmentCodeReaderTest {
         double[] d = front.placement3d().get().apply(front.outline().vertexX(2), front.outline().vertexY(2), new double[3]);
         assertThat(d[2]).isCloseTo(0.25, within(1e-9));
         assertThat(d[1]).isBetween(0.5, 1.5);
+        // laid out flat without overlaps
+        var gf = new org.locationtech.jts.geom.GeometryFactory();
+        java.util.List<org.locationtech.jts.geom.Geometry> polys = new java.util.ArrayList<>();
+        for (Piece piece : p.pieces()) {
+            double[] xy = piece.outline().densify(0.01, 8), l = new double[2];
+            org.locationtech.jts.geom.Coordinate[] c = new org.locationtech.jts.geom.Coordinate[xy.length / 2 + 1];
+            for (int i = 0; i < xy.length / 2; i++) {
+                piece.toLayout(xy[2 * i], xy[2 * i + 1], l);
+                c[i] = new org.locationtech.jts.geom.Coordinate(l[0], l[1]);
+            }
+            c[c.length - 1] = c[0];
+            polys.add(gf.createPolygon(c));
+        }
+        for (int i = 0; i < polys.size(); i++) {
+            for (int j = i + 1; j < polys.size(); j++) assertThat(polys.get(i).intersection(polys.get(j)).getArea()).isLessThan(1e-6);
+        }
     }
 
     @Test

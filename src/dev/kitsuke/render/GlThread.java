@@ -5,6 +5,7 @@ import java.util.concurrent.CompletableFuture;
 import java.util.concurrent.ExecutionException;
 import java.util.concurrent.ExecutorService;
 import java.util.concurrent.Executors;
+import java.util.concurrent.RejectedExecutionException;
 import java.util.concurrent.TimeUnit;
 
 /**
@@ -55,17 +56,21 @@ final class GlThread implements AutoCloseable {
      *
      * @param job the job; it may call GL
      * @param <T> its result type
-     * @return its result, when done
+     * @return its result, when done; fails when the thread is closed
      */
     <T> CompletableFuture<T> submit(Callable<T> job) {
         CompletableFuture<T> result = new CompletableFuture<>();
-        executor.execute(() -> {
-            try {
-                result.complete(job.call());
-            } catch (Throwable t) {
-                result.completeExceptionally(t);
-            }
-        });
+        try {
+            executor.execute(() -> {
+                try {
+                    result.complete(job.call());
+                } catch (Throwable t) {
+                    result.completeExceptionally(t);
+                }
+            });
+        } catch (RejectedExecutionException e) {
+            result.completeExceptionally(new IllegalStateException("the GL thread is closed"));
+        }
         return result;
     }
 
@@ -82,9 +87,10 @@ final class GlThread implements AutoCloseable {
         });
     }
 
-    /** Runs the jobs already submitted, closes the context on its thread, and stops the thread. */
+    /** Runs the jobs already submitted, closes the context on its thread, and stops the thread; again does nothing. */
     @Override
-    public void close() {
+    public synchronized void close() {
+        if (executor.isShutdown()) return;
         executor.execute(context::close);
         executor.shutdown();
         try {

@@ -258,7 +258,7 @@ public final class Renderer implements AutoCloseable {
         scene.setWireframe(wire);
     }
 
-    /** Frees the GPU resources and the context, after the frames already asked for. */
+    /** Frees the GPU resources and the context, after the frames already asked for; later frames fail. */
     @Override
     public void close() {
         gl.run(scene::close);

@@ -28,9 +28,9 @@ import javax.swing.SwingUtilities;
 
 /**
  * The 3D view: frames drawn offscreen by a {@link Renderer} and painted into this lightweight
- * panel. Left or right drag turns the scene (virtual trackball), middle drag or Shift+drag pans,
- * the wheel zooms; with the panel focused, F, B and S look from the front, back and side, R or Home
- * resets. Without OpenGL the panel says "3D view unavailable: <reason>" and the rest of the window
+ * panel. Left or right drag turns the scene (virtual trackball; left goes to the active
+ * {@link View3DTool} when there is one), middle drag or Shift+drag pans, the wheel zooms; with the
+ * panel focused, F, B and S look from the front, back and side, R or Home resets. Without OpenGL the panel says "3D view unavailable: <reason>" and the rest of the window
  * works as usual.
  * <p>
  * Frames are asked for on the event thread and drawn on the GL thread, one at a time: changes made
@@ -48,9 +48,11 @@ public final class View3DPanel extends JPanel {
     private transient BufferedImage shown;
     private transient BufferedImage drawing;
     private boolean inFlight;
+    private boolean disposed;
     private boolean dirty;
     private int lastX;
     private int lastY;
+    private transient View3DTool tool;
 
     private View3DPanel(Renderer renderer, String unavailable) {
         this.renderer = renderer;
@@ -104,6 +106,17 @@ public final class View3DPanel extends JPanel {
     /** @return the renderer, to hand it cloth and overlays; null when the 3D view is unavailable */
     public Renderer renderer() {
         return renderer;
+    }
+
+    /** @param next the tool that gets the left button from now on, or null to turn the view with it */
+    public void setTool(View3DTool next) {
+        tool = next;
+        repaint();
+    }
+
+    /** @return the active tool, or null */
+    public View3DTool tool() {
+        return tool;
     }
 
     /** @param painter drawn over every frame, after the painters added before it */
@@ -168,7 +181,7 @@ public final class View3DPanel extends JPanel {
 
     private void startFrame() {
         int w = getWidth(), h = getHeight();
-        if (renderer == null || w <= 0 || h <= 0) return;
+        if (renderer == null || disposed || w <= 0 || h <= 0) return;
         if (drawing == null || drawing.getWidth() != w || drawing.getHeight() != h) {
             drawing = new BufferedImage(w, h, BufferedImage.TYPE_INT_ARGB);
         }
@@ -177,6 +190,7 @@ public final class View3DPanel extends JPanel {
         dirty = false;
         renderer.render(frameCamera, drawing).whenComplete((image, failure) -> SwingUtilities.invokeLater(() -> {
             inFlight = false;
+            if (disposed) return;
             if (failure != null) {
                 Throwable cause = failure instanceof CompletionException && failure.getCause() != null ? failure.getCause() : failure;
                 System.err.println("3D frame failed: " + cause);
@@ -200,6 +214,7 @@ public final class View3DPanel extends JPanel {
             g2.setRenderingHint(RenderingHints.KEY_ANTIALIASING, RenderingHints.VALUE_ANTIALIAS_ON);
             g2.setRenderingHint(RenderingHints.KEY_TEXT_ANTIALIASING, RenderingHints.VALUE_TEXT_ANTIALIAS_ON);
             for (ViewPainter p : painters) p.paint(g2, shownCamera);
+            if (tool != null) tool.paint(g2, shownCamera);
             g2.dispose();
             return;
         }
@@ -226,12 +241,15 @@ public final class View3DPanel extends JPanel {
 
     /** Frees the renderer (when the window closes). */
     public void dispose() {
+        disposed = true;
         if (renderer != null) renderer.close();
     }
 
     /** Mouse navigation: trackball, pan, zoom. */
+    /** Mouse: the active tool gets the left button; right drag turns, middle or Shift drag pans, the wheel zooms. */
     private final class Navigation extends MouseAdapter {
         private boolean panning;
+        private boolean toTool;
 
         @Override
         public void mousePressed(MouseEvent e) {
@@ -240,10 +258,17 @@ public final class View3DPanel extends JPanel {
             lastX = e.getX();
             lastY = e.getY();
             panning = SwingUtilities.isMiddleMouseButton(e) || e.isShiftDown();
+            toTool = tool != null && !panning && SwingUtilities.isLeftMouseButton(e);
+            if (toTool) tool.pressed(e, camera);
         }
 
         @Override
         public void mouseDragged(MouseEvent e) {
+            camera.update(getWidth(), getHeight());
+            if (toTool) {
+                tool.dragged(e, camera);
+                return;
+            }
             if (panning) {
                 camera.pan(e.getX() - lastX, e.getY() - lastY);
             } else {
@@ -252,6 +277,17 @@ public final class View3DPanel extends JPanel {
             lastX = e.getX();
             lastY = e.getY();
             requestFrame();
+        }
+
+        @Override
+        public void mouseReleased(MouseEvent e) {
+            if (toTool) tool.released(e, camera.update(getWidth(), getHeight()));
+            toTool = false;
+        }
+
+        @Override
+        public void mouseMoved(MouseEvent e) {
+            if (tool != null) tool.moved(e, camera.update(getWidth(), getHeight()));
         }
 
         @Override

@@ -38,6 +38,7 @@ public final class DrawPieceTool extends PatternTool {
     private final List<Node> nodes = new ArrayList<>();
     private boolean pulling;
     private final Point2D.Double cursor = new Point2D.Double(Double.NaN, Double.NaN);
+    private Snapper.Kind cursorSnap = Snapper.Kind.NONE;
 
     /** @param ctx the editor */
     public DrawPieceTool(EditorContext ctx) {
@@ -124,7 +125,8 @@ public final class DrawPieceTool extends PatternTool {
     public void moved(MouseEvent e, Point2D p) {
         Snapper.Result s = snap(p.getX(), p.getY(), Set.of(), -1, -1, drawnPoints());
         cursor.setLocation(s.x(), s.y());
-        if (!nodes.isEmpty()) ctx.repaint();
+        cursorSnap = s.kind();
+        ctx.repaint();
     }
 
     @Override
@@ -211,6 +213,13 @@ public final class DrawPieceTool extends PatternTool {
 
     @Override
     public void paint(Graphics2D g, ViewTransform view) {
+        if (!Double.isNaN(cursor.x) && cursorSnap == Snapper.Kind.POINT && !pulling) {
+            // a ring where the next point would snap onto an existing one
+            Point2D c = view.toScreen(cursor.x, cursor.y, new Point2D.Double());
+            g.setColor(EditorStyle.DRAWING);
+            g.setStroke(new BasicStroke(1.5f));
+            g.draw(new java.awt.geom.Ellipse2D.Double(c.getX() - 7, c.getY() - 7, 14, 14));
+        }
         if (nodes.isEmpty()) return;
         Path2D.Double path = new Path2D.Double();
         path.moveTo(nodes.get(0).x, nodes.get(0).y);

@@ -22,7 +22,8 @@ import javax.swing.SwingUtilities;
  * was.
  */
 public final class PointTool extends PatternTool {
-    private int piece = -1, vertex = -1, handleEdge = -1;
+    private int piece = -1, vertex = -1, handleEdge = -1, bendEdge = -1;
+    private double bendT, startX, startY;
     private boolean secondHandle;
     private boolean dragging;
 
@@ -39,6 +40,7 @@ public final class PointTool extends PatternTool {
     @Override
     public String tooltip() {
         return "<html><b>Edit points (A)</b><br>Drag an outline point or a curve handle to reshape the piece.<br>"
+                + "Drag an edge of the selected piece to bend it into a curve.<br>"
                 + "Double-click an edge to insert a point; Alt+click a point, or Delete, removes it.</html>";
     }
 
@@ -54,7 +56,7 @@ public final class PointTool extends PatternTool {
 
     @Override
     public String hint() {
-        return "Edit points: drag points or curve handles, double-click an edge to add a point, Alt+click to remove one";
+        return "Edit points: drag points, handles or edges (to bend them), double-click an edge to add a point, Alt+click to remove one";
     }
 
     @Override
@@ -64,6 +66,7 @@ public final class PointTool extends PatternTool {
         double tol = hitTolerance();
         dragging = false;
         handleEdge = -1;
+        bendEdge = -1;
         vertex = -1;
         Selection sel = ctx.selection();
         if (sel.pieces().size() == 1) {
@@ -97,6 +100,16 @@ public final class PointTool extends PatternTool {
             insertPoint(eh.piece(), eh.edge(), eh.t());
             return;
         }
+        if (eh != null && sel.pieces().size() == 1 && eh.piece() == sel.pieces().get(0)) {
+            // dragging the middle part of an edge of the selected piece bends it
+            piece = eh.piece();
+            bendEdge = eh.edge();
+            bendT = Math.max(0.1, Math.min(0.9, eh.t()));
+            startX = p.getX();
+            startY = p.getY();
+            dragging = true;
+            return;
+        }
         int hit = eh != null ? eh.piece() : HitTester.pieceAt(pat, p.getX(), p.getY());
         ctx.select(hit >= 0 ? Selection.ofPiece(hit) : Selection.NONE);
         if (hit >= 0) ctx.status("Editing the points of '" + pat.pieces().get(hit).name() + "'");
@@ -108,7 +121,9 @@ public final class PointTool extends PatternTool {
         Pattern pat = ctx.document().pattern();
         Piece pc = pat.pieces().get(piece);
         Outline o;
-        if (handleEdge >= 0) {
+        if (bendEdge >= 0) {
+            o = bent(pc, bendEdge, bendT, p.getX() - startX, p.getY() - startY);
+        } else if (handleEdge >= 0) {
             double[] l = pc.fromLayout(p.getX(), p.getY(), new double[2]);
             Edge ed = pc.outline().edge(handleEdge);
             Edge moved = secondHandle
@@ -131,9 +146,12 @@ public final class PointTool extends PatternTool {
 
     @Override
     public void released(MouseEvent e, Point2D p) {
-        if (dragging && ctx.preview() != null) commit(handleEdge >= 0 ? "Move curve handle" : "Move point", ctx.preview());
+        if (dragging && ctx.preview() != null) {
+            commit(bendEdge >= 0 ? "Bend edge" : handleEdge >= 0 ? "Move curve handle" : "Move point", ctx.preview());
+        }
         dragging = false;
         handleEdge = -1;
+        bendEdge = -1;
     }
 
     @Override
@@ -143,6 +161,32 @@ public final class PointTool extends PatternTool {
         ctx.setPreview(null);
         ctx.repaint();
         return true;
+    }
+
+    /**
+     * Bends an edge so that its point at parameter t follows a layout displacement: both control points
+     * move by d / (3 t (1 - t)), the amount that moves the curve point at t by d (a straight edge becomes a
+     * cubic first).
+     *
+     * @param pc   the piece
+     * @param edge edge index
+     * @param t    curve parameter of the grabbed point, in (0, 1)
+     * @param dx   layout displacement x, metres
+     * @param dy   layout displacement y, metres
+     * @return the piece's outline with the edge bent
+     */
+    public static Outline bent(Piece pc, int edge, double t, double dx, double dy) {
+        double c = Math.cos(pc.rotation()), s = Math.sin(pc.rotation());
+        double k = 1 / (3 * t * (1 - t));
+        double lx = (c * dx + s * dy) * k, ly = (-s * dx + c * dy) * k;
+        Edge e = pc.outline().edge(edge);
+        // a straight edge as a cubic with its control points at the thirds keeps its parameter uniform,
+        // so the grabbed point is the one that follows the cursor
+        double c1x = e.isCubic() ? e.c1x() : e.x0() + (e.x1() - e.x0()) / 3, c1y = e.isCubic() ? e.c1y() : e.y0() + (e.y1() - e.y0()) / 3;
+        double c2x = e.isCubic() ? e.c2x() : e.x0() + 2 * (e.x1() - e.x0()) / 3, c2y = e.isCubic() ? e.c2y() : e.y0() + 2 * (e.y1() - e.y0()) / 3;
+        List<Edge> edges = new ArrayList<>(pc.outline().edges());
+        edges.set(edge, Edge.cubic(e.x0(), e.y0(), c1x + lx, c1y + ly, c2x + lx, c2y + ly, e.x1(), e.y1()));
+        return new Outline(edges);
     }
 
     /**

@@ -86,4 +86,28 @@ class PointToolTest {
         assertThat(e.c2y()).isCloseTo(0.15, within(1e-12));
         assertThat(ed.current().pieces().get(0).outline().area()).isGreaterThan(area0);
     }
+
+    @Test
+    void draggingAnEdgeOfTheSelectedPieceBendsItThroughTheCursor() {
+        FakeEditor ed = new FakeEditor(Fixtures.twoRects());
+        ed.select(Selection.ofPiece(0));
+        PointTool t = new PointTool(ed);
+        // grab the middle of the front's top edge (0.1, 0.3) and pull it up 3 cm
+        ed.dragLine(t, 0.1, 0.3, 0.1, 0.33, 6);
+        Piece pc = ed.current().pieces().get(0);
+        Edge top = pc.outline().edge(2);
+        assertThat(top.isCubic()).isTrue();
+        double[] mid = pc.toLayout(top.point(0.5, new double[2])[0], top.point(0.5, new double[2])[1], new double[2]);
+        assertThat(mid[0]).isCloseTo(0.1, within(1e-9));
+        assertThat(mid[1]).isCloseTo(0.33, within(1e-9));
+        assertThat(pc.outline().area()).isGreaterThan(0.06);
+        assertThat(ed.undo.getUndoPresentationName()).isEqualTo("Undo Bend edge");
+        // off-centre: the grabbed point of the bottom edge, a quarter along, follows the cursor exactly
+        ed.dragLine(t, 0.05, 0.0, 0.05, -0.02, 4);
+        Piece pb = ed.current().pieces().get(0);
+        double[] q = pb.outline().edge(0).point(0.25, new double[2]);
+        pb.toLayout(q[0], q[1], q);
+        assertThat(q[0]).isCloseTo(0.05, within(1e-9));
+        assertThat(q[1]).isCloseTo(-0.02, within(1e-9));
+    }
 }

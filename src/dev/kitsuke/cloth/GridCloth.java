@@ -1,5 +1,12 @@
 package dev.kitsuke.cloth;
 
+import dev.kitsuke.mesh.TriMesh;
+import org.locationtech.jts.algorithm.ConvexHull;
+import org.locationtech.jts.geom.Coordinate;
+import org.locationtech.jts.geom.Geometry;
+import org.locationtech.jts.geom.GeometryFactory;
+import org.locationtech.jts.geom.Point;
+
 /**
  * A cloth made from a regular rest grid: a flat sheet, or a tube whose two side edges are welded
  * (a seam: the welded vertices keep a different rest point in the first and the last column). Used by
@@ -63,6 +70,41 @@ public record GridCloth(ClothModel model, float[] pos) {
             }
         }
         return new GridCloth(grid(around, rows, around, (float) (2 * Math.PI * restRadius / around), dv), pos);
+    }
+
+    /** Half-width (metres) of the slab around the body's vertical centre line that counts as the trunk. */
+    public static final float TRUNK_HALF_WIDTH = 0.2f;
+
+    /**
+     * A tube fitted around a horizontal band of a standing body: the band's vertices within
+     * {@link #TRUNK_HALF_WIDTH} of the vertical centre line of the body's bounds (the trunk of a human in
+     * A- or T-pose; the arms lie farther out) are projected onto the ground plane, and the tube is
+     * centred on their convex hull (JTS) with a rest circumference of {@code ease} times its perimeter.
+     *
+     * @param body       the body mesh, metres, +Y up
+     * @param y0         bottom of the band
+     * @param y1         top of the band
+     * @param around     vertices around
+     * @param rows       vertex rows
+     * @param ease       rest circumference over the band's hull perimeter (above 1: loose)
+     * @param startScale starting radius over rest radius (below 1: the tube starts stretched inward, into the body)
+     * @return the tube
+     * @throws IllegalArgumentException when the band holds fewer than 3 trunk vertices
+     */
+    public static GridCloth aroundBand(TriMesh body, float y0, float y1, int around, int rows, float ease, float startScale) {
+        float[] b = body.bounds(new float[6]);
+        float midX = 0.5f * (b[0] + b[3]);
+        GeometryFactory gf = new GeometryFactory();
+        java.util.List<Coordinate> pts = new java.util.ArrayList<>();
+        for (int i = 0; i < body.pos.length; i += 3) {
+            float x = body.pos[i], y = body.pos[i + 1], z = body.pos[i + 2];
+            if (y >= y0 && y <= y1 && Math.abs(x - midX) <= TRUNK_HALF_WIDTH) pts.add(new Coordinate(x, z));
+        }
+        if (pts.size() < 3) throw new IllegalArgumentException("the band y = " + y0 + ".." + y1 + " holds " + pts.size() + " trunk vertices");
+        Geometry hull = new ConvexHull(pts.toArray(new Coordinate[0]), gf).getConvexHull();
+        Point c = hull.getCentroid();
+        double restRadius = ease * hull.getLength() / (2 * Math.PI);
+        return tube(around, rows, (float) (startScale * restRadius), (float) restRadius, y1 - y0, (float) c.getX(), y0, (float) c.getY());
     }
 
     /** Grid triangles over nu columns of vertices with `cells` quads per row; column nu wraps to 0. */

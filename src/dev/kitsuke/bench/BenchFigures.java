@@ -1,0 +1,23 @@
+package dev.kitsuke.bench;
+
+import java.util.List;
+
+/**
+ * The figures {@code kitsuke bench} reports, each computed from benchmark scores. Add a row here next to
+ * a new benchmark (mesher, wrap, drag, ...) to name its figure.
+ */
+public final class BenchFigures {
+    private static final String PKG = "dev.kitsuke.bench.";
+
+    /** Figure name to benchmark(s) and unit, in report order. */
+    public static final List<BenchFigure> ALL = List.of(
+            new BenchFigure("relaxNsPerVertex", "ns/vertex", PKG + "RelaxBenchmark.iteration", null, RelaxBenchmark.VERTICES,
+                    "one relaxation iteration with collision, per cloth vertex (10k-vertex tube on the default body)"),
+            new BenchFigure("relaxIterationMs", "ms", PKG + "RelaxBenchmark.iteration", null, 1e6,
+                    "one relaxation iteration with collision, 10k-vertex cloth (target <= 1.0 ms)"),
+            new BenchFigure("trackerSpeedup", "x", PKG + "TrackerBenchmark.exactQuery", PKG + "TrackerBenchmark.trackerUpdate", 1,
+                    "exact BVH query time over Skin-style tracker update time, moving 10k-vertex cloth (target >= 10)"));
+
+    private BenchFigures() {
+    }
+}

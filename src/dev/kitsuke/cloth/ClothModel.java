@@ -23,6 +23,7 @@ import java.util.Arrays;
  * <li>{@code seamEdge}: #E whether the two triangles of an interior edge disagree on its rest corners
  *     (a welded seam between pieces)</li>
  * <li>{@code bendPairs}: #B*4 per interior edge: hinge vertices a, b and the opposite vertices c, d</li>
+ * <li>{@code bendTris}: #B*2 per interior edge: the triangle holding c, then the one holding d</li>
  * <li>{@code vertexArea}: #V a third of the rest area of each triangle on the vertex (lumped area)</li>
  * <li>{@code invTriWeight}: #V 1 / (sum of rest areas of the triangles on the vertex), 0 if none</li>
  * <li>{@code invBendCount}: #V 1 / (number of bending pairs touching the vertex), 0 if none</li>
@@ -55,6 +56,8 @@ public final class ClothModel {
     public final boolean[] seamEdge;
     /** #B*4 hinge a, hinge b, opposite c, opposite d. */
     public final int[] bendPairs;
+    /** #B*2 triangle with c, triangle with d. */
+    public final int[] bendTris;
     /** #V lumped rest area. */
     public final float[] vertexArea;
     /** #V reciprocal of the summed rest area of the vertex's triangles. */
@@ -90,6 +93,7 @@ public final class ClothModel {
         restLength = new float[ne];
         seamEdge = new boolean[ne];
         int[] pairs = new int[ne * 4];
+        int[] pairTris = new int[ne * 2];
         int nb = 0;
         for (int e = 0; e < ne; e++) {
             int f0 = edgeTris[2 * e], f1 = edgeTris[2 * e + 1];
@@ -113,9 +117,12 @@ public final class ClothModel {
             pairs[4 * nb + 1] = hb;
             pairs[4 * nb + 2] = opp;
             pairs[4 * nb + 3] = oppositeOf(f1, a, c);
+            pairTris[2 * nb] = f0;
+            pairTris[2 * nb + 1] = f1;
             nb++;
         }
         bendPairs = Arrays.copyOf(pairs, nb * 4);
+        bendTris = Arrays.copyOf(pairTris, nb * 2);
         vertexTriStart = topology.vertexTriStart;
         vertexTris = topology.vertexTris;
         vertexArea = new float[vertexCount];

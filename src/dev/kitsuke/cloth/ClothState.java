@@ -10,6 +10,8 @@ import java.util.Arrays;
  * <li>{@code bodyTri}: #V tracked body triangle (-1 until tracked)</li>
  * <li>{@code closest}: #V*3 tracked nearest body point</li>
  * <li>{@code normal}: #V*3 outward unit pseudo-normal of the body at the tracked point</li>
+ * <li>{@code trackedAt}: #V*3 where the vertex was when its nearest point was last found (the body is at
+ *     least |trackedAt - closest| - |pos - trackedAt| away, which lets far vertices skip tracking)</li>
  * <li>{@code pinned}: #V whether the vertex is held still</li>
  * <li>{@code contact}: #V whether the vertex touched the body at the last collision step</li>
  * </ul>
@@ -23,6 +25,8 @@ public final class ClothState {
     public final float[] closest;
     /** #V*3 outward body normal at the tracked point. */
     public final float[] normal;
+    /** #V*3 the positions the tracked points were found for. */
+    public final float[] trackedAt;
     /** #V pins. */
     public final boolean[] pinned;
     /** #V contact with the body at the last collision step. */
@@ -40,6 +44,7 @@ public final class ClothState {
         Arrays.fill(bodyTri, -1);
         closest = new float[vertexCount * 3];
         normal = new float[vertexCount * 3];
+        trackedAt = new float[vertexCount * 3];
         pinned = new boolean[vertexCount];
         contact = new boolean[vertexCount];
     }
@@ -95,6 +100,7 @@ public final class ClothState {
         System.arraycopy(other.bodyTri, 0, bodyTri, 0, bodyTri.length);
         System.arraycopy(other.closest, 0, closest, 0, closest.length);
         System.arraycopy(other.normal, 0, normal, 0, normal.length);
+        System.arraycopy(other.trackedAt, 0, trackedAt, 0, trackedAt.length);
         System.arraycopy(other.pinned, 0, pinned, 0, pinned.length);
         System.arraycopy(other.contact, 0, contact, 0, contact.length);
         tracked = other.tracked;

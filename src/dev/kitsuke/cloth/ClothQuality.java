@@ -12,8 +12,10 @@ import dev.kitsuke.body.SurfacePoint;
  * <li>nanVertices: vertices with a coordinate that is not finite (their edges and triangles are left out
  *     of the strain figures)</li>
  * <li>flippedTriangles: triangles within {@link #FLIP_CHECK_DISTANCE} of the body whose front normal
- *     points against the body's outward normal at the exact nearest body point to their centroid (0
- *     without a body: in free space a lone triangle has no inside)</li>
+ *     points into the body, i.e. makes more than 90° + {@link #FLIP_TOLERANCE_DEGREES} with the body's
+ *     outward normal at the exact nearest body point to their centroid (a triangle standing on edge in
+ *     the crest of a wrinkle is not inside out); 0 without a body: in free space a lone triangle has no
+ *     inside</li>
  * <li>edge strain: |length / rest length - 1| per edge; area strain: |area / rest area - 1| per triangle</li>
  * <li>penetratingVertices, crossingEdges: {@link BodyContacts#countInside}, {@link BodyContacts#countCrossingEdges}</li>
  * <li>boneCrossingEdges: {@link BoneSet#countEdgesThrough}</li>
@@ -37,6 +39,9 @@ public record ClothQuality(int vertices, int triangles, int edges, int nanVertic
                            int penetratingVertices, int crossingEdges, int boneCrossingEdges) {
     /** Triangles farther than this (metres) from the body are not checked for flips. */
     public static final float FLIP_CHECK_DISTANCE = 0.05f;
+    /** How far past perpendicular to the body a front normal must point to count as flipped, degrees. */
+    public static final double FLIP_TOLERANCE_DEGREES = 10;
+    private static final double FLIP_COS = -Math.sin(Math.toRadians(FLIP_TOLERANCE_DEGREES));
 
     /**
      * Measures a cloth.
@@ -81,7 +86,8 @@ public record ClothQuality(int vertices, int triangles, int edges, int nanVertic
                 float gx = (pos[3 * a] + pos[3 * b] + pos[3 * c]) / 3, gy = (pos[3 * a + 1] + pos[3 * b + 1] + pos[3 * c + 1]) / 3,
                         gz = (pos[3 * a + 2] + pos[3 * b + 2] + pos[3 * c + 2]) / 3;
                 body.nearest(gx, gy, gz, sp);
-                if (sp.distance < FLIP_CHECK_DISTANCE && nrm[0] * sp.nx + nrm[1] * sp.ny + nrm[2] * sp.nz < 0) flipped++;
+                double dot = nrm[0] * sp.nx + nrm[1] * sp.ny + nrm[2] * sp.nz;
+                if (sp.distance < FLIP_CHECK_DISTANCE && dot < FLIP_COS * 2 * area) flipped++;
             }
         }
         int inside = 0, crossing = 0, through = 0;

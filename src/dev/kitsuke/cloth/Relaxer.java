@@ -96,17 +96,17 @@ public final class Relaxer {
         if (onBody && !s.tracked()) track(s);
         // remember the start: friction damps this iteration's motion and pins return here
         System.arraycopy(p, 0, prev, 0, 3 * n);
-        // gravity: every free vertex steps toward the ground
-        gravity(p, s.pinned, n, params.gravityStep());
+        // gravity: every free vertex steps toward the ground; friction keeps touching ones from sliding
+        gravity(p, s.pinned, onBody ? s.contact : null, s.normal, n, params.gravityStep(), params.friction());
         // stretch: each triangle pulls toward its best-fit rest shape, turned front-out where flipped
         shapeMatch(model, p, onBody ? s.closest : null, s.normal, params.unflipDistance(), acc, triNormal, frame);
         // bending: the two wings of each interior edge turn toward a flat (180°) hinge
         bend(model.bendPairs, model.bendTris, triNormal, p, accBend, turn);
         // both corrections from the same positions, applied together (Jacobi)
         apply(p, acc, model.invTriWeight, params.stiffness(), accBend, model.invBendCount, params.bending(), s.pinned, n);
+        // strain limit: no edge stays stretched or squeezed beyond the limit
+        limitStrain(model.edges, model.restLength, params.strainLimit(), p, s.pinned);
         if (onBody) {
-            // friction: vertices touching the body keep only part of their tangential motion
-            friction(p, prev, s.normal, s.contact, params.friction(), n);
             // Skin-style tracking: walk each vertex's nearest body point along the body (not for far ones)
             track(tracker, s, params.clothOffset() + params.contactSlack(), far, n);
             // collision: a vertex closer than the offset goes back to the offset along the normal
@@ -146,9 +146,27 @@ public final class Relaxer {
         }
     }
 
-    static void gravity(float[] p, boolean[] pinned, int n, float step) {
+    /**
+     * Moves each free vertex {@code step} toward -Y; a vertex touching the body keeps only (1 - friction)
+     * of the step's part along the body (tangential), all of its part into the body (which the collision
+     * step then takes back).
+     *
+     * @param contact #V touching flags, or null without a body
+     * @param normal  #V*3 body normals at the tracked points (read where contact is true)
+     */
+    static void gravity(float[] p, boolean[] pinned, boolean[] contact, float[] normal, int n, float step, float friction) {
         for (int v = 0; v < n; v++) {
-            if (!pinned[v]) p[3 * v + 1] -= step;
+            if (pinned[v]) continue;
+            int i = 3 * v;
+            if (contact != null && contact[v]) {
+                // g = -step*Y; keep g_n + (1 - friction) g_t, i.e. add friction*step*(Y - ny*n)
+                float ny = normal[i + 1], k = friction * step;
+                p[i] -= k * ny * normal[i];
+                p[i + 1] += -step + k * (1 - ny * ny);
+                p[i + 2] -= k * ny * normal[i + 2];
+            } else {
+                p[i + 1] -= step;
+            }
         }
     }
 
@@ -462,16 +480,32 @@ public final class Relaxer {
         }
     }
 
-    static void friction(float[] p, float[] prev, float[] normal, boolean[] contact, float friction, int n) {
-        for (int v = 0; v < n; v++) {
-            if (!contact[v]) continue;
-            int i = 3 * v;
-            float dx = p[i] - prev[i], dy = p[i + 1] - prev[i + 1], dz = p[i + 2] - prev[i + 2];
-            float nx = normal[i], ny = normal[i + 1], nz = normal[i + 2];
-            float dn = dx * nx + dy * ny + dz * nz;
-            p[i] -= friction * (dx - dn * nx);
-            p[i + 1] -= friction * (dy - dn * ny);
-            p[i + 2] -= friction * (dz - dn * nz);
+    /**
+     * Brings every edge whose length is off its rest length by more than the factor {@code limit} (above
+     * 1 + limit or below 1 - limit times rest) back to that bound, moving both ends equally (only the free
+     * one when the other is pinned), in edge order (Gauss-Seidel).
+     */
+    static void limitStrain(int[] edges, float[] rest, float limit, float[] p, boolean[] pinned) {
+        int ne = rest.length;
+        float hi = 1 + limit, lo = Math.max(0, 1 - limit);
+        for (int e = 0; e < ne; e++) {
+            int a = edges[2 * e], b = edges[2 * e + 1];
+            int ia = 3 * a, ib = 3 * b;
+            float dx = p[ib] - p[ia], dy = p[ib + 1] - p[ia + 1], dz = p[ib + 2] - p[ia + 2];
+            float l2 = dx * dx + dy * dy + dz * dz, max = hi * rest[e], min = lo * rest[e];
+            // most edges pass here without a square root; a zero-length edge has no direction to grow in
+            if (!(l2 > max * max) && !(l2 < min * min && l2 > 0)) continue;
+            boolean pa = pinned[a], pb = pinned[b];
+            if (pa && pb) continue;
+            float l = (float) Math.sqrt(l2);
+            float k = (l - (l2 > max * max ? max : min)) / l;
+            float ka = pa ? 0 : pb ? k : 0.5f * k, kb = pb ? 0 : pa ? k : 0.5f * k;
+            p[ia] += ka * dx;
+            p[ia + 1] += ka * dy;
+            p[ia + 2] += ka * dz;
+            p[ib] -= kb * dx;
+            p[ib + 1] -= kb * dy;
+            p[ib + 2] -= kb * dz;
         }
     }
 

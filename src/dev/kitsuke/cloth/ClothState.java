@@ -74,12 +74,14 @@ public final class ClothState {
     }
 
     /**
-     * Marks the body arrays as valid (after a tracker init) or stale (after positions jumped).
+     * Marks the body arrays as valid for the current positions (right after a tracker init, which also
+     * records the positions in {@code trackedAt}) or stale (after positions jumped).
      *
      * @param value whether the tracked points are valid
      */
     public void setTracked(boolean value) {
         tracked = value;
+        if (value) System.arraycopy(pos, 0, trackedAt, 0, pos.length);
     }
 
     /** @return a deep copy */

@@ -36,6 +36,10 @@ public final class Relaxer {
     private final boolean[] far;
     /** 6 floats of scratch for a fold's exact turn. */
     private final float[] turn = new float[6];
+    /** #F triangles taking part, or null for all. */
+    private boolean[] activeTri;
+    /** #V vertices taking part in bending and the strain limit, or null for all. */
+    private boolean[] activeVertex;
 
     /**
      * @param model  the cloth
@@ -61,6 +65,18 @@ public final class Relaxer {
     }
 
     /**
+     * Restricts the stretch, bending and strain-limit phases to part of the cloth, e.g. the part a wrap
+     * has placed so far. Pin the vertices outside it (their positions mean nothing yet).
+     *
+     * @param activeTri    #F, the triangles taking part, or null for all (the arrays are kept, not copied)
+     * @param activeVertex #V, the vertices whose hinges and edges take part, or null for all
+     */
+    public void setActive(boolean[] activeTri, boolean[] activeVertex) {
+        this.activeTri = activeTri;
+        this.activeVertex = activeVertex;
+    }
+
+    /**
      * Finds every vertex's nearest body point from scratch (BVH), e.g. after positions jumped.
      * Does nothing without a body.
      *
@@ -69,7 +85,6 @@ public final class Relaxer {
     public void track(ClothState s) {
         if (tracker == null) return;
         tracker.init(s.pos, model.vertexCount, s.bodyTri, s.closest, s.normal);
-        System.arraycopy(s.pos, 0, s.trackedAt, 0, s.pos.length);
         s.setTracked(true);
     }
 
@@ -99,13 +114,13 @@ public final class Relaxer {
         // gravity: every free vertex steps toward the ground; friction keeps touching ones from sliding
         gravity(p, s.pinned, onBody ? s.contact : null, s.normal, n, params.gravityStep(), params.friction());
         // stretch: each triangle pulls toward its best-fit rest shape, turned front-out where flipped
-        shapeMatch(model, p, onBody ? s.closest : null, s.normal, params.unflipDistance(), acc, triNormal, frame);
+        shapeMatch(model, activeTri, p, onBody ? s.closest : null, s.normal, params.unflipDistance(), acc, triNormal, frame);
         // bending: the two wings of each interior edge turn toward a flat (180°) hinge
-        bend(model.bendPairs, model.bendTris, triNormal, p, accBend, turn);
+        bend(model.bendPairs, model.bendTris, activeVertex, triNormal, p, accBend, turn);
         // both corrections from the same positions, applied together (Jacobi)
         apply(p, acc, model.invTriWeight, params.stiffness(), accBend, model.invBendCount, params.bending(), s.pinned, n);
         // strain limit: no edge stays stretched or squeezed beyond the limit
-        limitStrain(model.edges, model.restLength, params.strainLimit(), p, s.pinned);
+        limitStrain(model.edges, model.restLength, params.strainLimit(), activeVertex, p, s.pinned);
         if (onBody) {
             // Skin-style tracking: walk each vertex's nearest body point along the body (not for far ones)
             track(tracker, s, params.clothOffset() + params.contactSlack(), far, n);
@@ -122,10 +137,11 @@ public final class Relaxer {
     }
 
     /**
-     * Tracks the vertices that may be within {@code reach} of the body. A vertex that was at distance
-     * D from the body when last tracked and has moved m since is at least D - m away (distance to a set
-     * is 1-Lipschitz), so while D - m > reach its collision test cannot fire and its tracked point may
-     * wait: the answer is the same as tracking every vertex, for less work on loose cloth.
+     * Tracks the vertices that may be within {@code reach} of the body. A vertex that was outside, at
+     * distance D from the body, when last tracked and has moved m since is at least D - m away (distance
+     * to a surface is 1-Lipschitz), so while D - m > reach its collision test cannot fire and its tracked
+     * point may wait: the answer is the same as tracking every vertex, for less work on loose cloth.
+     * (D is the tracked distance, so this trusts the tracker as the collision step itself does.)
      *
      * @param far #V receives whether the vertex is known to be farther than reach (and was not tracked)
      */
@@ -136,8 +152,9 @@ public final class Relaxer {
             float ax = at[i] - cl[i], ay = at[i + 1] - cl[i + 1], az = at[i + 2] - cl[i + 2];
             float mx = p[i] - at[i], my = p[i + 1] - at[i + 1], mz = p[i + 2] - at[i + 2];
             float was = (float) Math.sqrt(ax * ax + ay * ay + az * az), moved = (float) Math.sqrt(mx * mx + my * my + mz * mz);
-            // 1 mm spare covers the float rounding of the bound
-            far[v] = was - moved > reach + 0.001f;
+            boolean outside = ax * s.normal[i] + ay * s.normal[i + 1] + az * s.normal[i + 2] > 0;
+            // only a vertex that was outside may wait (one inside must come out); 1 mm spare covers rounding
+            far[v] = outside && was - moved > reach + 0.001f;
             if (far[v]) continue;
             tracker.updateOne(p, v, s.bodyTri, cl, s.normal);
             at[i] = p[i];
@@ -180,16 +197,18 @@ public final class Relaxer {
      *
      * @param closest #V*3 tracked body points, or null without a body
      * @param normal  #V*3 tracked body normals (read only when closest is not null)
+     * @param active  #F triangles taking part, or null for all
      * @param acc     #V*3 accumulator, added to
      * @param triN    #F*3 receives each triangle's unit front normal (0 when degenerate)
      * @param frame   3 doubles of scratch
      */
-    static void shapeMatch(ClothModel m, float[] p, float[] closest, float[] normal, float unflipDistance, float[] acc, float[] triN, double[] frame) {
+    static void shapeMatch(ClothModel m, boolean[] active, float[] p, float[] closest, float[] normal, float unflipDistance, float[] acc, float[] triN, double[] frame) {
         int[] t = m.tri;
         float[] r = m.restLocal;
         float[] area = m.restArea;
         int nf = t.length / 3;
         for (int f = 0; f < nf; f++) {
+            if (active != null && !active[f]) continue;
             int i0 = 3 * t[3 * f], i1 = 3 * t[3 * f + 1], i2 = 3 * t[3 * f + 2];
             // corners relative to the centroid, from the edges (differences of nearby floats are exact)
             float e1x = p[i1] - p[i0], e1y = p[i1 + 1] - p[i0 + 1], e1z = p[i1 + 2] - p[i0 + 2];
@@ -379,14 +398,16 @@ public final class Relaxer {
      * closed tube, and a sharp crease spreads out into a smooth bend.
      *
      * @param pairs #B*4 (a, b, c, d)
-     * @param tris  #B*2 (triangle with c, triangle with d)
-     * @param triN  #F*3 unit triangle normals
+     * @param tris   #B*2 (triangle with c, triangle with d)
+     * @param active #V vertices taking part (a hinge with any other is skipped), or null for all
+     * @param triN   #F*3 unit triangle normals
      * @param acc   #V*3 accumulator, added to
      * @param g     6 floats of scratch
      */
-    static void bend(int[] pairs, int[] tris, float[] triN, float[] p, float[] acc, float[] g) {
+    static void bend(int[] pairs, int[] tris, boolean[] active, float[] triN, float[] p, float[] acc, float[] g) {
         int nb = pairs.length / 4;
         for (int e = 0; e < nb; e++) {
+            if (active != null && !(active[pairs[4 * e]] && active[pairs[4 * e + 1]] && active[pairs[4 * e + 2]] && active[pairs[4 * e + 3]])) continue;
             int ia = 3 * pairs[4 * e], ib = 3 * pairs[4 * e + 1], ic = 3 * pairs[4 * e + 2], id = 3 * pairs[4 * e + 3];
             int f0 = 3 * tris[2 * e], f1 = 3 * tris[2 * e + 1];
             float n0x = triN[f0], n0y = triN[f0 + 1], n0z = triN[f0 + 2];
@@ -484,12 +505,15 @@ public final class Relaxer {
      * Brings every edge whose length is off its rest length by more than the factor {@code limit} (above
      * 1 + limit or below 1 - limit times rest) back to that bound, moving both ends equally (only the free
      * one when the other is pinned), in edge order (Gauss-Seidel).
+     *
+     * @param active #V vertices taking part (an edge with any other is skipped), or null for all
      */
-    static void limitStrain(int[] edges, float[] rest, float limit, float[] p, boolean[] pinned) {
+    static void limitStrain(int[] edges, float[] rest, float limit, boolean[] active, float[] p, boolean[] pinned) {
         int ne = rest.length;
         float hi = 1 + limit, lo = Math.max(0, 1 - limit);
         for (int e = 0; e < ne; e++) {
             int a = edges[2 * e], b = edges[2 * e + 1];
+            if (active != null && !(active[a] && active[b])) continue;
             int ia = 3 * a, ib = 3 * b;
             float dx = p[ib] - p[ia], dy = p[ib + 1] - p[ia + 1], dz = p[ib + 2] - p[ia + 2];
             float l2 = dx * dx + dy * dy + dz * dz, max = hi * rest[e], min = lo * rest[e];

@@ -2,20 +2,30 @@ package dev.kitsuke.ui;
 
 import java.awt.BorderLayout;
 import java.awt.Color;
+import java.awt.Dimension;
+import java.awt.FlowLayout;
 import javax.swing.BorderFactory;
+import javax.swing.JButton;
 import javax.swing.JLabel;
 import javax.swing.JPanel;
+import javax.swing.JProgressBar;
 import javax.swing.UIManager;
 
 /**
  * The line at the bottom of the window: a message on the left (what just happened, or what went
- * wrong, in one line) and facts about the scene on the right.
+ * wrong, in one line), then the garment's quality figures, a progress bar with a Cancel button
+ * while a long task runs, and facts about the scene on the right.
  */
 public final class StatusBar extends JPanel {
     private static final long serialVersionUID = 1L;
 
     private final JLabel message = new JLabel(" ");
     private final JLabel info = new JLabel(" ");
+    private final JLabel garment = new JLabel("");
+    private final JProgressBar progress = new JProgressBar(0, 1000);
+    private final JButton cancel = new JButton("Cancel");
+    private final JPanel busy = new JPanel(new FlowLayout(FlowLayout.RIGHT, 6, 0));
+    private transient Runnable onCancel;
     private final Color normal;
 
     /** An empty status bar. */
@@ -25,8 +35,82 @@ public final class StatusBar extends JPanel {
                 BorderFactory.createMatteBorder(1, 0, 0, 0, UIManager.getColor("Separator.foreground")),
                 BorderFactory.createEmptyBorder(3, 8, 3, 8)));
         add(message, BorderLayout.CENTER);
-        add(info, BorderLayout.EAST);
+        JPanel right = new JPanel(new FlowLayout(FlowLayout.RIGHT, 12, 0));
+        right.setOpaque(false);
+        progress.setStringPainted(true);
+        progress.setPreferredSize(new Dimension(220, progress.getPreferredSize().height));
+        cancel.setToolTipText("Stop the running task and keep everything as it was before it (Esc)");
+        cancel.addActionListener(e -> cancel());
+        busy.setOpaque(false);
+        busy.add(progress);
+        busy.add(cancel);
+        busy.setVisible(false);
+        garment.setToolTipText("<html>The garment's quality, measured by exact checks: vertices inside the body, edges crossing its surface,<br>"
+                + "triangles facing the body, vertices that are not numbers, and edge strain |length / rest length - 1|</html>");
+        right.add(garment);
+        right.add(busy);
+        right.add(info);
+        add(right, BorderLayout.EAST);
         normal = message.getForeground();
+    }
+
+    /**
+     * Shows a progress bar and a Cancel button (a task has started).
+     *
+     * @param text     what is going on
+     * @param onCancel run on the event thread when Cancel is pressed
+     */
+    public void startProgress(String text, Runnable onCancel) {
+        this.onCancel = onCancel;
+        progress.setValue(0);
+        progress.setString(text);
+        cancel.setEnabled(true);
+        busy.setVisible(true);
+        revalidate();
+    }
+
+    /**
+     * @param text     what is going on now
+     * @param fraction how far it is, in [0, 1]
+     */
+    public void progress(String text, double fraction) {
+        progress.setValue((int) Math.round(1000 * Math.max(0, Math.min(1, fraction))));
+        progress.setString(text);
+    }
+
+    /** Hides the progress bar (the task is over). */
+    public void endProgress() {
+        onCancel = null;
+        busy.setVisible(false);
+        revalidate();
+    }
+
+    /** Presses Cancel, when a task is running (what the button and Esc do). */
+    public void cancel() {
+        if (onCancel == null) return;
+        cancel.setEnabled(false);
+        progress.setString("cancelling\u2026");
+        onCancel.run();
+    }
+
+    /** @return whether a progress bar is showing */
+    public boolean busy() {
+        return busy.isVisible();
+    }
+
+    /** @return the progress bar's text */
+    public String progressText() {
+        return progress.getString();
+    }
+
+    /** @param text the garment's quality figures, or empty when there is no garment */
+    public void garment(String text) {
+        garment.setText(text);
+    }
+
+    /** @return the garment's quality figures shown now (empty without a garment) */
+    public String garmentText() {
+        return garment.getText();
     }
 
     /** @param text what happened, one line */

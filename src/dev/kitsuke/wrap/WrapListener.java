@@ -1,5 +1,7 @@
 package dev.kitsuke.wrap;
 
+import dev.kitsuke.pattern.PatternMesh;
+
 /**
  * Watches a wrap as it goes, and may cancel it.
  */
@@ -18,4 +20,14 @@ public interface WrapListener {
      * @return false to cancel the wrap
      */
     boolean progress(String phase, double fraction, float[] pos, boolean[] placedTri);
+
+    /**
+     * Called once, from the wrapping thread, when the pattern is meshed and before any triangle is
+     * placed: the triangles that the positions given to {@link #progress} belong to (a view that
+     * watches the growth draws the placed ones). Does nothing unless overridden.
+     *
+     * @param mesh the meshed pattern (read-only)
+     */
+    default void meshed(PatternMesh mesh) {
+    }
 }

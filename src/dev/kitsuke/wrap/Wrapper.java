@@ -62,6 +62,7 @@ public final class Wrapper {
         StrokeCheck.check(pattern, onBody, offBody);
 
         PatternMesh mesh = PatternMesher.mesh(pattern, request.edgeLength());
+        listener.meshed(mesh);
         ClothModel model = ClothModel.builder().triangles(mesh.tri()).restCorners(mesh.cornerUv()).vertexCount(mesh.vertexCount()).build();
         ClothState state = new ClothState(model.vertexCount);
         int nv = model.vertexCount, nf = model.triangleCount();

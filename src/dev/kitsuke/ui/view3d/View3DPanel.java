@@ -31,7 +31,7 @@ import javax.swing.SwingUtilities;
  * panel. Left or right drag turns the scene (virtual trackball; left goes to the active
  * {@link View3DTool} when there is one), middle drag or Shift+drag pans, the wheel zooms; with the
  * panel focused, F, B and S look from the front, back and side, R or Home resets. Without OpenGL the panel says "3D view unavailable: <reason>" and the rest of the window
- * works as usual.
+ * works as usual. Left clicks that no tool takes go to the {@link #addClickListener click listeners}.
  * <p>
  * Frames are asked for on the event thread and drawn on the GL thread, one at a time: changes made
  * while a frame is being drawn are gathered into the next one.
@@ -53,6 +53,7 @@ public final class View3DPanel extends JPanel {
     private int lastX;
     private int lastY;
     private transient View3DTool tool;
+    private final transient java.util.List<java.util.function.Consumer<MouseEvent>> clickListeners = new java.util.ArrayList<>();
 
     private View3DPanel(Renderer renderer, String unavailable) {
         this.renderer = renderer;
@@ -112,6 +113,11 @@ public final class View3DPanel extends JPanel {
     public void setTool(View3DTool next) {
         tool = next;
         repaint();
+    }
+
+    /** @param l hears left clicks (press and release without a drag) that no tool took */
+    public void addClickListener(java.util.function.Consumer<MouseEvent> l) {
+        clickListeners.add(l);
     }
 
     /** @return the active tool, or null */
@@ -250,6 +256,7 @@ public final class View3DPanel extends JPanel {
     private final class Navigation extends MouseAdapter {
         private boolean panning;
         private boolean toTool;
+        private boolean moved;
 
         @Override
         public void mousePressed(MouseEvent e) {
@@ -258,6 +265,7 @@ public final class View3DPanel extends JPanel {
             lastX = e.getX();
             lastY = e.getY();
             panning = SwingUtilities.isMiddleMouseButton(e) || e.isShiftDown();
+            moved = false;
             toTool = tool != null && !panning && SwingUtilities.isLeftMouseButton(e);
             if (toTool) tool.pressed(e, camera);
         }
@@ -269,6 +277,9 @@ public final class View3DPanel extends JPanel {
                 tool.dragged(e, camera);
                 return;
             }
+            // a few pixels of jitter still count as a click
+            if (!moved && Math.abs(e.getX() - lastX) + Math.abs(e.getY() - lastY) < 3) return;
+            moved = true;
             if (panning) {
                 camera.pan(e.getX() - lastX, e.getY() - lastY);
             } else {
@@ -281,7 +292,11 @@ public final class View3DPanel extends JPanel {
 
         @Override
         public void mouseReleased(MouseEvent e) {
-            if (toTool) tool.released(e, camera.update(getWidth(), getHeight()));
+            if (toTool) {
+                tool.released(e, camera.update(getWidth(), getHeight()));
+            } else if (!moved && SwingUtilities.isLeftMouseButton(e)) {
+                for (var l : java.util.List.copyOf(clickListeners)) l.accept(e);
+            }
             toTool = false;
         }
 

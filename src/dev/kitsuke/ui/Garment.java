@@ -1,0 +1,106 @@
+package dev.kitsuke.ui;
+
+import dev.kitsuke.body.Body;
+import dev.kitsuke.body.BoneSet;
+import dev.kitsuke.cloth.ClothModel;
+import dev.kitsuke.cloth.ClothQuality;
+import dev.kitsuke.cloth.ClothState;
+import dev.kitsuke.cloth.RelaxParams;
+import dev.kitsuke.cloth.Relaxer;
+import dev.kitsuke.pattern.Pattern;
+import dev.kitsuke.pattern.PatternMesh;
+import dev.kitsuke.wrap.WrapResult;
+
+/**
+ * The garment on the body in the window: what a wrap made, the pattern it was made from, and its
+ * state as relaxation moves it. The relaxation thread and the event thread share it: every access
+ * to the state goes through this object's lock, and readers get copies.
+ */
+final class Garment {
+    private final WrapResult result;
+    private final Pattern pattern;
+    private final Body body;
+    private final BoneSet bones;
+    private final ClothState state;
+    private final Relaxer relaxer;
+    private ClothQuality quality;
+
+    /**
+     * @param result  what the wrap made (its state is copied, so the result stays as it was)
+     * @param pattern the pattern it was wrapped from, with the strokes used
+     * @param body    the body
+     * @param bones   its bones
+     * @param params  the relaxation weights
+     */
+    Garment(WrapResult result, Pattern pattern, Body body, BoneSet bones, RelaxParams params) {
+        this.result = result;
+        this.pattern = pattern;
+        this.body = body;
+        this.bones = bones;
+        this.state = result.state().copy();
+        this.relaxer = new Relaxer(result.model(), body, bones, params);
+        this.quality = result.quality();
+    }
+
+    /** @return the wrap this garment came from */
+    WrapResult result() {
+        return result;
+    }
+
+    /** @return the pattern it was wrapped from */
+    Pattern pattern() {
+        return pattern;
+    }
+
+    /** @return its meshed pattern (rest coordinates and pieces of its triangles) */
+    PatternMesh mesh() {
+        return result.mesh();
+    }
+
+    /** @return the cloth */
+    ClothModel model() {
+        return result.model();
+    }
+
+    /** @return #F*3 its triangles */
+    int[] tri() {
+        return result.model().tri;
+    }
+
+    /** @return a copy of its positions now, #V*3 */
+    synchronized float[] positions() {
+        return state.pos.clone();
+    }
+
+    /**
+     * Relaxes it.
+     *
+     * @param iterations how many
+     * @param dest       #V*3, receives the positions after
+     * @return dest
+     */
+    synchronized float[] relax(int iterations, float[] dest) {
+        relaxer.relax(state, iterations);
+        System.arraycopy(state.pos, 0, dest, 0, dest.length);
+        return dest;
+    }
+
+    /**
+     * Measures its quality now (exact checks; tens of milliseconds) and keeps the figures.
+     *
+     * @return the figures
+     */
+    ClothQuality measure() {
+        float[] pos = positions();
+        ClothQuality q = ClothQuality.measure(model(), pos, body, bones);
+        synchronized (this) {
+            quality = q;
+        }
+        return q;
+    }
+
+    /** @return the figures measured last */
+    synchronized ClothQuality quality() {
+        return quality;
+    }
+}

@@ -11,8 +11,6 @@ import dev.kitsuke.mesh.TriMesh;
 import dev.kitsuke.pattern.Pattern;
 import dev.kitsuke.render.ViewPreset;
 import dev.kitsuke.ui.editor.PatternEditor;
-import dev.kitsuke.render.Overlay;
-import dev.kitsuke.ui.view3d.BodyStrokes;
 import dev.kitsuke.ui.view3d.View3DPanel;
 import java.awt.BorderLayout;
 import java.awt.Dimension;
@@ -63,7 +61,11 @@ public final class MainFrame extends JFrame {
     private transient Body body;
     private transient Path bodyFile;
     private boolean bonesShown;
-    private transient BodyStrokes bodyStrokes;
+    private final DressingPane dressing;
+    private final transient ToggleAction wireframe = new ToggleAction("Wireframe", "<html><b>Wireframe (Ctrl+W)</b><br>Draw the edges of the body and the cloth</html>",
+            KeyStroke.getKeyStroke(KeyEvent.VK_W, InputEvent.CTRL_DOWN_MASK), this::setWireframe);
+    private final transient ToggleAction bones = new ToggleAction("Bones", "<html><b>Bones (Ctrl+B)</b><br>Show the capsule bones that keep cloth out of thin body parts</html>",
+            KeyStroke.getKeyStroke(KeyEvent.VK_B, InputEvent.CTRL_DOWN_MASK), this::setBonesShown);
     private File lastDirectory;
 
     /**
@@ -79,6 +81,8 @@ public final class MainFrame extends JFrame {
         super("Kitsuke");
         view3d = View3DPanel.open();
         editor = new PatternEditor(pattern);
+        dressing = new DressingPane(view3d, status, () -> editor.document().pattern(), () -> editor.meshOverlay().edgeLength(),
+                List.of(wireframe, bones));
         reset = action("Reset view", "Front view, whole body in view", KeyStroke.getKeyStroke(KeyEvent.VK_0, InputEvent.CTRL_DOWN_MASK),
                 view3d::resetView);
         setDefaultCloseOperation(JFrame.DISPOSE_ON_CLOSE);
@@ -89,7 +93,7 @@ public final class MainFrame extends JFrame {
             }
         });
         setJMenuBar(menus());
-        split = new JSplitPane(JSplitPane.HORIZONTAL_SPLIT, view3d, editor);
+        split = new JSplitPane(JSplitPane.HORIZONTAL_SPLIT, dressing, editor);
         split.setResizeWeight(0.5);
         split.setContinuousLayout(true);
         getContentPane().add(toolbar(), BorderLayout.NORTH);
@@ -99,7 +103,7 @@ public final class MainFrame extends JFrame {
         setLocationByPlatform(true);
         editor.fitToPattern();
         showBody(body, bodyName, warnings);
-        showStrokes(strokes);
+        dressing.setBody(body, null, strokes);
         if (view3d.unavailableReason() != null) status.error("3D view unavailable: " + view3d.unavailableReason());
     }
 
@@ -130,6 +134,11 @@ public final class MainFrame extends JFrame {
     /** @return the 3D view (left pane) */
     public View3DPanel view3d() {
         return view3d;
+    }
+
+    /** @return the left pane: the 3D view with its tool bar, strokes, Wrap and the garment */
+    public DressingPane dressing() {
+        return dressing;
     }
 
     /** @return the pattern editor (right pane) */
@@ -167,13 +176,21 @@ public final class MainFrame extends JFrame {
         view.addSeparator();
         view.add(reset);
         view.addSeparator();
-        view.add(toggle("Wireframe", "Draw the edges of the body and the cloth",
-                KeyStroke.getKeyStroke(KeyEvent.VK_W, InputEvent.CTRL_DOWN_MASK), this::setWireframe));
-        view.add(toggle("Bones", "Show the capsule bones that keep cloth out of thin body parts",
-                KeyStroke.getKeyStroke(KeyEvent.VK_B, InputEvent.CTRL_DOWN_MASK), this::setBonesShown));
+        view.add(new JCheckBoxMenuItem(wireframe));
+        view.add(new JCheckBoxMenuItem(bones));
+        JMenu garment = new JMenu("Garment");
+        garment.setMnemonic(KeyEvent.VK_G);
+        for (Action a : dressing.menuActions()) {
+            if (a == null) {
+                garment.addSeparator();
+            } else {
+                garment.add(a.getValue(Action.SELECTED_KEY) != null ? new JCheckBoxMenuItem(a) : new javax.swing.JMenuItem(a));
+            }
+        }
         bar.add(file);
         bar.add(editor.editMenu());
         bar.add(view);
+        bar.add(garment);
         return bar;
     }
 
@@ -199,18 +216,6 @@ public final class MainFrame extends JFrame {
         if (!warnings.isEmpty()) {
             status.show(warnings.get(0) + (warnings.size() > 1 ? " (+" + (warnings.size() - 1) + " more)" : ""));
         }
-    }
-
-    /** Shows strokes on the body (and drops the ones shown before). */
-    private void showStrokes(List<float[]> strokes) {
-        if (bodyStrokes != null) view3d.removePainter(bodyStrokes);
-        bodyStrokes = null;
-        if (view3d.renderer() != null) view3d.renderer().setOverlay(Overlay.EMPTY);
-        if (strokes.isEmpty()) return;
-        bodyStrokes = new BodyStrokes(body, strokes);
-        view3d.addPainter(bodyStrokes);
-        if (view3d.renderer() != null) view3d.renderer().setOverlay(bodyStrokes.overlay());
-        view3d.requestFrame();
     }
 
     private void chooseBody() {
@@ -247,7 +252,7 @@ public final class MainFrame extends JFrame {
                     showBody(loaded, file.getFileName().toString(), warnings);
                     setBonesShown(bonesShown);
                     // strokes drawn on the old body do not lie on the new one
-                    showStrokes(List.of());
+                    dressing.setBody(loaded, file, List.of());
                 } catch (ExecutionException e) {
                     Throwable cause = e.getCause();
                     String line = cause instanceof BadInputException ? cause.getMessage()
@@ -272,14 +277,6 @@ public final class MainFrame extends JFrame {
         view3d.setView(preset);
     }
 
-    private static JCheckBoxMenuItem toggle(String name, String tip, KeyStroke key, java.util.function.Consumer<Boolean> set) {
-        JCheckBoxMenuItem item = new JCheckBoxMenuItem(name);
-        item.setToolTipText(tip);
-        item.setAccelerator(key);
-        item.addActionListener(e -> set.accept(item.isSelected()));
-        return item;
-    }
-
     private void setWireframe(boolean on) {
         if (view3d.renderer() == null) return;
         view3d.renderer().setWireframe(on);
@@ -294,6 +291,7 @@ public final class MainFrame extends JFrame {
      */
     public void setBonesShown(boolean on) {
         bonesShown = on;
+        bones.putValue(Action.SELECTED_KEY, on);
         if (view3d.renderer() == null) return;
         if (!on) {
             view3d.renderer().setBones(null);

@@ -1,0 +1,563 @@
+package dev.kitsuke.ui;
+
+import dev.kitsuke.body.Body;
+import dev.kitsuke.body.BoneSet;
+import dev.kitsuke.cloth.ClothQuality;
+import dev.kitsuke.cloth.RelaxParams;
+import dev.kitsuke.cloth.TriangleStrain;
+import dev.kitsuke.io.BadInputException;
+import dev.kitsuke.pattern.Pattern;
+import dev.kitsuke.ui.view3d.StrainMap;
+import dev.kitsuke.ui.view3d.StrokeLayer;
+import dev.kitsuke.ui.view3d.StrokeTool3D;
+import dev.kitsuke.ui.view3d.View3DPanel;
+import dev.kitsuke.wrap.ClothStrokeConverter;
+import dev.kitsuke.wrap.StrokeSet;
+import dev.kitsuke.wrap.SurfaceStroke.Surface;
+import dev.kitsuke.wrap.WrapRequest;
+import dev.kitsuke.wrap.WrapResult;
+import java.awt.BorderLayout;
+import java.awt.event.ActionEvent;
+import java.awt.event.InputEvent;
+import java.awt.event.KeyEvent;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+import java.util.concurrent.atomic.AtomicBoolean;
+import java.util.function.DoubleSupplier;
+import java.util.function.Supplier;
+import javax.swing.AbstractAction;
+import javax.swing.Action;
+import javax.swing.InputMap;
+import javax.swing.JComponent;
+import javax.swing.JOptionPane;
+import javax.swing.JPanel;
+import javax.swing.JToggleButton;
+import javax.swing.JToolBar;
+import javax.swing.KeyStroke;
+import javax.swing.SwingUtilities;
+
+/**
+ * The left pane: the 3D view with its tool bar, and dressing by strokes (PAPER.md Technique 1). It
+ * holds the strokes drawn on the body and the cloth, runs Wrap off the event thread (the growth is
+ * watched; Cancel restores the scene), holds the garment and relaxes it on demand, and shows the
+ * garment's quality figures in the status bar.
+ */
+public final class DressingPane extends JPanel {
+    private static final long serialVersionUID = 1L;
+
+    private final View3DPanel view;
+    private final StatusBar status;
+    private final transient Supplier<Pattern> pattern;
+    private final transient DoubleSupplier edgeLength;
+    private final transient RelaxLoop relaxLoop = new RelaxLoop();
+    private final transient AtomicBoolean framePending = new AtomicBoolean();
+    private transient Body body;
+    private transient Path bodyFile;
+    private transient BoneSet bones;
+    private transient StrokeLayer strokes;
+    private transient StrokeTool3D tool;
+    private transient Garment garment;
+    private transient WrapTask task;
+    private transient StrainMap legend;
+    private volatile boolean strainShown;
+    private volatile boolean areaStrain;
+
+    private final transient Action wrap;
+    private final transient ToggleAction draw;
+    private final transient ToggleAction laser;
+    private final transient Action delete;
+    private final transient Action renumber;
+    private final transient Action number;
+    private final transient Action clear;
+    private final transient ToggleAction relax;
+    private final transient ToggleAction edgeStrainMap;
+    private final transient ToggleAction areaStrainMap;
+
+    /**
+     * @param view       the 3D view
+     * @param status     the window's status bar
+     * @param pattern    the pattern to wrap (the editor's, as it is now)
+     * @param edgeLength the cloth edge length to mesh with, metres
+     * @param extra      more toggles for the tool bar (wireframe, bones), or none
+     */
+    public DressingPane(View3DPanel view, StatusBar status, Supplier<Pattern> pattern, DoubleSupplier edgeLength, List<Action> extra) {
+        super(new BorderLayout());
+        this.view = view;
+        this.status = status;
+        this.pattern = pattern;
+        this.edgeLength = edgeLength;
+        int ctrl = InputEvent.CTRL_DOWN_MASK;
+        wrap = action("Wrap", "<html><b>Wrap (Ctrl+Enter, or W in the 3D view)</b><br>Put the garment on the body: pattern stroke <i>k</i> goes along body stroke <i>k</i>,"
+                + "<br>the rest grows from there. With strokes on the cloth: wrap again with those (Fig. 3).</html>",
+                KeyStroke.getKeyStroke(KeyEvent.VK_ENTER, ctrl), this::wrap);
+        draw = new ToggleAction("Draw strokes", "<html><b>Draw strokes (K)</b><br>Drag on the body to draw a stroke; strokes are numbered 1, 2, 3... in drawing order."
+                + "<br>A drag that starts on the garment draws on the cloth (green); Ctrl+drag draws on the body through it.<br>Right drag turns the view.</html>",
+                null, this::setDrawing);
+        laser = new ToggleAction("Laser", "<html><b>Laser mode (L)</b><br>One drag draws on the front and the back of the body at once: two numbered strokes.</html>",
+                null, on -> {
+                    if (tool != null) tool.setLaser(on);
+                    if (on && !draw.isOn()) draw.setOn(true);
+                });
+        delete = action("Delete stroke", "<html><b>Delete stroke (Delete)</b><br>Remove the selected stroke (click a stroke to select it); the others keep their numbers.</html>",
+                null, this::deleteSelected);
+        renumber = action("Renumber", "<html><b>Renumber strokes (Ctrl+R)</b><br>Close the gaps: number the strokes on the body and on the cloth 1, 2, 3...</html>",
+                null, () -> setStrokes(strokes.strokes().withRenumbered(), "Strokes renumbered"));
+        number = action("Set number\u2026", "<html><b>Set the stroke's number (N)</b><br>Give the selected stroke another number; the strokes between shift by one.</html>",
+                null, this::askNumber);
+        clear = action("Clear strokes", "<html><b>Clear strokes (Shift+Delete)</b><br>Remove every stroke drawn in the 3D view, on the body and on the cloth.</html>",
+                null, () -> setStrokes(StrokeSet.EMPTY, "Strokes cleared"));
+        relax = new ToggleAction("Relax", "<html><b>Relax (Ctrl+Space)</b><br>Run the cloth relaxation continuously while on (gravity, stretch, bending, collision).</html>",
+                KeyStroke.getKeyStroke(KeyEvent.VK_SPACE, ctrl), this::setRelaxing);
+        edgeStrainMap = new ToggleAction("Strain map", "<html><b>Strain map (Ctrl+T)</b><br>Colour each cloth triangle by its largest edge strain |l / l\u2080 \u2212 1|;"
+                + "<br>the legend is at the lower left.</html>", KeyStroke.getKeyStroke(KeyEvent.VK_T, ctrl), on -> setStrainMap(on, false));
+        areaStrainMap = new ToggleAction("Area strain map", "<html><b>Area strain map (Ctrl+Shift+T)</b><br>Colour each cloth triangle by its area strain |A / A\u2080 \u2212 1|.</html>",
+                KeyStroke.getKeyStroke(KeyEvent.VK_T, ctrl | InputEvent.SHIFT_DOWN_MASK), on -> setStrainMap(on, true));
+        add(toolbar(extra), BorderLayout.NORTH);
+        add(view, BorderLayout.CENTER);
+        bindKeys();
+        view.addClickListener(e -> select(e.getX(), e.getY()));
+        updateActions();
+    }
+
+    private JToolBar toolbar(List<Action> extra) {
+        JToolBar bar = new JToolBar();
+        bar.setFloatable(false);
+        bar.add(wrap);
+        bar.addSeparator();
+        bar.add(toggleButton(draw));
+        bar.add(toggleButton(laser));
+        bar.add(delete);
+        bar.add(renumber);
+        bar.add(clear);
+        bar.addSeparator();
+        bar.add(toggleButton(relax));
+        bar.add(toggleButton(edgeStrainMap));
+        for (Action a : extra) bar.add(a.getValue(Action.SELECTED_KEY) != null ? toggleButton(a) : new javax.swing.JButton(a));
+        return bar;
+    }
+
+    private static JToggleButton toggleButton(Action a) {
+        JToggleButton b = new JToggleButton(a);
+        b.setFocusable(false);
+        return b;
+    }
+
+    private void bindKeys() {
+        InputMap in = getInputMap(JComponent.WHEN_ANCESTOR_OF_FOCUSED_COMPONENT);
+        bind(in, KeyStroke.getKeyStroke(KeyEvent.VK_W, 0), "wrap", wrap);
+        bind(in, KeyStroke.getKeyStroke(KeyEvent.VK_K, 0), "draw", draw);
+        bind(in, KeyStroke.getKeyStroke(KeyEvent.VK_L, 0), "laser", laser);
+        bind(in, KeyStroke.getKeyStroke(KeyEvent.VK_DELETE, 0), "delete", delete);
+        bind(in, KeyStroke.getKeyStroke(KeyEvent.VK_BACK_SPACE, 0), "delete", delete);
+        bind(in, KeyStroke.getKeyStroke(KeyEvent.VK_R, InputEvent.CTRL_DOWN_MASK), "renumber", renumber);
+        bind(in, KeyStroke.getKeyStroke(KeyEvent.VK_N, 0), "number", number);
+        bind(in, KeyStroke.getKeyStroke(KeyEvent.VK_DELETE, InputEvent.SHIFT_DOWN_MASK), "clear", clear);
+        bind(in, KeyStroke.getKeyStroke(KeyEvent.VK_ESCAPE, 0), "escape", action("escape", "escape", null, this::escape));
+    }
+
+    private void bind(InputMap in, KeyStroke key, String name, Action a) {
+        in.put(key, name);
+        getActionMap().put(name, a);
+    }
+
+    /** @return the actions for the window's Garment menu, in order (null: a separator) */
+    public List<Action> menuActions() {
+        List<Action> out = new ArrayList<>(List.of(wrap, relax, edgeStrainMap, areaStrainMap));
+        out.add(null);
+        out.addAll(List.of(draw, laser, delete, number, renumber, clear));
+        return out;
+    }
+
+    /** @return the 3D view */
+    public View3DPanel view() {
+        return view;
+    }
+
+    /**
+     * Shows a new body with its strokes; drops the garment and the strokes of the old one.
+     *
+     * @param loaded  the body
+     * @param file    its OBJ (for its bones sidecar), or null for the embedded default
+     * @param onBody  strokes on it, stroke k + 1 at index k (#P*3); may be empty
+     */
+    public void setBody(Body loaded, Path file, List<float[]> onBody) {
+        cancelWrap();
+        relax.setOn(false);
+        body = loaded;
+        bodyFile = file;
+        bones = null;
+        garment = null;
+        if (view.renderer() != null) view.renderer().clearCloth();
+        status.garment("");
+        if (strokes != null) view.removePainter(strokes);
+        strokes = new StrokeLayer(loaded);
+        view.addPainter(strokes);
+        tool = new StrokeTool3D(loaded, view.camera(), this::clothNow, this::preview, new StrokeTool3D.Listener() {
+            @Override
+            public void drawn(float[] front, float[] back, dev.kitsuke.wrap.StrokeRays rays, boolean cloth) {
+                addDrawn(front, back, rays, cloth);
+            }
+
+            @Override
+            public void clicked(int x, int y) {
+                select(x, y);
+            }
+        });
+        tool.setLaser(laser.isOn());
+        view.setTool(draw.isOn() ? tool : null);
+        setStrokes(StrokeSet.ofBody(onBody), null);
+    }
+
+    private StrokeTool3D.Cloth clothNow() {
+        return garment == null ? null : new StrokeTool3D.Cloth(garment.positions(), garment.tri());
+    }
+
+    /** @return the strokes drawn in the 3D view */
+    public StrokeSet strokes() {
+        return strokes.strokes();
+    }
+
+    /**
+     * Replaces the strokes (an edit of them).
+     *
+     * @param set     the new strokes
+     * @param message what happened, for the status bar, or null
+     */
+    public void setStrokes(StrokeSet set, String message) {
+        strokes.set(set, garment == null ? null : garment.positions(), garment == null ? null : garment.tri());
+        showOverlay();
+        updateActions();
+        if (message != null) status.show(message);
+    }
+
+    private void showOverlay() {
+        if (view.renderer() != null) view.renderer().setOverlay(strokes.overlay());
+        view.requestFrame();
+        view.repaint();
+    }
+
+    private void preview(List<float[]> lines) {
+        strokes.setPreview(lines);
+        showOverlay();
+    }
+
+    private void addDrawn(float[] front, float[] back, dev.kitsuke.wrap.StrokeRays rays, boolean cloth) {
+        if (front.length < 6) {
+            status.error("Stroke too short: drag across the " + (cloth ? "cloth" : "body") + " (the stroke must stay on it)");
+            return;
+        }
+        StrokeSet s = strokes.strokes();
+        if (cloth) {
+            s = s.withClothStroke(front, rays.clothTri(), rays.clothBary());
+            setStrokes(s, "Cloth stroke " + (s.nextNumber(Surface.CLOTH) - 1) + " drawn: pair it with body stroke "
+                    + (s.nextNumber(Surface.CLOTH) - 1) + " and press Wrap again");
+            return;
+        }
+        s = s.withBodyStroke(front);
+        String what = "Body stroke " + (s.nextNumber(Surface.BODY) - 1);
+        if (back != null && back.length >= 6) {
+            s = s.withBodyStroke(back);
+            what = "Laser strokes " + (s.nextNumber(Surface.BODY) - 2) + " (front) and " + (s.nextNumber(Surface.BODY) - 1) + " (back)";
+        }
+        setStrokes(s, what + " drawn");
+    }
+
+    private void select(int x, int y) {
+        view.camera().update(view.getWidth(), view.getHeight());
+        int i = strokes.strokeAt(view.camera(), x, y, 6);
+        strokes.select(i);
+        showOverlay();
+        updateActions();
+        if (i >= 0) {
+            var s = strokes.strokes().strokes().get(i);
+            status.show((s.surface() == Surface.CLOTH ? "Cloth" : "Body") + " stroke " + s.order() + " selected: Delete removes it, N gives it another number");
+        }
+    }
+
+    private void deleteSelected() {
+        int i = strokes.selected();
+        if (i < 0) {
+            status.error("No stroke selected: click a stroke first");
+            return;
+        }
+        var s = strokes.strokes().strokes().get(i);
+        strokes.select(-1);
+        setStrokes(strokes.strokes().withRemoved(i), (s.surface() == Surface.CLOTH ? "Cloth" : "Body") + " stroke " + s.order()
+                + " deleted (Ctrl+R renumbers)");
+    }
+
+    private void askNumber() {
+        int i = strokes.selected();
+        if (i < 0) {
+            status.error("No stroke selected: click a stroke first");
+            return;
+        }
+        var s = strokes.strokes().strokes().get(i);
+        int n = strokes.strokes().count(s.surface());
+        String answer = JOptionPane.showInputDialog(this, "Number for this stroke (1 to " + n + "):", s.order());
+        if (answer == null) return;
+        try {
+            setStrokes(strokes.strokes().withNumber(i, Integer.parseInt(answer.trim())), "Stroke is now number " + answer.trim());
+        } catch (IllegalArgumentException e) {
+            status.error("Stroke number: " + (e instanceof NumberFormatException ? "'" + answer.trim() + "' is not a whole number" : e.getMessage()));
+        }
+    }
+
+    private void escape() {
+        if (task != null) {
+            status.cancel();
+            return;
+        }
+        if (tool != null) tool.cancel();
+        strokes.select(-1);
+        showOverlay();
+        updateActions();
+    }
+
+    private void setDrawing(boolean on) {
+        view.setTool(on ? tool : null);
+        if (on) status.show("Drag on the body to draw a stroke" + (laser.isOn() ? " on its front and back" : "") + "; right drag turns the view");
+        if (!on && laser.isOn()) laser.setOn(false);
+    }
+
+    /**
+     * Starts a wrap (does nothing while one runs): the editor's pattern with body strokes 1..n, or,
+     * with strokes on the garment, those cloth strokes as the pattern's strokes (wrap again, Fig. 3).
+     * Bad strokes are refused with a one-line message and change nothing.
+     *
+     * @return the running task, or null when none was started
+     */
+    public javax.swing.SwingWorker<WrapResult, ?> wrap() {
+        if (task != null || body == null) return null;
+        StrokeSet set = strokes.strokes();
+        boolean again = garment != null && set.count(Surface.CLOTH) > 0;
+        Pattern p;
+        try {
+            p = again ? ClothStrokeConverter.toPattern(garment.pattern(), garment.mesh(), set) : pattern.get();
+        } catch (BadInputException e) {
+            refused(e.getMessage());
+            return null;
+        }
+        Body b = body;
+        Path file = bodyFile;
+        List<float[]> onBody = set.bodyPoints();
+        double edge = edgeLength.getAsDouble();
+        Garment before = garment;
+        relaxLoop.stop();
+        WrapTask t = new WrapTask(() -> WrapRequest.of(b, bonesFor(b, file), p, onBody, edge), new WrapTask.View() {
+            @Override
+            public void frame(WrapTask.Frame f) {
+                status.progress(phaseText(f.phase(), f.fraction()), f.fraction());
+                if (view.renderer() == null) return;
+                view.renderer().setCloth(f.tri(), f.pos());
+                view.requestFrame();
+            }
+
+            @Override
+            public void finished(WrapResult r) {
+                ended();
+                dressed(new Garment(r, p, b, bones, RelaxParams.defaults()), again);
+            }
+
+            @Override
+            public void refused(String message) {
+                ended();
+                restore(before);
+                DressingPane.this.refused(message);
+            }
+
+            @Override
+            public void cancelled() {
+                ended();
+                restore(before);
+                status.show("Wrap cancelled: the scene is as it was before");
+            }
+
+            @Override
+            public void failed(Throwable e) {
+                ended();
+                restore(before);
+                status.error("Wrap failed: " + e);
+            }
+        });
+        task = t;
+        updateActions();
+        status.startProgress("wrapping\u2026", t::requestCancel);
+        status.show((again ? "Wrapping again with " + set.count(Surface.CLOTH) + " cloth strokes" : "Wrapping") + "\u2026 (Esc or Cancel stops)");
+        t.execute();
+        return t;
+    }
+
+    private static String phaseText(String phase, double fraction) {
+        return String.format(Locale.ROOT, "%s %.0f%%", phase, 100 * fraction);
+    }
+
+    /** The bones the relaxation keeps cloth edges out of: the sidecar beside the OBJ, else fitted, else none (worker thread). */
+    private synchronized BoneSet bonesFor(Body b, Path file) {
+        if (bones != null) return bones;
+        try {
+            bones = file == null ? BoneSet.fit(b) : BoneSet.loadOrFit(file, b, new ArrayList<>());
+        } catch (BadInputException e) {
+            bones = BoneSet.none();
+        }
+        return bones;
+    }
+
+    private void ended() {
+        task = null;
+        status.endProgress();
+        updateActions();
+    }
+
+    private void refused(String message) {
+        status.error("Cannot wrap: " + message);
+        JOptionPane.showMessageDialog(SwingUtilities.getWindowAncestor(this), message, "Cannot wrap", JOptionPane.WARNING_MESSAGE);
+    }
+
+    /** Shows a garment again as it was (after a cancelled or refused wrap). */
+    private void restore(Garment g) {
+        garment = g;
+        if (view.renderer() != null) {
+            if (g == null) {
+                view.renderer().clearCloth();
+            } else {
+                view.renderer().setCloth(g.tri(), g.positions());
+                colour(g, g.positions());
+            }
+        }
+        view.requestFrame();
+        if (relax.isOn() && g != null) setRelaxing(true);
+    }
+
+    private void dressed(Garment g, boolean again) {
+        garment = g;
+        ClothQuality q = g.quality();
+        if (view.renderer() != null) {
+            view.renderer().setCloth(g.tri(), g.positions());
+            colour(g, g.positions());
+        }
+        // cloth strokes name triangles of the garment they were drawn on: a new garment drops them
+        setStrokes(strokes.strokes().without(Surface.CLOTH), null);
+        status.show(String.format(Locale.ROOT, "%s in %.2f s: %,d cloth triangles%s", again ? "Wrapped again" : "Wrapped",
+                g.result().millis() / 1000.0, q.triangles(), q.meetsBars() ? ", within the quality bars" : ""));
+        showQuality(q);
+        updateActions();
+        if (relax.isOn()) setRelaxing(true);
+    }
+
+    /** @return the garment's figures as the status bar shows them */
+    static String qualityText(ClothQuality q, long wrapMillis) {
+        return String.format(Locale.ROOT, "cloth %,d v: inside %d, crossing %d, flipped %d, NaN %d, strain max %.1f%% mean %.2f%%, wrap %,d ms",
+                q.vertices(), q.penetratingVertices(), q.crossingEdges(), q.flippedTriangles(), q.nanVertices(),
+                100 * q.edgeStrainMax(), 100 * q.edgeStrainMean(), wrapMillis);
+    }
+
+    private void showQuality(ClothQuality q) {
+        if (garment != null) status.garment(qualityText(q, garment.result().millis()));
+    }
+
+    /** @return the garment's quality figures as last measured, or null without a garment */
+    public ClothQuality quality() {
+        return garment == null ? null : garment.quality();
+    }
+
+    /** Cancels a running wrap (as the Cancel button does). */
+    public void cancelWrap() {
+        if (task != null) status.cancel();
+    }
+
+    /** @return whether a wrap is running */
+    public boolean wrapping() {
+        return task != null;
+    }
+
+    private void setRelaxing(boolean on) {
+        relaxLoop.stop();
+        if (!on || garment == null) return;
+        Garment g = garment;
+        relaxLoop.start(g, new RelaxLoop.Sink() {
+            @Override
+            public void positions(float[] pos) {
+                if (view.renderer() == null) return;
+                view.renderer().setClothPositions(pos);
+                colour(g, pos);
+                if (framePending.compareAndSet(false, true)) {
+                    SwingUtilities.invokeLater(() -> {
+                        framePending.set(false);
+                        if (garment != g) return;
+                        if (strokes.strokes().count(Surface.CLOTH) > 0) setStrokes(strokes.strokes(), null);
+                        view.requestFrame();
+                    });
+                }
+            }
+
+            @Override
+            public void measured(ClothQuality q) {
+                SwingUtilities.invokeLater(() -> {
+                    if (garment == g) showQuality(q);
+                });
+            }
+        });
+        status.show("Relaxing the garment (Ctrl+Space stops)");
+    }
+
+    private void setStrainMap(boolean on, boolean area) {
+        if (on) {
+            // the two maps exclude each other
+            (area ? edgeStrainMap : areaStrainMap).putValue(Action.SELECTED_KEY, false);
+        }
+        areaStrain = area;
+        if (legend != null) view.removePainter(legend);
+        legend = null;
+        strainShown = edgeStrainMap.isOn() || areaStrainMap.isOn();
+        if (strainShown) {
+            legend = new StrainMap(area ? "area strain |A / A\u2080 \u2212 1|" : "edge strain |l / l\u2080 \u2212 1|");
+            view.addPainter(legend);
+        }
+        if (garment != null) colour(garment, garment.positions());
+        view.requestFrame();
+    }
+
+    /** Colours the cloth by strain when a strain map is on, else goes back to front and back colours (any thread). */
+    private void colour(Garment g, float[] pos) {
+        if (view.renderer() == null) return;
+        if (!strainShown) {
+            view.renderer().setClothTriangleColors(null);
+            return;
+        }
+        float[] strain = new float[g.model().triangleCount()];
+        if (areaStrain) {
+            TriangleStrain.area(g.model(), pos, strain);
+        } else {
+            TriangleStrain.edge(g.model(), pos, strain);
+        }
+        view.renderer().setClothTriangleColors(StrainMap.colors(strain, new int[strain.length]));
+    }
+
+    private void updateActions() {
+        boolean idle = task == null;
+        boolean again = garment != null && strokes != null && strokes.strokes().count(Surface.CLOTH) > 0;
+        wrap.putValue(Action.NAME, again ? "Wrap again" : "Wrap");
+        wrap.setEnabled(idle && body != null);
+        boolean selected = strokes != null && strokes.selected() >= 0;
+        delete.setEnabled(selected);
+        number.setEnabled(selected);
+        relax.setEnabled(idle && garment != null);
+    }
+
+    private static Action action(String name, String tip, KeyStroke key, Runnable run) {
+        Action a = new AbstractAction(name) {
+            private static final long serialVersionUID = 1L;
+
+            @Override
+            public void actionPerformed(ActionEvent e) {
+                if (isEnabled()) run.run();
+            }
+        };
+        a.putValue(Action.SHORT_DESCRIPTION, tip);
+        if (key != null) a.putValue(Action.ACCELERATOR_KEY, key);
+        return a;
+    }
+}

@@ -124,23 +124,32 @@ public final class DressingPane extends JPanel {
     private JToolBar toolbar(List<Action> extra) {
         JToolBar bar = new JToolBar();
         bar.setFloatable(false);
-        bar.add(wrap);
+        bar.add(wrap).setFocusable(false);
         bar.addSeparator();
-        bar.add(toggleButton(draw));
-        bar.add(toggleButton(laser));
-        bar.add(delete);
-        bar.add(renumber);
-        bar.add(clear);
+        bar.add(toggleButton(draw, "Draw"));
+        bar.add(toggleButton(laser, "Laser"));
+        bar.add(button(delete, "Delete"));
+        bar.add(button(renumber, "Renumber"));
+        bar.add(button(clear, "Clear"));
         bar.addSeparator();
-        bar.add(toggleButton(relax));
-        bar.add(toggleButton(edgeStrainMap));
-        for (Action a : extra) bar.add(a.getValue(Action.SELECTED_KEY) != null ? toggleButton(a) : new javax.swing.JButton(a));
+        bar.add(toggleButton(relax, "Relax"));
+        bar.add(toggleButton(edgeStrainMap, "Strain"));
+        for (Action a : extra) bar.add(a.getValue(Action.SELECTED_KEY) != null ? toggleButton(a, null) : button(a, null));
         return bar;
     }
 
-    private static JToggleButton toggleButton(Action a) {
+    /** A tool bar toggle, with a shorter label than the menu's when given (the pane is narrow). */
+    private static JToggleButton toggleButton(Action a, String label) {
         JToggleButton b = new JToggleButton(a);
         b.setFocusable(false);
+        if (label != null) b.setText(label);
+        return b;
+    }
+
+    private static javax.swing.JButton button(Action a, String label) {
+        javax.swing.JButton b = new javax.swing.JButton(a);
+        b.setFocusable(false);
+        if (label != null) b.setText(label);
         return b;
     }
 
@@ -449,9 +458,9 @@ public final class DressingPane extends JPanel {
 
     /** @return the garment's figures as the status bar shows them */
     static String qualityText(ClothQuality q, long wrapMillis) {
-        return String.format(Locale.ROOT, "cloth %,d v: inside %d, crossing %d, flipped %d, NaN %d, strain max %.1f%% mean %.2f%%, wrap %,d ms",
-                q.vertices(), q.penetratingVertices(), q.crossingEdges(), q.flippedTriangles(), q.nanVertices(),
-                100 * q.edgeStrainMax(), 100 * q.edgeStrainMean(), wrapMillis);
+        return String.format(Locale.ROOT, "inside %d, crossing %d, flipped %d, NaN %d, strain max %.1f%% mean %.2f%%, wrap %.2f s",
+                q.penetratingVertices(), q.crossingEdges(), q.flippedTriangles(), q.nanVertices(),
+                100 * q.edgeStrainMax(), 100 * q.edgeStrainMean(), wrapMillis / 1000.0);
     }
 
     private void showQuality(ClothQuality q) {

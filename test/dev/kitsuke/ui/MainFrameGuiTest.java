@@ -55,7 +55,7 @@ class MainFrameGuiTest {
 
     @Test
     void bothPanesShowAndTheLeftOneShowsTheBody() throws Exception {
-        assertThat(onEdt(() -> frame.split().getLeftComponent())).isSameAs(frame.view3d());
+        assertThat(onEdt(() -> frame.split().getLeftComponent())).isSameAs(frame.dressing());
         assertThat(onEdt(() -> frame.split().getRightComponent())).isSameAs(frame.editor());
         assertThat(onEdt(() -> frame.view3d().isShowing() && frame.editor().isShowing())).isTrue();
         assertThat(onEdt(() -> frame.view3d().getWidth() > 200 && frame.editor().getWidth() > 200)).isTrue();

@@ -1,0 +1,230 @@
+package dev.kitsuke.ui;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import dev.kitsuke.body.BodyLoader;
+import dev.kitsuke.cloth.ClothQuality;
+import dev.kitsuke.pattern.DefaultScene;
+import dev.kitsuke.render.ViewPreset;
+import dev.kitsuke.wrap.SurfaceStroke.Surface;
+import java.awt.Component;
+import java.awt.Container;
+import java.awt.GraphicsEnvironment;
+import java.awt.Window;
+import java.awt.event.InputEvent;
+import java.awt.event.MouseEvent;
+import java.awt.image.BufferedImage;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.concurrent.Callable;
+import java.util.concurrent.atomic.AtomicReference;
+import javax.imageio.ImageIO;
+import javax.swing.AbstractButton;
+import javax.swing.JComponent;
+import javax.swing.JDialog;
+import javax.swing.SwingUtilities;
+import org.joml.Vector3f;
+import org.junit.jupiter.api.AfterAll;
+import org.junit.jupiter.api.Assumptions;
+import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.MethodOrderer;
+import org.junit.jupiter.api.Order;
+import org.junit.jupiter.api.Tag;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.TestMethodOrder;
+
+/** Dressing in the real window: Wrap on the default scene, the view toggles, strokes drawn with the mouse (needs a display). */
+@Tag("gui")
+@TestMethodOrder(MethodOrderer.OrderAnnotation.class)
+class DressingGuiTest {
+    private static MainFrame frame;
+
+    @BeforeAll
+    static void open() throws Exception {
+        Assumptions.assumeFalse(GraphicsEnvironment.isHeadless(), "no display");
+        java.util.List<String> warnings = new java.util.ArrayList<>();
+        DefaultScene scene = DefaultScene.create();
+        frame = MainFrame.launch(BodyLoader.loadDefault(warnings), "default character", scene.pattern(), scene.bodyStrokes(), warnings);
+        Assumptions.assumeTrue(frame.view3d().unavailableReason() == null, () -> "no GL: " + frame.view3d().unavailableReason());
+    }
+
+    @AfterAll
+    static void close() throws Exception {
+        if (frame != null) SwingUtilities.invokeAndWait(frame::dispose);
+    }
+
+    private static <T> T onEdt(Callable<T> c) throws Exception {
+        AtomicReference<T> r = new AtomicReference<>();
+        AtomicReference<Exception> err = new AtomicReference<>();
+        SwingUtilities.invokeAndWait(() -> {
+            try {
+                r.set(c.call());
+            } catch (Exception e) {
+                err.set(e);
+            }
+        });
+        if (err.get() != null) throw err.get();
+        return r.get();
+    }
+
+    private static AbstractButton button(Container c, String text) {
+        for (Component k : c.getComponents()) {
+            if (k instanceof AbstractButton b && text.equals(b.getText()) && b.isShowing()) return b;
+            if (k instanceof Container inner) {
+                AbstractButton b = button(inner, text);
+                if (b != null) return b;
+            }
+        }
+        return null;
+    }
+
+    private static void click(String text) throws Exception {
+        AbstractButton b = onEdt(() -> button(frame.dressing(), text));
+        assertThat(b).as("button " + text).isNotNull();
+        SwingUtilities.invokeAndWait(b::doClick);
+    }
+
+    private static void awaitWrap() throws Exception {
+        for (int i = 0; i < 1800 && onEdt(() -> frame.dressing().wrapping()); i++) Thread.sleep(100);
+        assertThat(onEdt(() -> frame.dressing().wrapping())).as("wrap finished within 3 minutes").isFalse();
+    }
+
+    private static void save(JComponent c, String name) throws Exception {
+        Thread.sleep(1500);
+        BufferedImage img = onEdt(() -> {
+            BufferedImage i = new BufferedImage(c.getWidth(), c.getHeight(), BufferedImage.TYPE_INT_RGB);
+            c.paint(i.getGraphics());
+            return i;
+        });
+        Files.createDirectories(Path.of("target"));
+        ImageIO.write(img, "png", Path.of("target", name).toFile());
+        assertThat(Files.size(Path.of("target", name))).isGreaterThan(10_000);
+    }
+
+    @Test
+    @Order(1)
+    void pressingWrapOnTheDefaultSceneDressesTheBodyAndShowsTheFigures() throws Exception {
+        assertThat(onEdt(() -> frame.dressing().quality())).isNull();
+        click("Wrap");
+        assertThat(onEdt(() -> frame.status().busy())).as("progress bar while wrapping").isTrue();
+        awaitWrap();
+        ClothQuality q = onEdt(() -> frame.dressing().quality());
+        assertThat(q).as("a garment after Wrap").isNotNull();
+        assertThat(q.nanVertices()).isZero();
+        assertThat(q.triangles()).isGreaterThan(1000);
+        assertThat(onEdt(() -> frame.status().busy())).isFalse();
+        String figures = onEdt(() -> frame.status().garmentText());
+        assertThat(figures).contains("NaN 0").contains("inside " + q.penetratingVertices()).contains("strain max").contains("wrap ");
+        assertThat(onEdt(() -> frame.status().message())).startsWith("Wrapped in ");
+
+        save(frame.getRootPane(), "gui-wrap.png");
+        for (ViewPreset side : new ViewPreset[] {ViewPreset.BACK, ViewPreset.SIDE}) {
+            SwingUtilities.invokeAndWait(() -> frame.view3d().setView(side));
+            save(frame.dressing(), "gui-wrap-" + side.name().toLowerCase() + ".png");
+        }
+        SwingUtilities.invokeAndWait(() -> frame.view3d().setView(ViewPreset.FRONT));
+    }
+
+    @Test
+    @Order(2)
+    void strainMapAndWireframeToggleOnAndOff() throws Exception {
+        click("Strain");
+        click("Wireframe");
+        assertThat(onEdt(() -> button(frame.dressing(), "Strain").isSelected())).isTrue();
+        save(frame.dressing(), "gui-wrap-strain.png");
+        click("Strain");
+        click("Wireframe");
+        assertThat(onEdt(() -> button(frame.dressing(), "Wireframe").isSelected())).isFalse();
+    }
+
+    @Test
+    @Order(3)
+    void relaxRunsAndStopsAndTheFiguresStayFinite() throws Exception {
+        click("Relax");
+        Thread.sleep(2500);
+        click("Relax");
+        Thread.sleep(500);
+        ClothQuality q = onEdt(() -> frame.dressing().quality());
+        assertThat(q.nanVertices()).isZero();
+        assertThat(onEdt(() -> frame.status().garmentText())).contains("NaN 0");
+    }
+
+    @Test
+    @Order(4)
+    void cancellingAWrapKeepsTheGarmentAsItWas() throws Exception {
+        ClothQuality before = onEdt(() -> frame.dressing().quality());
+        click("Wrap");
+        SwingUtilities.invokeAndWait(() -> frame.dressing().cancelWrap());
+        awaitWrap();
+        assertThat(onEdt(() -> frame.dressing().quality())).isSameAs(before);
+        assertThat(onEdt(() -> frame.status().message())).startsWith("Wrap cancelled");
+    }
+
+    @Test
+    @Order(5)
+    void strokesDrawnWithTheMouseAreNumberedAndTheLaserDrawsTwo() throws Exception {
+        SwingUtilities.invokeAndWait(() -> frame.dressing().setStrokes(frame.dressing().strokes().without(Surface.CLOTH), null));
+        int before = onEdt(() -> frame.dressing().strokes().count(Surface.BODY));
+        click("Draw");
+        // drag down the right thigh, below the shirt, seen from the front
+        drag(new Vector3f(-0.1f, 0.85f, 0.1f), new Vector3f(-0.1f, 0.72f, 0.1f), 0);
+        assertThat(onEdt(() -> frame.dressing().strokes().count(Surface.BODY))).isEqualTo(before + 1);
+        assertThat(onEdt(() -> frame.dressing().strokes().sorted(Surface.BODY).get(before).order())).isEqualTo(before + 1);
+        click("Laser");
+        drag(new Vector3f(0.1f, 0.85f, 0.1f), new Vector3f(0.1f, 0.72f, 0.1f), 0);
+        assertThat(onEdt(() -> frame.dressing().strokes().count(Surface.BODY))).isEqualTo(before + 3);
+        save(frame.dressing(), "gui-strokes.png");
+        click("Laser");
+
+        // a drag that starts on the shirt draws on the cloth
+        drag(new Vector3f(0.03f, 1.2f, 0.14f), new Vector3f(0.03f, 1.05f, 0.14f), 0);
+        assertThat(onEdt(() -> frame.dressing().strokes().count(Surface.CLOTH))).isEqualTo(1);
+        assertThat(onEdt(() -> button(frame.dressing(), "Wrap again"))).isNotNull();
+        click("Draw");
+
+        // wrap again with strokes that do not pair: refused with one line, nothing changes
+        ClothQuality q = onEdt(() -> frame.dressing().quality());
+        click("Wrap again");
+        awaitWrap();
+        String message = onEdt(() -> frame.status().message());
+        assertThat(message).startsWith("Cannot wrap: ").doesNotContain("\n").doesNotContain("Exception");
+        closeDialog();
+        assertThat(onEdt(() -> frame.dressing().quality())).isSameAs(q);
+    }
+
+    /** Drags in the 3D view between the screen images of two world points. */
+    private static void drag(Vector3f from, Vector3f to, int modifiers) throws Exception {
+        JComponent view = frame.view3d();
+        Vector3f a = new Vector3f(), b = new Vector3f();
+        onEdt(() -> {
+            frame.view3d().camera().update(view.getWidth(), view.getHeight());
+            frame.view3d().camera().project(from.x, from.y, from.z, a);
+            frame.view3d().camera().project(to.x, to.y, to.z, b);
+            return null;
+        });
+        int mods = InputEvent.BUTTON1_DOWN_MASK | modifiers;
+        SwingUtilities.invokeAndWait(() -> {
+            long t = System.currentTimeMillis();
+            view.dispatchEvent(new MouseEvent(view, MouseEvent.MOUSE_PRESSED, t, mods, (int) a.x, (int) a.y, 1, false, MouseEvent.BUTTON1));
+            for (int i = 1; i <= 20; i++) {
+                int x = Math.round(a.x + (b.x - a.x) * i / 20), y = Math.round(a.y + (b.y - a.y) * i / 20);
+                view.dispatchEvent(new MouseEvent(view, MouseEvent.MOUSE_DRAGGED, t + i, mods, x, y, 0, false, MouseEvent.BUTTON1));
+            }
+            view.dispatchEvent(new MouseEvent(view, MouseEvent.MOUSE_RELEASED, t + 21, modifiers, (int) b.x, (int) b.y, 1, false, MouseEvent.BUTTON1));
+        });
+    }
+
+    private static void closeDialog() throws Exception {
+        JDialog dialog = null;
+        for (int i = 0; i < 50 && dialog == null; i++) {
+            dialog = onEdt(() -> {
+                for (Window w : Window.getWindows()) if (w instanceof JDialog d && d.isShowing()) return d;
+                return null;
+            });
+            if (dialog == null) Thread.sleep(100);
+        }
+        assertThat(dialog).as("the refusal's dialog").isNotNull();
+        JDialog shown = dialog;
+        SwingUtilities.invokeLater(shown::dispose);
+    }
+}

@@ -203,7 +203,7 @@ public final class DressingPane extends JPanel {
         if (strokes != null) view.removePainter(strokes);
         strokes = new StrokeLayer(loaded);
         view.addPainter(strokes);
-        tool = new StrokeTool3D(loaded, view.camera(), this::clothNow, this::preview, new StrokeTool3D.Listener() {
+        tool = new StrokeTool3D(loaded, this::clothNow, this::preview, new StrokeTool3D.Listener() {
             @Override
             public void drawn(float[] front, float[] back, dev.kitsuke.wrap.StrokeRays rays, boolean cloth) {
                 addDrawn(front, back, rays, cloth);

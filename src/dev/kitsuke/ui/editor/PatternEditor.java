@@ -156,6 +156,7 @@ public final class PatternEditor extends JPanel implements EditorContext {
         bar.add(snapButton);
         bar.add(wireButton);
         JSpinner edge = new JSpinner(new SpinnerNumberModel(PatternMesher.DEFAULT_EDGE_LENGTH * 100, 0.2, 10.0, 0.1));
+        edge.setEditor(new JSpinner.NumberEditor(edge, "0.0"));
         edge.setToolTipText("<html><b>Mesh edge length</b><br>Target triangle edge length of the cloth mesh, cm (default 1 cm).</html>");
         edge.setMaximumSize(edge.getPreferredSize());
         edge.addChangeListener(e -> mesh.setEdgeLength(((Number) edge.getValue()).doubleValue() / 100, document.pattern()));
@@ -462,8 +463,10 @@ public final class PatternEditor extends JPanel implements EditorContext {
         canvas.repaint();
     }
 
+    /** @return the snapper, its grid step that of the minor grid lines on screen */
     @Override
     public Snapper snapper() {
+        snapper.setGridStep(canvas.gridStep());
         return snapper;
     }
 

@@ -174,8 +174,8 @@ class PatternEditorGuiTest {
 
         // strokes 1 and 2 across the two pieces
         key(KeyEvent.VK_K, 0);
-        drag(line(0.03, 0.2, 0.17, 0.2, 20));
-        drag(line(0.33, 0.2, 0.47, 0.2, 20));
+        drag(line(0.03, 0.2, 0.17, 0.2, 8));
+        drag(line(0.33, 0.2, 0.47, 0.2, 8));
         p = onEdt(() -> editor.document().pattern());
         assertThat(p.strokes()).extracting(Stroke2D::order).containsExactly(1, 2);
         assertThat(p.strokes()).extracting(Stroke2D::piece).containsExactly(0, 1);

@@ -17,9 +17,9 @@ public final class DefaultPatterns {
     /** Piece height of the underarm point. */
     static final double UNDERARM = 0.27;
     /** Shoulder tip in piece coordinates. */
-    static final double SHOULDER_X = 0.18, SHOULDER_Y = 0.45;
+    static final double SHOULDER_X = 0.18, SHOULDER_Y = 0.49;
     /** Neck side point in piece coordinates. */
-    static final double NECK_X = 0.07, NECK_Y = 0.49;
+    static final double NECK_X = 0.07, NECK_Y = 0.53;
     /** Neckline depth below the neck side points: front and back. */
     static final double FRONT_DROP = 0.075, BACK_DROP = 0.02;
     /** Sleeve: cap top height, underarm height (the underside seam's length, about), hem narrowing. */

@@ -28,7 +28,7 @@ public final class Wrapper {
     /** Rest distance the growth front advances between two relaxations, in edge lengths. */
     public static final double RING_EDGES = 3;
     /** Relaxation iterations after each ring of growth. */
-    public static final int RING_ITERATIONS = 15;
+    public static final int RING_ITERATIONS = 4;
 
     private Wrapper() {
     }
@@ -166,6 +166,20 @@ public final class Wrapper {
         Arrays.fill(state.pinned, false);
         relaxer.setActive(null, null);
         if (placed < 0) throw new CancellationException();
+    }
+
+    /**
+     * Puts every unplaced vertex on the first placed one: they are held still until placed, and there
+     * the tracker's walk for them ends at once instead of searching from nowhere each iteration.
+     */
+    private static void parkUnplaced(ClothState state, boolean[] placedVertex) {
+        int anchor = 0;
+        while (anchor < placedVertex.length && !placedVertex[anchor]) anchor++;
+        if (anchor == placedVertex.length) return;
+        for (int v = 0; v < placedVertex.length; v++) {
+            if (placedVertex[v]) continue;
+            System.arraycopy(state.pos, 3 * anchor, state.pos, 3 * v, 3);
+        }
     }
 
     private static boolean anyOf(boolean[] placedTri, PatternMesh mesh, int piece) {

@@ -99,6 +99,49 @@ class BodyTest {
 
     @ParameterizedTest
     @MethodSource("bodies")
+    void insideToleratesSmallHoles(Path file) {
+        Body body = TestBodies.body(file);
+        float[] axis = TestBodies.torsoAxis(body);
+        // punch a hole of about 5 cm through the chest: the two rings of triangles around the vertex
+        // in front of the axis
+        RayHits hits = new RayHits();
+        body.raycast(axis[12], axis[13], axis[14] + 1, 0, 0, -1, hits);
+        int seed = body.mesh().tri[3 * hits.tri(0)];
+        MeshTopologyRings rings = new MeshTopologyRings(body);
+        boolean[] drop = rings.twoRing(seed);
+        int kept = 0;
+        for (boolean d : drop) if (!d) kept++;
+        int[] keep = new int[kept];
+        for (int f = 0, k = 0; f < drop.length; f++) if (!drop[f]) keep[k++] = f;
+        Body holed = new Body(body.mesh().subMesh(keep));
+        assertThat(holed.topology().boundaryLoops(holed.mesh())).isNotEmpty();
+        for (int k = 0; k < axis.length; k += 3) {
+            assertThat(holed.inside(axis[k], axis[k + 1], axis[k + 2])).isTrue();
+            assertThat(holed.windingNumber(axis[k], axis[k + 1], axis[k + 2])).isGreaterThan(0.8);
+        }
+        float[] b = body.bounds(new float[6]);
+        assertThat(holed.inside(0, 1, b[5] + 0.5f)).isFalse();
+        assertThat(holed.inside(b[3] + 0.3f, 1, 0)).isFalse();
+    }
+
+    /** The triangles within two rings of a vertex. */
+    private record MeshTopologyRings(Body body) {
+        boolean[] twoRing(int v) {
+            int[] start = body.topology().vertexTriStart, tris = body.topology().vertexTris, tri = body.mesh().tri;
+            boolean[] in = new boolean[body.mesh().triangleCount()];
+            for (int k = start[v]; k < start[v + 1]; k++) {
+                int f = tris[k];
+                for (int c = 0; c < 3; c++) {
+                    int w = tri[3 * f + c];
+                    for (int j = start[w]; j < start[w + 1]; j++) in[tris[j]] = true;
+                }
+            }
+            return in;
+        }
+    }
+
+    @ParameterizedTest
+    @MethodSource("bodies")
     void normalsAreUnitAndFaceOutward(Path file) {
         Body body = TestBodies.body(file);
         float[] vn = body.vertexNormals();

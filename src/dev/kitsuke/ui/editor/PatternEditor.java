@@ -400,6 +400,23 @@ public final class PatternEditor extends JPanel implements EditorContext {
         redoAction.setEnabled(undo.canRedo());
     }
 
+    /**
+     * Starts editing another pattern (an imported or opened file): clears the selection and the undo
+     * history, and fits the view to it.
+     *
+     * @param p the pattern
+     */
+    public void open(Pattern p) {
+        activeTool().cancel();
+        setPreview(null);
+        selection = Selection.NONE;
+        document.set(p);
+        undo.discardAllEdits();
+        updateUndoActions();
+        fitToPattern();
+        status(p.pieces().size() + " pieces, " + p.seams().size() + " seams, " + p.strokes().size() + " strokes");
+    }
+
     /** Fits the view to the pattern's pieces (Home). */
     public void fitToPattern() {
         Rectangle2D box = null;

@@ -208,6 +208,7 @@ public final class MainFrame extends JFrame {
 
     private void showBody(Body loaded, String name, List<String> warnings) {
         body = loaded;
+        setTitle("Kitsuke \u2014 " + name);
         TriMesh mesh = loaded.mesh();
         view3d.setBody(mesh);
         float[] b = mesh.bounds(new float[6]);

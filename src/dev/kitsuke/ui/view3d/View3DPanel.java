@@ -30,8 +30,9 @@ import javax.swing.SwingUtilities;
  * The 3D view: frames drawn offscreen by a {@link Renderer} and painted into this lightweight
  * panel. Left or right drag turns the scene (virtual trackball; left goes to the active
  * {@link View3DTool} when there is one), middle drag or Shift+drag pans, the wheel zooms; with the
- * panel focused, F, B and S look from the front, back and side, R or Home resets. Without OpenGL the panel says "3D view unavailable: <reason>" and the rest of the window
- * works as usual. Left clicks that no tool takes go to the {@link #addClickListener click listeners}.
+ * panel focused, F, B and S look from the front, back and side, R or Home resets. Without OpenGL
+ * the panel says "3D view unavailable: &lt;reason&gt;" and the rest of the window works as usual.
+ * Left clicks that no tool takes go to the {@link #addClickListener click listeners}.
  * <p>
  * Frames are asked for on the event thread and drawn on the GL thread, one at a time: changes made
  * while a frame is being drawn are gathered into the next one.

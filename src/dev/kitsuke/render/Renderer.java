@@ -74,7 +74,7 @@ public final class Renderer implements AutoCloseable {
 
     /**
      * Sets the cloth: its triangles and first positions. The front side of a triangle is the side
-     * from which its corners run counter-clockwise.
+     * from which its corners run counter-clockwise. Per-triangle colours set before are dropped.
      *
      * @param tri #F*3 indices into pos (copied)
      * @param pos #V*3 packed xyz, metres (copied)

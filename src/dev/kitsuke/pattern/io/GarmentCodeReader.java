@@ -43,6 +43,8 @@ import org.locationtech.jts.geom.GeometryFactory;
  * Pieces keep the file's panel order ({@code panel_order} when given) and are laid out as seen from the
  * front: panels at z >= 0 at their 3D x and y, moved sideways apart where they overlap, those behind
  * them likewise and then moved to the right.
+ * {@link #readImported} also gives each piece's panel name and its map from panel coordinates (in the
+ * file's units) to the piece frame: a scale by 1 / {@code units_in_meter}.
  */
 public final class GarmentCodeReader {
     private static final ObjectMapper JSON = new ObjectMapper();
@@ -67,13 +69,22 @@ public final class GarmentCodeReader {
      * @throws BadInputException when the file cannot be read or used
      */
     public static Pattern read(Path path) {
+        return readImported(path).pattern();
+    }
+
+    /**
+     * @param path a GarmentCode specification file
+     * @return the pattern with each piece's panel name and its map from panel coordinates
+     * @throws BadInputException when the file cannot be read or used
+     */
+    public static ImportedPattern readImported(Path path) {
         byte[] bytes;
         try {
             bytes = Files.readAllBytes(path);
         } catch (IOException e) {
             throw new BadInputException(path.toString(), "cannot read (" + e.getClass().getSimpleName() + ")");
         }
-        return read(bytes, path.getFileName().toString());
+        return readImported(bytes, path.getFileName().toString());
     }
 
     /**
@@ -83,6 +94,16 @@ public final class GarmentCodeReader {
      * @throws BadInputException when the document cannot be used
      */
     public static Pattern read(byte[] bytes, String name) {
+        return readImported(bytes, name).pattern();
+    }
+
+    /**
+     * @param bytes the JSON document
+     * @param name  the file name, for messages
+     * @return the pattern with each piece's panel name and its map from panel coordinates
+     * @throws BadInputException when the document cannot be used
+     */
+    public static ImportedPattern readImported(byte[] bytes, String name) {
         JsonNode root;
         try {
             root = JSON.readTree(bytes);
@@ -95,7 +116,7 @@ public final class GarmentCodeReader {
         return new GarmentCodeReader(name).pattern(root);
     }
 
-    private Pattern pattern(JsonNode root) {
+    private ImportedPattern pattern(JsonNode root) {
         if (root == null || !root.isObject()) throw new BadInputException(file, "top level is not a JSON object");
         JsonNode pat = root.path("pattern");
         JsonNode panels = pat.path("panels");
@@ -124,11 +145,16 @@ public final class GarmentCodeReader {
         JsonNode stitches = pat.path("stitches");
         if (!stitches.isMissingNode() && !stitches.isArray()) throw new BadInputException(file + ": pattern.stitches", "is not a list");
         for (int k = 0; k < stitches.size(); k++) stitch(k, stitches.get(k), index, read, seams);
+        Pattern pattern;
         try {
-            return new Pattern(pieces, seams, List.of());
+            pattern = new Pattern(pieces, seams, List.of());
         } catch (IllegalArgumentException e) {
             throw new BadInputException(file + ": pattern.stitches", e.getMessage());
         }
+        double s = 1 / unitsInMetre;
+        List<double[]> maps = new ArrayList<>();
+        for (int i = 0; i < names.size(); i++) maps.add(new double[] {s, 0, 0, 0, s, 0});
+        return new ImportedPattern(pattern, names, maps);
     }
 
     private Panel panel(String name, JsonNode p, double scale, boolean absolute) {

@@ -49,6 +49,8 @@ import org.xml.sax.SAXParseException;
  *     Pieces are laid out in a row.</li>
  * </ul>
  * Outlines are made counter-clockwise, fronts facing the viewer; SVG holds no seams.
+ * {@link #readImported} also gives each piece's path id and its map from document user units (the
+ * root's {@code viewBox} coordinates, y down) to the piece's frame.
  */
 public final class SvgPatternReader {
     /**
@@ -68,6 +70,10 @@ public final class SvgPatternReader {
     private final String name;
     private final Options options;
     private final List<Piece> pieces = new ArrayList<>();
+    private final List<String> sources = new ArrayList<>();
+    private final List<double[]> maps = new ArrayList<>();
+    /** Document user units to metres, y up. */
+    private Matrix3x2d doc;
     private int pathCount;
 
     private SvgPatternReader(String name, Options options) {
@@ -90,13 +96,25 @@ public final class SvgPatternReader {
      * @throws BadInputException when the file cannot be read or used
      */
     public static Pattern read(Path file, Options options) {
+        return readImported(file, options).pattern();
+    }
+
+    /**
+     * Reads a pattern with each piece's path id and its map from document user units to the piece frame.
+     *
+     * @param file    an SVG file
+     * @param options what to do with FreeSewing annotations
+     * @return the pattern and its ties to the file
+     * @throws BadInputException when the file cannot be read or used
+     */
+    public static ImportedPattern readImported(Path file, Options options) {
         byte[] bytes;
         try {
             bytes = Files.readAllBytes(file);
         } catch (IOException e) {
             throw new BadInputException(file.toString(), "cannot read (" + e.getClass().getSimpleName() + ")");
         }
-        return read(bytes, file.getFileName().toString(), options);
+        return readImported(bytes, file.getFileName().toString(), options);
     }
 
     /**
@@ -107,17 +125,28 @@ public final class SvgPatternReader {
      * @throws BadInputException when the document cannot be used
      */
     public static Pattern read(byte[] bytes, String name, Options options) {
+        return readImported(bytes, name, options).pattern();
+    }
+
+    /**
+     * @param bytes   the SVG document
+     * @param name    the file name, for messages
+     * @param options what to do with FreeSewing annotations
+     * @return the pattern and its ties to the file
+     * @throws BadInputException when the document cannot be used
+     */
+    public static ImportedPattern readImported(byte[] bytes, String name, Options options) {
         Element root = parseXml(bytes, name).getDocumentElement();
         if (!"svg".equals(local(root))) throw new BadInputException(name, "root element is <" + local(root) + ">, not <svg>");
         SvgPatternReader r = new SvgPatternReader(name, options);
-        Matrix3x2d doc = r.documentTransform(root);
+        r.doc = r.documentTransform(root);
         boolean freesewing = root.hasAttribute("freesewing") || classes(root).contains("freesewing");
-        r.walk(root, doc, freesewing);
+        r.walk(root, r.doc, freesewing);
         if (r.pieces.isEmpty()) {
             throw new BadInputException(name, freesewing ? "no FreeSewing part with a fabric path" : "no closed path");
         }
         List<Piece> ps = freesewing ? inRow(r.pieces) : r.pieces;
-        return new Pattern(ps);
+        return new ImportedPattern(new Pattern(ps), r.sources, r.maps);
     }
 
     private static Document parseXml(byte[] bytes, String name) {
@@ -204,6 +233,8 @@ public final class SvgPatternReader {
             // a group marked data-flipped (as SvgPatternWriter writes) shows the piece's back
             boolean flipped = path.getParentNode() instanceof Element && "true".equals(((Element) path.getParentNode()).getAttribute("data-flipped"));
             pieces.add(new Piece(pieceName, ccw(o, where(path))).withLayout(cx, cy, 0).withFlipped(flipped));
+            sources.add(attr(path, "id"));
+            maps.add(ImportedPattern.compose(new double[] {1, 0, -cx, 0, 1, -cy}, affine(doc)));
         }
     }
 
@@ -263,6 +294,10 @@ public final class SvgPatternReader {
             String pieceName = fabric.size() > 1 ? partName + " " + (k + 1) : partName;
             Piece piece = new Piece(pieceName, o, origin.x, origin.y, 0, false, fold, grain, null);
             pieces.add(piece);
+            // the part's frame is the drawing's, moved so that the part's origin is at 0
+            double[] fileToPiece = ImportedPattern.compose(new double[] {1, 0, -origin.x, 0, 1, -origin.y}, affine(doc));
+            sources.add(attr(p, "id"));
+            maps.add(fileToPiece);
             if (options.cutCopies()) {
                 for (int c = 2; c <= cut; c++) {
                     Outline copy = mirrored ? ccw(o.transformed(new double[] {-1, 0, 0, 0, 1, 0}), where) : o;
@@ -270,6 +305,8 @@ public final class SvgPatternReader {
                     Segment2D fl = fold == null || !mirrored ? fold : new Segment2D(-fold.x0(), fold.y0(), -fold.x1(), fold.y1());
                     pieces.add(new Piece(pieceName + (mirrored ? " mirrored" : "") + (cut > 2 || !mirrored ? " " + c : ""),
                             copy, origin.x, origin.y, 0, false, fl, g, null));
+                    sources.add(attr(p, "id"));
+                    maps.add(mirrored ? ImportedPattern.compose(new double[] {-1, 0, 0, 0, 1, 0}, fileToPiece) : fileToPiece);
                 }
             }
         }

@@ -1,0 +1,68 @@
+package dev.kitsuke.scenario;
+
+import com.fasterxml.jackson.annotation.JsonPropertyOrder;
+import com.fasterxml.jackson.core.JsonProcessingException;
+import com.fasterxml.jackson.databind.ObjectMapper;
+import com.fasterxml.jackson.databind.SerializationFeature;
+import com.fasterxml.jackson.databind.json.JsonMapper;
+import dev.kitsuke.cloth.ClothQuality;
+import dev.kitsuke.wrap.WrapResult;
+
+/**
+ * What {@code metrics.json} holds after a scenario's wrap: the garment's size, the quality figures of
+ * {@link ClothQuality} (measured by the exact checks, not by the solver's tracker) and the settings that
+ * made it. Strains are fractions (0.1 = 10 %). Fields are written in this order.
+ *
+ * @param wrapMillis          wall-clock time of the wrap (milliseconds)
+ * @param clothVertices       #V
+ * @param clothTriangles      #F
+ * @param clothEdges          #E
+ * @param penetratingVertices cloth vertices inside the body
+ * @param crossingEdges       cloth edges crossing the body surface
+ * @param flippedTriangles    triangles facing the body
+ * @param nanCount            vertices with a coordinate that is not finite
+ * @param maxStrain           largest edge strain |l / l0 - 1|
+ * @param meanStrain          mean edge strain
+ * @param maxAreaStrain       largest triangle area strain |A / A0 - 1|
+ * @param meanAreaStrain      mean area strain
+ * @param boneCrossingEdges   cloth edges through a bone capsule
+ * @param meetsQualityBars    all of: 0 NaN, 0 penetrating, 0 crossing, 0 flipped, max strain ≤ 10 %, mean ≤ 2 %
+ * @param bodyUnits           the unit the body file was read in
+ * @param bones               where the bones came from
+ * @param pieces              pattern pieces
+ * @param strokes             stroke pairs
+ * @param edgeLength          target cloth edge length (metres)
+ * @param relaxIterations     relaxation iterations after growth
+ */
+@JsonPropertyOrder({"wrapMillis", "clothVertices", "clothTriangles", "clothEdges", "penetratingVertices", "crossingEdges",
+    "flippedTriangles", "nanCount", "maxStrain", "meanStrain", "maxAreaStrain", "meanAreaStrain", "boneCrossingEdges",
+    "meetsQualityBars", "bodyUnits", "bones", "pieces", "strokes", "edgeLength", "relaxIterations"})
+public record ScenarioMetrics(long wrapMillis, int clothVertices, int clothTriangles, int clothEdges, int penetratingVertices,
+                              int crossingEdges, int flippedTriangles, int nanCount, double maxStrain, double meanStrain,
+                              double maxAreaStrain, double meanAreaStrain, int boneCrossingEdges, boolean meetsQualityBars,
+                              String bodyUnits, String bones, int pieces, int strokes, double edgeLength, int relaxIterations) {
+    private static final ObjectMapper JSON = JsonMapper.builder().enable(SerializationFeature.INDENT_OUTPUT).build();
+
+    /**
+     * @param inputs the scenario's inputs
+     * @param result its wrap
+     * @return the metrics
+     */
+    public static ScenarioMetrics of(ScenarioInputs inputs, WrapResult result) {
+        ClothQuality q = result.quality();
+        Scenario s = inputs.scenario();
+        return new ScenarioMetrics(result.millis(), q.vertices(), q.triangles(), q.edges(), q.penetratingVertices(), q.crossingEdges(),
+                q.flippedTriangles(), q.nanVertices(), q.edgeStrainMax(), q.edgeStrainMean(), q.areaStrainMax(), q.areaStrainMean(),
+                q.boneCrossingEdges(), q.meetsBars(), inputs.bodyUnit().symbol(), inputs.bonesSource(),
+                inputs.request().pattern().pieces().size(), s.strokes().size(), s.edgeLength(), s.relaxIterations());
+    }
+
+    /** @return the metrics as indented JSON, fields in the documented order, ending with a newline */
+    public String toJson() {
+        try {
+            return JSON.writeValueAsString(this) + "\n";
+        } catch (JsonProcessingException e) {
+            throw new IllegalStateException("metrics cannot be written as JSON", e);
+        }
+    }
+}

@@ -1,0 +1,54 @@
+package dev.kitsuke.scenario;
+
+import dev.kitsuke.io.AtomicFiles;
+import dev.kitsuke.mesh.ObjWriter;
+import dev.kitsuke.pattern.Piece;
+import dev.kitsuke.wrap.WrapResult;
+import java.io.IOException;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+
+/**
+ * Writes a scenario's results into a folder: {@code garment.obj} (in the body file's coordinates and
+ * units; {@code vt} = the pattern's rest coordinates in metres, per triangle corner; one group per
+ * piece) and {@code metrics.json} ({@link ScenarioMetrics}). Each file is written atomically; to make
+ * the whole folder appear at once, write into an {@link dev.kitsuke.io.OutputFolder}.
+ */
+public final class ScenarioOutputs {
+    /** Name of the garment file. */
+    public static final String GARMENT = "garment.obj";
+    /** Name of the metrics file. */
+    public static final String METRICS = "metrics.json";
+
+    private ScenarioOutputs() {
+    }
+
+    /**
+     * @param inputs the scenario's inputs
+     * @param result its wrap
+     * @param folder where to write
+     * @return the metrics written
+     * @throws IOException when a file cannot be written
+     * @throws IllegalStateException when the garment has vertices that are not finite (a solver fault;
+     *                               nothing is written then)
+     */
+    public static ScenarioMetrics write(ScenarioInputs inputs, WrapResult result, Path folder) throws IOException {
+        ScenarioMetrics m = ScenarioMetrics.of(inputs, result);
+        if (m.nanCount() > 0) throw new IllegalStateException("the wrap left " + m.nanCount() + " vertices that are not finite");
+        float[] pos = result.state().pos.clone();
+        float scale = (float) (1 / inputs.bodyUnit().metres());
+        if (scale != 1) for (int i = 0; i < pos.length; i++) pos[i] *= scale;
+        List<String> groups = new ArrayList<>();
+        for (Piece p : inputs.request().pattern().pieces()) groups.add(p.name());
+        String[] header = {
+            "Kitsuke wrap of " + inputs.scenario().file().getFileName(),
+            "v: body file coordinates in " + inputs.bodyUnit().symbol() + "; vt: pattern rest coordinates in metres (piece frames)",
+            "groups: pattern pieces"};
+        ObjWriter.writeCornerUv(pos, result.model().tri, result.model().restUv, result.mesh().triPiece(), groups,
+                folder.resolve(GARMENT), header);
+        AtomicFiles.write(folder.resolve(METRICS), m.toJson().getBytes(StandardCharsets.UTF_8));
+        return m;
+    }
+}

@@ -1,0 +1,147 @@
+package dev.kitsuke.scenario;
+
+import dev.kitsuke.body.Body;
+import dev.kitsuke.body.BodyLoader;
+import dev.kitsuke.body.BoneSet;
+import dev.kitsuke.cloth.RelaxParams;
+import dev.kitsuke.io.BadInputException;
+import dev.kitsuke.mesh.LengthUnit;
+import dev.kitsuke.mesh.ObjReader;
+import dev.kitsuke.pattern.Pattern;
+import dev.kitsuke.pattern.Stroke2D;
+import dev.kitsuke.pattern.io.ImportedPattern;
+import dev.kitsuke.pattern.io.PatternFiles;
+import dev.kitsuke.wrap.GrowthMode;
+import dev.kitsuke.wrap.WrapListener;
+import dev.kitsuke.wrap.WrapRequest;
+import dev.kitsuke.wrap.WrapResult;
+import dev.kitsuke.wrap.Wrapper;
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+
+/**
+ * Runs a scenario headless: {@link #load} reads and checks its body, bones, pattern and strokes into a
+ * {@link WrapRequest}; {@link #wrap} dresses the body. Neither writes anything.
+ * <ul>
+ * <li>Body: read in {@code bodyUnits} ({@code auto}: from its height), scaled to metres.</li>
+ * <li>Bones: {@code auto} takes the sidecar {@code <name>.bones.json} beside the body when there is one,
+ *     else fits bones to the body (none, with a warning, when it does not look like a standing humanoid);
+ *     a named file is read as a sidecar (metres, body file frame).</li>
+ * <li>Pattern: {@code .svg} (FreeSewing included) or GarmentCode {@code *_specification.json}. Project
+ *     files ({@code .kitsuke}) are refused for now.</li>
+ * <li>Stroke k (1-based, {@code strokes[k-1]}): its piece by {@link PieceResolver}; its pattern points
+ *     from the file's coordinates into the piece frame ({@link ImportedPattern#toPiece}); its body points
+ *     from the body file's units to metres.</li>
+ * </ul>
+ */
+public final class ScenarioRunner {
+    private ScenarioRunner() {
+    }
+
+    /**
+     * Reads and checks a scenario's inputs.
+     *
+     * @param s the scenario
+     * @return the inputs and the wrap request
+     * @throws BadInputException naming the file and the fault
+     */
+    public static ScenarioInputs load(Scenario s) {
+        String name = s.file().toString();
+        String patternName = s.pattern().getFileName().toString().toLowerCase(Locale.ROOT);
+        if (patternName.endsWith(".kitsuke")) {
+            throw new BadInputException(name + ": pattern", "project files (.kitsuke) cannot be wrapped headless yet: "
+                    + "give an .svg or a GarmentCode *_specification.json");
+        }
+        if (!patternName.endsWith(".svg") && !patternName.endsWith(".json")) {
+            throw new BadInputException(name + ": pattern", "'" + s.pattern().getFileName() + "' is not an .svg or a GarmentCode *_specification.json");
+        }
+        List<String> warnings = new ArrayList<>();
+        LengthUnit unit = LengthUnit.parse(s.bodyUnits(), name + ": bodyUnits");
+        if (!Files.isRegularFile(s.body())) throw new BadInputException(s.body().toString(), "no such body file");
+        byte[] bytes;
+        try {
+            bytes = Files.readAllBytes(s.body());
+        } catch (IOException e) {
+            throw new BadInputException(s.body().toString(), "cannot read the body (" + e.getClass().getSimpleName() + ")");
+        }
+        String bodyName = s.body().toString();
+        if (unit == LengthUnit.AUTO) {
+            unit = LengthUnit.detect(ObjReader.read(bytes, bodyName).mesh());
+            if (unit != LengthUnit.M) warnings.add(bodyName + ": its height says " + unit.symbol() + " (bodyUnits auto); read as " + unit.symbol());
+        }
+        Body body = BodyLoader.load(bytes, bodyName, unit, warnings);
+        BoneSet bones;
+        String bonesSource;
+        Path sidecar = s.bones() != null ? s.bones() : sidecar(s.body());
+        if (s.bones() != null || Files.isRegularFile(sidecar)) {
+            bones = BoneSet.load(sidecar);
+            bonesSource = sidecar.getFileName().toString();
+        } else {
+            try {
+                bones = BoneSet.fit(body);
+                bonesSource = "fitted";
+            } catch (BadInputException e) {
+                warnings.add(bodyName + ": no bones (" + e.reason() + ")");
+                bones = BoneSet.none();
+                bonesSource = "none";
+            }
+        }
+        ImportedPattern imported = PatternFiles.readImported(s.pattern(), s.unfoldOnFold());
+        List<Stroke2D> strokes = new ArrayList<>();
+        List<float[]> bodyStrokes = new ArrayList<>();
+        double[] xy = new double[2];
+        for (int k = 0; k < s.strokes().size(); k++) {
+            Scenario.StrokePair pair = s.strokes().get(k);
+            String at = name + ": strokes[" + k + "]";
+            int piece = PieceResolver.resolve(imported, pair.piece(), at + ".piece");
+            float[] pts = new float[pair.pattern().length];
+            for (int i = 0; i < pts.length; i += 2) {
+                imported.toPiece(piece, pair.pattern()[i], pair.pattern()[i + 1], xy);
+                pts[i] = finite(xy[0], at + ".pattern[" + i / 2 + "]");
+                pts[i + 1] = finite(xy[1], at + ".pattern[" + i / 2 + "]");
+            }
+            float[] onBody = new float[pair.body().length];
+            for (int i = 0; i < onBody.length; i++) onBody[i] = finite(pair.body()[i] * unit.metres(), at + ".body[" + i / 3 + "]");
+            strokes.add(new Stroke2D(piece, pts, k + 1));
+            bodyStrokes.add(onBody);
+        }
+        Pattern pattern = imported.pattern().withStrokes(strokes);
+        WrapRequest request = new WrapRequest(body, bones, pattern, bodyStrokes, s.edgeLength(), GrowthMode.FROM_CLOTH,
+                RelaxParams.defaults(), s.relaxIterations());
+        return new ScenarioInputs(s, body, unit, bones, bonesSource, imported, request, warnings);
+    }
+
+    /**
+     * Wraps the pattern onto the body.
+     *
+     * @param inputs   the loaded scenario
+     * @param listener progress and cancel
+     * @return the dressed garment
+     * @throws BadInputException when the strokes cannot give a wrap; the message names the scenario
+     *                           file and the stroke (stroke k is {@code strokes[k-1]})
+     */
+    public static WrapResult wrap(ScenarioInputs inputs, WrapListener listener) {
+        try {
+            return Wrapper.wrap(inputs.request(), listener);
+        } catch (BadInputException e) {
+            throw new BadInputException(inputs.scenario().file() + ": " + e.where(), e.reason());
+        }
+    }
+
+    /** The bones sidecar beside a body file: {@code name.obj} gives {@code name.bones.json}. */
+    static Path sidecar(Path body) {
+        String n = body.getFileName().toString();
+        int dot = n.lastIndexOf('.');
+        return body.resolveSibling((dot > 0 ? n.substring(0, dot) : n) + ".bones.json");
+    }
+
+    private static float finite(double v, String where) {
+        float f = (float) v;
+        if (!Float.isFinite(f)) throw new BadInputException(where, "is too large");
+        return f;
+    }
+}

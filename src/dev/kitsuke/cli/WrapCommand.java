@@ -62,10 +62,9 @@ public final class WrapCommand implements Callable<Integer> {
         if (height < 16 || height > 8192) throw new BadInputException("--height", "must be 16..8192, got " + height);
         PrintWriter err = spec.commandLine().getErr();
         Scenario s = ScenarioReader.read(scenario);
-        ScenarioInputs inputs = ScenarioRunner.load(s);
-        for (String w : inputs.warnings()) err.println("warning: " + w);
         // refuse an unusable DIR, and find out whether there is GL, before the wrap's work
         OutputFolder.check(out);
+        ScenarioInputs inputs = ScenarioRunner.load(s);
         Renderer renderer = null;
         if (png) {
             try {
@@ -89,6 +88,8 @@ public final class WrapCommand implements Callable<Integer> {
             } catch (IOException e) {
                 throw new BadInputException(out.toString(), "cannot write (" + e.getClass().getSimpleName() + ": " + e.getMessage() + ")");
             }
+            // warnings only once the wrap has worked: a refusal is one line
+            for (String w : inputs.warnings()) err.println("warning: " + w);
             spec.commandLine().getOut().println(String.format(Locale.ROOT,
                     "%s: %d triangles in %d ms; %d penetrating, %d crossing, %d flipped; strain max %.2f %%, mean %.2f %%%s",
                     out, m.clothTriangles(), m.wrapMillis(), m.penetratingVertices(), m.crossingEdges(),

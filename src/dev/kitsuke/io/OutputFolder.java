@@ -71,8 +71,9 @@ public final class OutputFolder implements AutoCloseable {
         if (Files.exists(t) && !Files.isDirectory(t)) throw new BadInputException(target.toString(), "exists and is not a folder");
         // stage in the nearest existing ancestor, so the final move is a rename on one file system
         Path base = t.getParent();
-        while (base != null && !Files.isDirectory(base)) base = base.getParent();
+        while (base != null && !Files.exists(base)) base = base.getParent();
         if (base == null) throw new BadInputException(target.toString(), "has no existing parent folder");
+        if (!Files.isDirectory(base)) throw new BadInputException(target.toString(), "lies inside " + base + ", which is not a folder");
         return base;
     }
 

@@ -1,0 +1,141 @@
+package dev.kitsuke.cli;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import dev.kitsuke.mesh.ObjFile;
+import dev.kitsuke.mesh.ObjReader;
+import dev.kitsuke.mesh.ObjWriter;
+import dev.kitsuke.mesh.TriMesh;
+import java.awt.image.BufferedImage;
+import java.io.IOException;
+import java.io.PrintWriter;
+import java.io.StringWriter;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.stream.Stream;
+import javax.imageio.ImageIO;
+import org.junit.jupiter.api.Assumptions;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.CsvSource;
+
+/**
+ * {@code kitsuke wrap}, run in-process: a small wrap (one rectangular piece down the default body's
+ * front) in metres and in centimetres with pictures, and every kind of bad input refused with status 2,
+ * one line, and the output folder untouched.
+ */
+class WrapCommandTest {
+    private static final Path BODY = Path.of(System.getProperty("user.dir")).resolve("models/makehuman-default-apose.obj");
+    private static final String FRONT = "[[0, 1.30, 0.08], [0, 1.16, 0.124], [0, 1.00, 0.116], [0, 0.92, 0.117]]";
+
+    @TempDir
+    Path dir;
+    private final StringWriter out = new StringWriter();
+    private final StringWriter err = new StringWriter();
+
+    private int run(String... args) {
+        return Main.run(args, new PrintWriter(out, true), new PrintWriter(err, true));
+    }
+
+    /** A 40 x 60 cm piece in millimetres (the frame's origin at its centre: file (200, 300)). */
+    private Path pattern() throws IOException {
+        return Files.writeString(dir.resolve("panel.svg"), "<svg xmlns='http://www.w3.org/2000/svg' width='400mm' height='600mm' "
+                + "viewBox='0 0 400 600'><path id='panel' d='M 0 0 L 400 0 L 400 600 L 0 600 Z'/></svg>");
+    }
+
+    private Path scenario(String body, String units, String piece, String patternStroke, String bodyStroke) throws IOException {
+        return Files.writeString(dir.resolve("s.json"), ("{ 'body': '" + body + "', 'bodyUnits': '" + units + "', 'pattern': '" + pattern()
+                + "', 'edgeLength': 0.025, 'relaxIterations': 30, 'strokes': [ { 'piece': " + piece + ", 'pattern': " + patternStroke
+                + ", 'body': " + bodyStroke + " } ] }").replace('\'', '"'));
+    }
+
+    private String[] listing(Path p) throws IOException {
+        try (Stream<Path> s = Files.list(p)) {
+            return s.map(f -> f.getFileName().toString()).sorted().toArray(String[]::new);
+        }
+    }
+
+    @Test
+    void wrapsInCentimetresAndWritesTheGarmentInTheBodyFilesUnitsWithPictures() throws IOException {
+        ObjFile m = ObjReader.read(BODY);
+        Path cm = dir.resolve("body-cm.obj");
+        ObjWriter.write(m.mesh().scaled(100), cm, new String[0], null);
+        String front = FRONT.replace("1.30", "130").replace("1.16", "116").replace("1.00", "100").replace("0.92", "92")
+                .replace("0.08", "8").replace("0.124", "12.4").replace("0.116", "11.6").replace("0.117", "11.7");
+        Path s = scenario(cm.toString(), "auto", "'panel'", "[[200, 100], [200, 500]]", front);
+        Path outDir = dir.resolve("out");
+        int status = run("wrap", s.toString(), "--out", outDir.toString(), "--png", "--width", "160", "--height", "200");
+        Assumptions.assumeTrue(status != RenderCommand.EXIT_NO_GL, "no OpenGL");
+        assertThat(status).as(err.toString()).isZero();
+        assertThat(err.toString()).contains("read as cm");
+        assertThat(listing(outDir)).containsExactly("back.png", "front.png", "garment.obj", "metrics.json");
+        assertThat(listing(dir)).containsExactly("body-cm.obj", "out", "panel.svg", "s.json");
+        TriMesh g = ObjReader.read(outDir.resolve("garment.obj")).mesh();
+        float[] b = g.bounds(new float[6]);
+        // in centimetres: the panel hangs on the chest, about 60 cm tall, at z 0..30
+        assertThat(b[4] - b[1]).isBetween(40f, 75f);
+        assertThat(b[1]).isBetween(60f, 120f);
+        String text = Files.readString(outDir.resolve("metrics.json"));
+        assertThat(text).contains("\"bodyUnits\" : \"cm\"").contains("\"bones\" : \"fitted\"");
+        // rest coordinates in metres: the panel's corners at (+-0.2, +-0.3)
+        double maxU = Files.readAllLines(outDir.resolve("garment.obj")).stream().filter(l -> l.startsWith("vt "))
+                .mapToDouble(l -> Math.abs(Double.parseDouble(l.split(" ")[1]))).max().orElse(0);
+        assertThat(maxU).isCloseTo(0.2, org.assertj.core.data.Offset.offset(1e-4));
+        BufferedImage img = ImageIO.read(outDir.resolve("front.png").toFile());
+        assertThat(img.getWidth()).isEqualTo(160);
+        assertThat(img.getHeight()).isEqualTo(200);
+    }
+
+    @ParameterizedTest(name = "{0}")
+    @CsvSource(delimiter = '|', quoteCharacter = '"', value = {
+        "missing body      | MISSING | 'panel' | [[200, 100], [200, 500]] | " + FRONT + " | no such body file",
+        "malformed OBJ     | BAD     | 'panel' | [[200, 100], [200, 500]] | " + FRONT + " | coordinate is nan",
+        "unknown piece     | BODY    | 'sleeve' | [[200, 100], [200, 500]] | " + FRONT + " | strokes[0].piece: no piece named 'sleeve' (pieces: 0 'panel')",
+        "index out of range | BODY   | 3       | [[200, 100], [200, 500]] | " + FRONT + " | piece index 3 is out of range",
+        "off the piece     | BODY    | 0       | [[200, 100], [200, 700]] | " + FRONT + " | stroke 1: point 2 lies 10.0 cm outside piece 'panel'",
+        "off the body      | BODY    | 'panel' | [[200, 100], [200, 500]] | [[0, 1.30, 0.4], [0, 0.92, 0.117]] | stroke 1: body point 1 is",
+        "no body stroke    | BODY    | 'panel' | [[200, 100], [200, 500]] | 'none' | strokes[0].body: needs an array of points",
+        "lengths differ    | BODY    | 'panel' | [[200, 290], [200, 310]] | " + FRONT + " | differ",
+    })
+    void badInputExitsWith2OneLineAndNoOutput(String what, String body, String piece, String patternStroke, String bodyStroke,
+                                              String expected) throws IOException {
+        Path bodyFile = switch (body.strip()) {
+            case "MISSING" -> dir.resolve("missing.obj");
+            case "BAD" -> Files.writeString(dir.resolve("bad.obj"), "v 0 0 0\nv 1 0 0\nv 0 1 nan\nf 1 2 3\n");
+            default -> BODY;
+        };
+        Path s = scenario(bodyFile.toString(), "auto", piece, patternStroke, bodyStroke.strip().equals("'none'") ? "'none'" : bodyStroke);
+        Path fresh = dir.resolve("fresh");
+        assertThat(run("wrap", s.toString(), "--out", fresh.toString())).isEqualTo(2);
+        assertThat(err.toString().strip()).contains(expected).doesNotContain("\n").doesNotContain("Exception");
+        assertThat(fresh).doesNotExist();
+        // an existing folder is left exactly as it was
+        Path old = Files.createDirectory(dir.resolve("old"));
+        Files.writeString(old.resolve("metrics.json"), "old");
+        assertThat(run("wrap", s.toString(), "--out", old.toString())).isEqualTo(2);
+        assertThat(listing(old)).containsExactly("metrics.json");
+        assertThat(Files.readString(old.resolve("metrics.json"))).isEqualTo("old");
+        try (Stream<Path> files = Files.list(dir)) {
+            assertThat(files.filter(f -> f.getFileName().toString().startsWith(".")).toList()).as("no staging left").isEmpty();
+        }
+    }
+
+    @Test
+    void projectFilesAndOtherPatternKindsAreRefusedClearly() throws IOException {
+        Path s = Files.writeString(dir.resolve("s.json"), "{ \"body\": \"" + BODY + "\", \"pattern\": \"shirt.kitsuke\" }");
+        assertThat(run("wrap", s.toString(), "--out", dir.resolve("o").toString())).isEqualTo(2);
+        assertThat(err.toString().strip()).isEqualTo(s + ": pattern: project files (.kitsuke) cannot be wrapped headless yet: "
+                + "give an .svg or a GarmentCode *_specification.json");
+        assertThat(dir.resolve("o")).doesNotExist();
+    }
+
+    @Test
+    void anOutputPathThatIsAFileIsRefusedBeforeTheWrap() throws IOException {
+        Path s = scenario(BODY.toString(), "m", "'panel'", "[[200, 100], [200, 500]]", FRONT);
+        Path file = Files.writeString(dir.resolve("taken"), "x");
+        assertThat(run("wrap", s.toString(), "--out", file.toString())).isEqualTo(2);
+        assertThat(err.toString().strip()).isEqualTo(file + ": exists and is not a folder");
+        assertThat(Files.readString(file)).isEqualTo("x");
+    }
+}

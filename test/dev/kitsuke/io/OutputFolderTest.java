@@ -1,0 +1,67 @@
+package dev.kitsuke.io;
+
+import static org.assertj.core.api.Assertions.assertThat;
+import static org.assertj.core.api.Assertions.assertThatThrownBy;
+
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.stream.Stream;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+class OutputFolderTest {
+    @TempDir
+    Path dir;
+
+    private String[] listing(Path p) throws IOException {
+        try (Stream<Path> s = Files.list(p)) {
+            return s.map(f -> f.getFileName().toString()).sorted().toArray(String[]::new);
+        }
+    }
+
+    @Test
+    void aNewTargetAppearsWithAllItsFilesAtCommitAndMissingParentsAreMadeThen() throws IOException {
+        Path target = dir.resolve("a/b/out");
+        try (OutputFolder out = OutputFolder.stage(target)) {
+            AtomicFiles.write(out.file("x.txt"), "x".getBytes());
+            AtomicFiles.write(out.file("y.txt"), "y".getBytes());
+            assertThat(dir.resolve("a")).doesNotExist();
+            out.commit();
+        }
+        assertThat(listing(target)).containsExactly("x.txt", "y.txt");
+        assertThat(listing(dir)).containsExactly("a");
+    }
+
+    @Test
+    void anExistingTargetGetsNewVersionsAndKeepsOtherFiles() throws IOException {
+        Path target = Files.createDirectory(dir.resolve("out"));
+        Files.writeString(target.resolve("x.txt"), "old");
+        Files.writeString(target.resolve("keep.txt"), "keep");
+        try (OutputFolder out = OutputFolder.stage(target)) {
+            AtomicFiles.write(out.file("x.txt"), "new".getBytes());
+            out.commit();
+        }
+        assertThat(listing(target)).containsExactly("keep.txt", "x.txt");
+        assertThat(Files.readString(target.resolve("x.txt"))).isEqualTo("new");
+        assertThat(listing(dir)).containsExactly("out");
+    }
+
+    @Test
+    void closingWithoutCommitLeavesNothing() throws IOException {
+        Path target = dir.resolve("out");
+        try (OutputFolder out = OutputFolder.stage(target)) {
+            AtomicFiles.write(out.file("x.txt"), "x".getBytes());
+        }
+        assertThat(listing(dir)).isEmpty();
+    }
+
+    @Test
+    void aFileInTheWayIsBadInput() throws IOException {
+        Path target = Files.writeString(dir.resolve("out"), "a file");
+        assertThatThrownBy(() -> OutputFolder.stage(target)).isInstanceOf(BadInputException.class).hasMessage(target + ": exists and is not a folder");
+        assertThatThrownBy(() -> OutputFolder.stage(target.resolve("sub"))).isInstanceOf(BadInputException.class)
+                .hasMessageContaining("which is not a folder");
+        assertThat(listing(dir)).containsExactly("out");
+    }
+}

@@ -1,0 +1,144 @@
+package dev.kitsuke.scenario;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import com.fasterxml.jackson.databind.JsonNode;
+import com.fasterxml.jackson.databind.ObjectMapper;
+import com.fasterxml.jackson.databind.node.ArrayNode;
+import com.fasterxml.jackson.databind.node.ObjectNode;
+import dev.kitsuke.cli.Main;
+import dev.kitsuke.mesh.ObjFile;
+import dev.kitsuke.mesh.ObjReader;
+import dev.kitsuke.pattern.DefaultScene;
+import dev.kitsuke.pattern.Pattern;
+import dev.kitsuke.pattern.Piece;
+import dev.kitsuke.pattern.Stroke2D;
+import dev.kitsuke.pattern.io.ImportedPattern;
+import dev.kitsuke.pattern.io.PatternFiles;
+import dev.kitsuke.pattern.io.SvgPatternWriter;
+import java.io.IOException;
+import java.io.InputStream;
+import java.io.PrintWriter;
+import java.io.StringWriter;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.Iterator;
+import java.util.List;
+import java.util.Locale;
+import org.junit.jupiter.api.Assumptions;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.ValueSource;
+
+/**
+ * The wrap scenarios of both shared bodies with both shared patterns (fixtures beside this class, with
+ * {@code @shared/} standing for the {@code ../shared} folder), and the default scene, run through
+ * {@code kitsuke wrap}. Each scenario actually run is also kept in {@code target/scenarios/} so it can be
+ * run again from the command line.
+ * <p>
+ * Asserted: exit 0, both files, every metrics field, no NaN, no cloth vertex inside the body, a garment.obj
+ * that matches the metrics. The other quality bars (0 crossing edges, 0 flipped triangles, strain max 10 %
+ * and mean 2 %) do not hold yet for these scenarios while the wrap is being tuned: they are printed.
+ */
+class SharedScenariosTest {
+    static final Path REPO = Path.of(System.getProperty("user.dir"));
+    static final Path SHARED = REPO.resolve("../shared").normalize();
+    static final List<String> FIELDS = List.of("wrapMillis", "clothVertices", "clothTriangles", "clothEdges", "penetratingVertices",
+            "crossingEdges", "flippedTriangles", "nanCount", "maxStrain", "meanStrain", "maxAreaStrain", "meanAreaStrain",
+            "boneCrossingEdges", "meetsQualityBars", "bodyUnits", "bones", "pieces", "strokes", "edgeLength", "relaxIterations");
+    private static final ObjectMapper JSON = new ObjectMapper();
+
+    @TempDir
+    Path dir;
+
+    @ParameterizedTest
+    @ValueSource(strings = {"apose-teagan", "apose-garmentcode", "hm08-teagan", "hm08-garmentcode"})
+    void sharedBodyAndPattern(String name) throws IOException {
+        Assumptions.assumeTrue(Files.isDirectory(SHARED.resolve("models")) && Files.isDirectory(SHARED.resolve("patterns")), "no ../shared");
+        String json;
+        try (InputStream in = SharedScenariosTest.class.getResourceAsStream(name + ".json")) {
+            json = new String(in.readAllBytes(), StandardCharsets.UTF_8);
+        }
+        Path scenario = keep(name, json.replace("@shared/", SHARED.toString().replace('\\', '/') + "/"));
+        check(name, scenario);
+    }
+
+    @Test
+    void defaultScene() throws IOException {
+        // the default T-shirt as an SVG file (SVG keeps no seams: each piece carries its own stroke)
+        DefaultScene scene = DefaultScene.create();
+        Path svg = REPO.resolve("target/scenarios/default-tshirt.svg");
+        SvgPatternWriter.write(scene.pattern(), svg);
+        ImportedPattern read = PatternFiles.readImported(svg, true);
+        ObjectNode root = JSON.createObjectNode();
+        root.put("body", REPO.resolve(DefaultScene.BODY).toString());
+        root.put("pattern", svg.toString());
+        root.put("edgeLength", 0.02);
+        ArrayNode strokes = root.putArray("strokes");
+        Pattern p = scene.pattern();
+        double[] xy = new double[2];
+        for (Stroke2D s : p.strokes()) {
+            Piece orig = p.pieces().get(s.piece());
+            Piece back = read.pattern().pieces().get(s.piece());
+            assertThat(back.name()).isEqualTo(orig.name());
+            // the reader centres a plain SVG piece's frame on its box: same outline, moved
+            double dx = back.outline().vertexX(0) - orig.outline().vertexX(0), dy = back.outline().vertexY(0) - orig.outline().vertexY(0);
+            ObjectNode st = strokes.addObject();
+            st.put("piece", orig.name());
+            ArrayNode pat = st.putArray("pattern");
+            for (int i = 0; i < s.pointCount(); i++) {
+                read.toFile(s.piece(), s.x(i) + dx, s.y(i) + dy, xy);
+                pat.addArray().add(xy[0]).add(xy[1]);
+            }
+            ArrayNode body = st.putArray("body");
+            float[] b = scene.bodyStrokes().get(s.order() - 1);
+            for (int i = 0; i < b.length; i += 3) body.addArray().add(b[i]).add(b[i + 1]).add(b[i + 2]);
+        }
+        root.put("relaxIterations", 100);
+        check("default-scene", keep("default-scene", JSON.writerWithDefaultPrettyPrinter().writeValueAsString(root)));
+    }
+
+    /** Writes the scenario where a user can run it again. */
+    private static Path keep(String name, String json) throws IOException {
+        Path f = REPO.resolve("target/scenarios/" + name + ".json");
+        Files.createDirectories(f.getParent());
+        Files.writeString(f, json);
+        return f;
+    }
+
+    private void check(String name, Path scenario) throws IOException {
+        Path out = dir.resolve(name);
+        StringWriter o = new StringWriter(), e = new StringWriter();
+        int status = Main.run(new String[] {"wrap", scenario.toString(), "--out", out.toString()}, new PrintWriter(o, true), new PrintWriter(e, true));
+        assertThat(status).as(e.toString()).isZero();
+        assertThat(out.resolve("garment.obj")).isRegularFile();
+        assertThat(out.resolve("metrics.json")).isRegularFile();
+        try (var files = Files.list(out)) {
+            assertThat(files.map(f -> f.getFileName().toString()).sorted().toList()).containsExactly("garment.obj", "metrics.json");
+        }
+        JsonNode m = JSON.readTree(out.resolve("metrics.json").toFile());
+        List<String> names = new ArrayList<>();
+        for (Iterator<String> it = m.fieldNames(); it.hasNext(); ) names.add(it.next());
+        assertThat(names).containsExactlyElementsOf(FIELDS);
+        String figures = String.format(Locale.ROOT, "%s: %d vertices, %d triangles, %d ms; penetrating %d, crossing %d, flipped %d, NaN %d, "
+                        + "strain max %.2f %% mean %.2f %%, area strain max %.2f %% mean %.2f %%, bone crossing %d, bars %s",
+                name, m.get("clothVertices").asInt(), m.get("clothTriangles").asInt(), m.get("wrapMillis").asLong(),
+                m.get("penetratingVertices").asInt(), m.get("crossingEdges").asInt(), m.get("flippedTriangles").asInt(), m.get("nanCount").asInt(),
+                100 * m.get("maxStrain").asDouble(), 100 * m.get("meanStrain").asDouble(), 100 * m.get("maxAreaStrain").asDouble(),
+                100 * m.get("meanAreaStrain").asDouble(), m.get("boneCrossingEdges").asInt(), m.get("meetsQualityBars").asBoolean() ? "met" : "NOT met");
+        System.out.println("[scenario] " + figures);
+        assertThat(m.get("nanCount").asInt()).as(figures).isZero();
+        assertThat(m.get("penetratingVertices").asInt()).as(figures).isZero();
+        // the garment file agrees with the metrics, in the body file's units (metres here)
+        ObjFile g = ObjReader.read(out.resolve("garment.obj"));
+        assertThat(g.mesh().vertexCount()).isEqualTo(m.get("clothVertices").asInt());
+        assertThat(g.mesh().triangleCount()).isEqualTo(m.get("clothTriangles").asInt());
+        float[] b = g.mesh().bounds(new float[6]);
+        assertThat(b[4] - b[1]).as("garment height, m").isBetween(0.2f, 1.0f);
+        long vt = Files.readAllLines(out.resolve("garment.obj")).stream().filter(l -> l.startsWith("vt ")).count();
+        assertThat(vt).as("a vt per vertex, more on seams").isGreaterThanOrEqualTo(m.get("clothVertices").asInt());
+    }
+}

@@ -87,6 +87,15 @@ class WrapCommandTest {
         assertThat(img.getHeight()).isEqualTo(200);
     }
 
+    @Test
+    void theSameScenarioGivesTheSameGarmentBitForBit() throws IOException {
+        Path s = scenario(BODY.toString(), "m", "'panel'", "[[200, 100], [200, 500]]", FRONT);
+        assertThat(run("wrap", s.toString(), "--out", dir.resolve("a").toString())).as(err.toString()).isZero();
+        assertThat(run("wrap", s.toString(), "--out", dir.resolve("b").toString())).as(err.toString()).isZero();
+        assertThat(Files.readAllBytes(dir.resolve("b/garment.obj"))).isEqualTo(Files.readAllBytes(dir.resolve("a/garment.obj")));
+        assertThat(out.toString()).contains("triangles in");
+    }
+
     @ParameterizedTest(name = "{0}")
     @CsvSource(delimiter = '|', quoteCharacter = '"', value = {
         "missing body      | MISSING | 'panel' | [[200, 100], [200, 500]] | " + FRONT + " | no such body file",

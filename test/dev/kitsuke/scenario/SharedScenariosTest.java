@@ -27,6 +27,7 @@ import java.util.ArrayList;
 import java.util.Iterator;
 import java.util.List;
 import java.util.Locale;
+import java.util.Set;
 import org.junit.jupiter.api.Assumptions;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -41,7 +42,8 @@ import org.junit.jupiter.params.provider.ValueSource;
  * <p>
  * Asserted: exit 0, both files, every metrics field, no NaN, no cloth vertex inside the body, a garment.obj
  * that matches the metrics. The other quality bars (0 crossing edges, 0 flipped triangles, strain max 10 %
- * and mean 2 %) do not hold yet for these scenarios while the wrap is being tuned: they are printed.
+ * and mean 2 %) are asserted where they hold now ({@link #HOLDING}); the others do not hold yet while the
+ * wrap is being tuned, and are printed.
  */
 class SharedScenariosTest {
     static final Path REPO = Path.of(System.getProperty("user.dir"));
@@ -49,6 +51,8 @@ class SharedScenariosTest {
     static final List<String> FIELDS = List.of("wrapMillis", "clothVertices", "clothTriangles", "clothEdges", "penetratingVertices",
             "crossingEdges", "flippedTriangles", "nanCount", "maxStrain", "meanStrain", "maxAreaStrain", "meanAreaStrain",
             "boneCrossingEdges", "meetsQualityBars", "bodyUnits", "bones", "pieces", "strokes", "edgeLength", "relaxIterations");
+    /** The quality bars beyond NaN and penetration that hold now, by scenario: these are asserted. */
+    static final Set<String> HOLDING = Set.of("default-scene:crossingEdges");
     private static final ObjectMapper JSON = new ObjectMapper();
 
     @TempDir
@@ -132,6 +136,10 @@ class SharedScenariosTest {
         System.out.println("[scenario] " + figures);
         assertThat(m.get("nanCount").asInt()).as(figures).isZero();
         assertThat(m.get("penetratingVertices").asInt()).as(figures).isZero();
+        if (HOLDING.contains(name + ":crossingEdges")) assertThat(m.get("crossingEdges").asInt()).as(figures).isZero();
+        if (HOLDING.contains(name + ":flippedTriangles")) assertThat(m.get("flippedTriangles").asInt()).as(figures).isZero();
+        if (HOLDING.contains(name + ":maxStrain")) assertThat(m.get("maxStrain").asDouble()).as(figures).isLessThanOrEqualTo(0.10);
+        if (HOLDING.contains(name + ":meanStrain")) assertThat(m.get("meanStrain").asDouble()).as(figures).isLessThanOrEqualTo(0.02);
         // the garment file agrees with the metrics, in the body file's units (metres here)
         ObjFile g = ObjReader.read(out.resolve("garment.obj"));
         assertThat(g.mesh().vertexCount()).isEqualTo(m.get("clothVertices").asInt());

@@ -4,11 +4,8 @@ import dev.kitsuke.body.Body;
 import dev.kitsuke.body.BoneSet;
 import dev.kitsuke.cloth.ClothQuality;
 import dev.kitsuke.cloth.RelaxParams;
-import dev.kitsuke.cloth.TriangleStrain;
 import dev.kitsuke.io.BadInputException;
 import dev.kitsuke.pattern.Pattern;
-import dev.kitsuke.ui.view3d.StrainMap;
-import dev.kitsuke.ui.view3d.StrokeLayer;
 import dev.kitsuke.ui.view3d.StrokeTool3D;
 import dev.kitsuke.ui.view3d.View3DPanel;
 import dev.kitsuke.wrap.ClothStrokeConverter;
@@ -24,7 +21,6 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
-import java.util.concurrent.atomic.AtomicBoolean;
 import java.util.function.DoubleSupplier;
 import java.util.function.Supplier;
 import javax.swing.AbstractAction;
@@ -51,18 +47,13 @@ public final class DressingPane extends JPanel {
     private final StatusBar status;
     private final transient Supplier<Pattern> pattern;
     private final transient DoubleSupplier edgeLength;
-    private final transient RelaxLoop relaxLoop = new RelaxLoop();
-    private final transient AtomicBoolean framePending = new AtomicBoolean();
+    private final transient GarmentView shown;
     private transient Body body;
     private transient Path bodyFile;
     private transient BoneSet bones;
-    private transient StrokeLayer strokes;
-    private transient StrokeTool3D tool;
+    private final transient StrokeEditing editing;
     private transient Garment garment;
     private transient WrapTask task;
-    private transient StrainMap legend;
-    private volatile boolean strainShown;
-    private volatile boolean areaStrain;
 
     private final transient Action wrap;
     private final transient ToggleAction draw;
@@ -88,6 +79,8 @@ public final class DressingPane extends JPanel {
         this.status = status;
         this.pattern = pattern;
         this.edgeLength = edgeLength;
+        shown = new GarmentView(view);
+        editing = new StrokeEditing(view, status, this::clothNow, this::updateActions);
         int ctrl = InputEvent.CTRL_DOWN_MASK;
         wrap = action("Wrap", "<html><b>Wrap (Ctrl+Enter, or W in the 3D view)</b><br>Put the garment on the body: pattern stroke <i>k</i> goes along body stroke <i>k</i>,"
                 + "<br>the rest grows from there. With strokes on the cloth: wrap again with those (Fig. 3).</html>",
@@ -97,15 +90,15 @@ public final class DressingPane extends JPanel {
                 null, this::setDrawing);
         laser = new ToggleAction("Laser", "<html><b>Laser mode (L)</b><br>One drag draws on the front and the back of the body at once: two numbered strokes.</html>",
                 null, on -> {
-                    if (tool != null) tool.setLaser(on);
+                    editing.setLaser(on);
                     if (on && !draw.isOn()) draw.setOn(true);
                 });
         delete = action("Delete stroke", "<html><b>Delete stroke (Delete)</b><br>Remove the selected stroke (click a stroke to select it); the others keep their numbers.</html>",
-                null, this::deleteSelected);
+                null, editing::deleteSelected);
         renumber = action("Renumber", "<html><b>Renumber strokes (Ctrl+R)</b><br>Close the gaps: number the strokes on the body and on the cloth 1, 2, 3...</html>",
-                null, () -> setStrokes(strokes.strokes().withRenumbered(), "Strokes renumbered"));
+                null, () -> setStrokes(strokes().withRenumbered(), "Strokes renumbered"));
         number = action("Set number\u2026", "<html><b>Set the stroke's number (N)</b><br>Give the selected stroke another number; the strokes between shift by one.</html>",
-                null, this::askNumber);
+                null, editing::askNumber);
         clear = action("Clear strokes", "<html><b>Clear strokes (Shift+Delete)</b><br>Remove every stroke drawn in the 3D view, on the body and on the cloth.</html>",
                 null, () -> setStrokes(StrokeSet.EMPTY, "Strokes cleared"));
         relax = new ToggleAction("Relax", "<html><b>Relax (Ctrl+Space)</b><br>Run the cloth relaxation continuously while on (gravity, stretch, bending, collision).</html>",
@@ -117,7 +110,7 @@ public final class DressingPane extends JPanel {
         add(toolbar(extra), BorderLayout.NORTH);
         add(view, BorderLayout.CENTER);
         bindKeys();
-        view.addClickListener(e -> select(e.getX(), e.getY()));
+        view.addClickListener(e -> editing.select(e.getX(), e.getY()));
         updateActions();
     }
 
@@ -198,25 +191,9 @@ public final class DressingPane extends JPanel {
         bodyFile = file;
         bones = null;
         garment = null;
-        if (view.renderer() != null) view.renderer().clearCloth();
+        shown.show(null);
         status.garment("");
-        if (strokes != null) view.removePainter(strokes);
-        strokes = new StrokeLayer(loaded);
-        view.addPainter(strokes);
-        tool = new StrokeTool3D(loaded, this::clothNow, this::preview, new StrokeTool3D.Listener() {
-            @Override
-            public void drawn(float[] front, float[] back, dev.kitsuke.wrap.StrokeRays rays, boolean cloth) {
-                addDrawn(front, back, rays, cloth);
-            }
-
-            @Override
-            public void clicked(int x, int y) {
-                select(x, y);
-            }
-        });
-        tool.setLaser(laser.isOn());
-        view.setTool(draw.isOn() ? tool : null);
-        setStrokes(StrokeSet.ofBody(onBody), null);
+        editing.setBody(loaded, StrokeSet.ofBody(onBody), laser.isOn(), draw.isOn());
     }
 
     private StrokeTool3D.Cloth clothNow() {
@@ -225,7 +202,7 @@ public final class DressingPane extends JPanel {
 
     /** @return the strokes drawn in the 3D view */
     public StrokeSet strokes() {
-        return strokes.strokes();
+        return editing.strokes();
     }
 
     /**
@@ -235,83 +212,7 @@ public final class DressingPane extends JPanel {
      * @param message what happened, for the status bar, or null
      */
     public void setStrokes(StrokeSet set, String message) {
-        strokes.set(set, garment == null ? null : garment.positions(), garment == null ? null : garment.tri());
-        showOverlay();
-        updateActions();
-        if (message != null) status.show(message);
-    }
-
-    private void showOverlay() {
-        if (view.renderer() != null) view.renderer().setOverlay(strokes.overlay());
-        view.requestFrame();
-        view.repaint();
-    }
-
-    private void preview(List<float[]> lines) {
-        strokes.setPreview(lines);
-        showOverlay();
-    }
-
-    private void addDrawn(float[] front, float[] back, dev.kitsuke.wrap.StrokeRays rays, boolean cloth) {
-        if (front.length < 6) {
-            status.error("Stroke too short: drag across the " + (cloth ? "cloth" : "body") + " (the stroke must stay on it)");
-            return;
-        }
-        StrokeSet s = strokes.strokes();
-        if (cloth) {
-            s = s.withClothStroke(front, rays.clothTri(), rays.clothBary());
-            setStrokes(s, "Cloth stroke " + (s.nextNumber(Surface.CLOTH) - 1) + " drawn: pair it with body stroke "
-                    + (s.nextNumber(Surface.CLOTH) - 1) + " and press Wrap again");
-            return;
-        }
-        s = s.withBodyStroke(front);
-        String what = "Body stroke " + (s.nextNumber(Surface.BODY) - 1);
-        if (back != null && back.length >= 6) {
-            s = s.withBodyStroke(back);
-            what = "Laser strokes " + (s.nextNumber(Surface.BODY) - 2) + " (front) and " + (s.nextNumber(Surface.BODY) - 1) + " (back)";
-        }
-        setStrokes(s, what + " drawn");
-    }
-
-    private void select(int x, int y) {
-        view.camera().update(view.getWidth(), view.getHeight());
-        int i = strokes.strokeAt(view.camera(), x, y, 6);
-        strokes.select(i);
-        showOverlay();
-        updateActions();
-        if (i >= 0) {
-            var s = strokes.strokes().strokes().get(i);
-            status.show((s.surface() == Surface.CLOTH ? "Cloth" : "Body") + " stroke " + s.order() + " selected: Delete removes it, N gives it another number");
-        }
-    }
-
-    private void deleteSelected() {
-        int i = strokes.selected();
-        if (i < 0) {
-            status.error("No stroke selected: click a stroke first");
-            return;
-        }
-        var s = strokes.strokes().strokes().get(i);
-        strokes.select(-1);
-        setStrokes(strokes.strokes().withRemoved(i), (s.surface() == Surface.CLOTH ? "Cloth" : "Body") + " stroke " + s.order()
-                + " deleted (Ctrl+R renumbers)");
-    }
-
-    private void askNumber() {
-        int i = strokes.selected();
-        if (i < 0) {
-            status.error("No stroke selected: click a stroke first");
-            return;
-        }
-        var s = strokes.strokes().strokes().get(i);
-        int n = strokes.strokes().count(s.surface());
-        String answer = JOptionPane.showInputDialog(this, "Number for this stroke (1 to " + n + "):", s.order());
-        if (answer == null) return;
-        try {
-            setStrokes(strokes.strokes().withNumber(i, Integer.parseInt(answer.trim())), "Stroke is now number " + answer.trim());
-        } catch (IllegalArgumentException e) {
-            status.error("Stroke number: " + (e instanceof NumberFormatException ? "'" + answer.trim() + "' is not a whole number" : e.getMessage()));
-        }
+        editing.set(set, message);
     }
 
     private void escape() {
@@ -319,15 +220,11 @@ public final class DressingPane extends JPanel {
             status.cancel();
             return;
         }
-        if (tool != null) tool.cancel();
-        strokes.select(-1);
-        showOverlay();
-        updateActions();
+        editing.escape();
     }
 
     private void setDrawing(boolean on) {
-        view.setTool(on ? tool : null);
-        if (on) status.show("Drag on the body to draw a stroke" + (laser.isOn() ? " on its front and back" : "") + "; right drag turns the view");
+        editing.setDrawing(on, laser.isOn());
         if (!on && laser.isOn()) laser.setOn(false);
     }
 
@@ -340,7 +237,7 @@ public final class DressingPane extends JPanel {
      */
     public javax.swing.SwingWorker<WrapResult, ?> wrap() {
         if (task != null || body == null) return null;
-        StrokeSet set = strokes.strokes();
+        StrokeSet set = strokes();
         boolean again = garment != null && set.count(Surface.CLOTH) > 0;
         Pattern p;
         try {
@@ -354,14 +251,12 @@ public final class DressingPane extends JPanel {
         List<float[]> onBody = set.bodyPoints();
         double edge = edgeLength.getAsDouble();
         Garment before = garment;
-        relaxLoop.stop();
+        shown.stopRelaxing();
         WrapTask t = new WrapTask(() -> WrapRequest.of(b, bonesFor(b, file), p, onBody, edge), new WrapTask.View() {
             @Override
             public void frame(WrapTask.Frame f) {
                 status.progress(phaseText(f.phase(), f.fraction()), f.fraction());
-                if (view.renderer() == null) return;
-                view.renderer().setCloth(f.tri(), f.pos());
-                view.requestFrame();
+                shown.growth(f);
             }
 
             @Override
@@ -428,27 +323,16 @@ public final class DressingPane extends JPanel {
     /** Shows a garment again as it was (after a cancelled or refused wrap). */
     private void restore(Garment g) {
         garment = g;
-        if (view.renderer() != null) {
-            if (g == null) {
-                view.renderer().clearCloth();
-            } else {
-                view.renderer().setCloth(g.tri(), g.positions());
-                colour(g, g.positions());
-            }
-        }
-        view.requestFrame();
+        shown.show(g);
         if (relax.isOn() && g != null) setRelaxing(true);
     }
 
     private void dressed(Garment g, boolean again) {
         garment = g;
         ClothQuality q = g.quality();
-        if (view.renderer() != null) {
-            view.renderer().setCloth(g.tri(), g.positions());
-            colour(g, g.positions());
-        }
+        shown.show(g);
         // cloth strokes name triangles of the garment they were drawn on: a new garment drops them
-        setStrokes(strokes.strokes().without(Surface.CLOTH), null);
+        setStrokes(strokes().without(Surface.CLOTH), null);
         status.show(String.format(Locale.ROOT, "%s in %.2f s: %,d cloth triangles%s", again ? "Wrapped again" : "Wrapped",
                 g.result().millis() / 1000.0, q.triangles(), q.meetsBars() ? ", within the quality bars" : ""));
         showQuality(q);
@@ -483,74 +367,32 @@ public final class DressingPane extends JPanel {
     }
 
     private void setRelaxing(boolean on) {
-        relaxLoop.stop();
+        shown.stopRelaxing();
         if (!on || garment == null) return;
-        Garment g = garment;
-        relaxLoop.start(g, new RelaxLoop.Sink() {
-            @Override
-            public void positions(float[] pos) {
-                if (view.renderer() == null) return;
-                view.renderer().setClothPositions(pos);
-                colour(g, pos);
-                if (framePending.compareAndSet(false, true)) {
-                    SwingUtilities.invokeLater(() -> {
-                        framePending.set(false);
-                        if (garment != g) return;
-                        if (strokes.strokes().count(Surface.CLOTH) > 0) setStrokes(strokes.strokes(), null);
-                        view.requestFrame();
-                    });
-                }
-            }
-
-            @Override
-            public void measured(ClothQuality q) {
-                SwingUtilities.invokeLater(() -> {
-                    if (garment == g) showQuality(q);
-                });
-            }
-        });
+        shown.startRelaxing(garment, () -> {
+            if (strokes().count(Surface.CLOTH) > 0) setStrokes(strokes(), null);
+        }, this::showQuality);
         status.show("Relaxing the garment (Ctrl+Space stops)");
     }
 
     private void setStrainMap(boolean on, boolean area) {
-        if (on) {
-            // the two maps exclude each other
-            (area ? edgeStrainMap : areaStrainMap).putValue(Action.SELECTED_KEY, false);
-        }
-        areaStrain = area;
-        if (legend != null) view.removePainter(legend);
-        legend = null;
-        strainShown = edgeStrainMap.isOn() || areaStrainMap.isOn();
-        if (strainShown) {
-            legend = new StrainMap(area ? "area strain |A / A\u2080 \u2212 1|" : "edge strain |l / l\u2080 \u2212 1|");
-            view.addPainter(legend);
-        }
-        if (garment != null) colour(garment, garment.positions());
-        view.requestFrame();
+        // the two maps exclude each other
+        if (on) (area ? edgeStrainMap : areaStrainMap).putValue(Action.SELECTED_KEY, false);
+        shown.setStrain(edgeStrainMap.isOn() ? GarmentView.Strain.EDGE : areaStrainMap.isOn() ? GarmentView.Strain.AREA : GarmentView.Strain.NONE);
     }
 
-    /** Colours the cloth by strain when a strain map is on, else goes back to front and back colours (any thread). */
-    private void colour(Garment g, float[] pos) {
-        if (view.renderer() == null) return;
-        if (!strainShown) {
-            view.renderer().setClothTriangleColors(null);
-            return;
-        }
-        float[] strain = new float[g.model().triangleCount()];
-        if (areaStrain) {
-            TriangleStrain.area(g.model(), pos, strain);
-        } else {
-            TriangleStrain.edge(g.model(), pos, strain);
-        }
-        view.renderer().setClothTriangleColors(StrainMap.colors(strain, new int[strain.length]));
+    /** Stops the relaxation and a running wrap (the window closes). */
+    public void shutDown() {
+        if (task != null) task.requestCancel();
+        shown.stopRelaxing();
     }
 
     private void updateActions() {
         boolean idle = task == null;
-        boolean again = garment != null && strokes != null && strokes.strokes().count(Surface.CLOTH) > 0;
+        boolean again = garment != null && strokes().count(Surface.CLOTH) > 0;
         wrap.putValue(Action.NAME, again ? "Wrap again" : "Wrap");
         wrap.setEnabled(idle && body != null);
-        boolean selected = strokes != null && strokes.selected() >= 0;
+        boolean selected = editing.hasSelection();
         delete.setEnabled(selected);
         number.setEnabled(selected);
         relax.setEnabled(idle && garment != null);

@@ -89,6 +89,7 @@ public final class MainFrame extends JFrame {
         addWindowListener(new WindowAdapter() {
             @Override
             public void windowClosed(WindowEvent e) {
+                dressing.shutDown();
                 view3d.dispose();
             }
         });

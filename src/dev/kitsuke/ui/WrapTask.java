@@ -21,7 +21,7 @@ import javax.swing.SwingWorker;
  */
 final class WrapTask extends SwingWorker<WrapResult, WrapTask.Frame> {
     /** How often the growth is shown. */
-    static final int FRAMES_PER_SECOND = 20;
+    static final int FRAMES_PER_SECOND = 10;
 
     /**
      * What the view shows of a wrap under way.

@@ -107,6 +107,9 @@ class DressingGuiTest {
         assertThat(onEdt(() -> frame.dressing().quality())).isNull();
         click("Wrap");
         assertThat(onEdt(() -> frame.status().busy())).as("progress bar while wrapping").isTrue();
+        // the growth is watched: part of the garment shows before the wrap is done
+        Thread.sleep(4000);
+        if (onEdt(() -> frame.dressing().wrapping())) save(frame.dressing(), "gui-wrap-growing.png");
         awaitWrap();
         ClothQuality q = onEdt(() -> frame.dressing().quality());
         assertThat(q).as("a garment after Wrap").isNotNull();
@@ -176,9 +179,20 @@ class DressingGuiTest {
         save(frame.dressing(), "gui-strokes.png");
         click("Laser");
 
+        // click the first new stroke to select it, delete it: the others keep their numbers until renumbered
+        drag(new Vector3f(-0.1f, 0.8f, 0.1f), new Vector3f(-0.1f, 0.8f, 0.1f), 0);
+        assertThat(onEdt(() -> frame.status().message())).startsWith("Body stroke " + (before + 1) + " selected");
+        click("Delete");
+        assertThat(onEdt(() -> frame.dressing().strokes().sorted(Surface.BODY).stream().map(s -> s.order()).toList()))
+                .endsWith(before + 2, before + 3);
+        click("Renumber");
+        assertThat(onEdt(() -> frame.dressing().strokes().sorted(Surface.BODY).stream().map(s -> s.order()).toList()))
+                .endsWith(before + 1, before + 2);
+
         // a drag that starts on the shirt draws on the cloth
         drag(new Vector3f(0.03f, 1.2f, 0.14f), new Vector3f(0.03f, 1.05f, 0.14f), 0);
         assertThat(onEdt(() -> frame.dressing().strokes().count(Surface.CLOTH))).isEqualTo(1);
+        save(frame.dressing(), "gui-cloth-stroke.png");
         assertThat(onEdt(() -> button(frame.dressing(), "Wrap again"))).isNotNull();
         click("Draw");
 
@@ -187,7 +201,8 @@ class DressingGuiTest {
         click("Wrap again");
         awaitWrap();
         String message = onEdt(() -> frame.status().message());
-        assertThat(message).startsWith("Cannot wrap: ").doesNotContain("\n").doesNotContain("Exception");
+        assertThat(message).startsWith("Cannot wrap: ").contains("1 on the pattern but " + (before + 2) + " on the body")
+                .doesNotContain("\n").doesNotContain("Exception");
         closeDialog();
         assertThat(onEdt(() -> frame.dressing().quality())).isSameAs(q);
     }

@@ -1,0 +1,128 @@
+package dev.kitsuke.ui;
+
+import dev.kitsuke.cloth.ClothQuality;
+import dev.kitsuke.cloth.TriangleStrain;
+import dev.kitsuke.ui.view3d.StrainMap;
+import dev.kitsuke.ui.view3d.View3DPanel;
+import java.util.concurrent.atomic.AtomicBoolean;
+import java.util.function.Consumer;
+import javax.swing.SwingUtilities;
+
+/**
+ * How the garment shows in the 3D view: its cloth on the renderer (or the part a running wrap has
+ * placed), the strain map with its legend, and the relaxation loop that moves it while Relax is on.
+ * Event thread, except where a method says otherwise.
+ */
+final class GarmentView {
+    /** What the cloth's colours show. */
+    enum Strain {
+        /** Front and back colours. */
+        NONE,
+        /** Each triangle's largest edge strain. */
+        EDGE,
+        /** Each triangle's area strain. */
+        AREA
+    }
+
+    private final View3DPanel view;
+    private final RelaxLoop loop = new RelaxLoop();
+    private final AtomicBoolean framePending = new AtomicBoolean();
+    private volatile Strain strain = Strain.NONE;
+    private StrainMap legend;
+    private Garment shown;
+
+    /** @param view the 3D view */
+    GarmentView(View3DPanel view) {
+        this.view = view;
+    }
+
+    /** @param g the garment to show, or null for none */
+    void show(Garment g) {
+        shown = g;
+        if (view.renderer() != null) {
+            if (g == null) {
+                view.renderer().clearCloth();
+            } else {
+                float[] pos = g.positions();
+                view.renderer().setCloth(g.tri(), pos);
+                colour(g, pos);
+            }
+        }
+        view.requestFrame();
+    }
+
+    /** @param f the part of the garment a running wrap has placed */
+    void growth(WrapTask.Frame f) {
+        if (view.renderer() == null) return;
+        view.renderer().setCloth(f.tri(), f.pos());
+        view.requestFrame();
+    }
+
+    /** @param s what the colours show from now on */
+    void setStrain(Strain s) {
+        strain = s;
+        if (legend != null) view.removePainter(legend);
+        legend = null;
+        if (s != Strain.NONE) {
+            legend = new StrainMap(s == Strain.AREA ? "area strain |A / A\u2080 \u2212 1|" : "edge strain |l / l\u2080 \u2212 1|");
+            view.addPainter(legend);
+        }
+        if (shown != null) colour(shown, shown.positions());
+        view.requestFrame();
+    }
+
+    /**
+     * Relaxes a garment continuously until {@link #stopRelaxing}, showing it as it moves.
+     *
+     * @param g        the garment (shown)
+     * @param moved    run on the event thread after bursts, at most once per frame (cloth strokes follow)
+     * @param measured gets the quality figures on the event thread, about twice a second
+     */
+    void startRelaxing(Garment g, Runnable moved, Consumer<ClothQuality> measured) {
+        loop.start(g, new RelaxLoop.Sink() {
+            @Override
+            public void positions(float[] pos) {
+                if (view.renderer() == null) return;
+                view.renderer().setClothPositions(pos);
+                colour(g, pos);
+                if (framePending.compareAndSet(false, true)) {
+                    SwingUtilities.invokeLater(() -> {
+                        framePending.set(false);
+                        if (shown != g) return;
+                        moved.run();
+                        view.requestFrame();
+                    });
+                }
+            }
+
+            @Override
+            public void measured(ClothQuality q) {
+                SwingUtilities.invokeLater(() -> {
+                    if (shown == g) measured.accept(q);
+                });
+            }
+        });
+    }
+
+    /** Stops relaxing and waits for the burst under way. */
+    void stopRelaxing() {
+        loop.stop();
+    }
+
+    /** Colours the cloth by strain when a strain map is on, else by its sides (any thread). */
+    private void colour(Garment g, float[] pos) {
+        if (view.renderer() == null) return;
+        Strain s = strain;
+        if (s == Strain.NONE) {
+            view.renderer().setClothTriangleColors(null);
+            return;
+        }
+        float[] value = new float[g.model().triangleCount()];
+        if (s == Strain.AREA) {
+            TriangleStrain.area(g.model(), pos, value);
+        } else {
+            TriangleStrain.edge(g.model(), pos, value);
+        }
+        view.renderer().setClothTriangleColors(StrainMap.colors(value, new int[value.length]));
+    }
+}

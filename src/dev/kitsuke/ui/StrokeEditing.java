@@ -1,0 +1,196 @@
+package dev.kitsuke.ui;
+
+import dev.kitsuke.body.Body;
+import dev.kitsuke.ui.view3d.StrokeLayer;
+import dev.kitsuke.ui.view3d.StrokeTool3D;
+import dev.kitsuke.ui.view3d.View3DPanel;
+import dev.kitsuke.wrap.StrokeRays;
+import dev.kitsuke.wrap.StrokeSet;
+import dev.kitsuke.wrap.SurfaceStroke;
+import dev.kitsuke.wrap.SurfaceStroke.Surface;
+import java.util.List;
+import java.util.function.Supplier;
+import javax.swing.JOptionPane;
+
+/**
+ * The strokes of the 3D view and the edits on them: drawing (with the {@link StrokeTool3D}),
+ * selecting by a click near a stroke, deleting, giving a stroke another number, renumbering. Each
+ * edit replaces the {@link StrokeSet}, redraws the overlay and says what happened in the status bar.
+ */
+final class StrokeEditing {
+    /** How near a click must fall to a stroke's line to select it, pixels. */
+    static final float PICK_RADIUS = 6;
+
+    private final View3DPanel view;
+    private final StatusBar status;
+    private final Supplier<StrokeTool3D.Cloth> cloth;
+    private final Runnable changed;
+    private StrokeLayer layer;
+    private StrokeTool3D tool;
+
+    /**
+     * @param view    the 3D view
+     * @param status  the status bar
+     * @param cloth   the garment now, or null when there is none
+     * @param changed run after every change of the strokes or the selection
+     */
+    StrokeEditing(View3DPanel view, StatusBar status, Supplier<StrokeTool3D.Cloth> cloth, Runnable changed) {
+        this.view = view;
+        this.status = status;
+        this.cloth = cloth;
+        this.changed = changed;
+    }
+
+    /**
+     * Starts over on a body.
+     *
+     * @param body    the body
+     * @param set     its strokes
+     * @param laser   laser mode
+     * @param drawing whether the stroke tool is active
+     */
+    void setBody(Body body, StrokeSet set, boolean laser, boolean drawing) {
+        if (layer != null) view.removePainter(layer);
+        layer = new StrokeLayer(body);
+        view.addPainter(layer);
+        tool = new StrokeTool3D(body, cloth, this::preview, new StrokeTool3D.Listener() {
+            @Override
+            public void drawn(float[] front, float[] back, StrokeRays rays, boolean onCloth) {
+                addDrawn(front, back, rays, onCloth);
+            }
+
+            @Override
+            public void clicked(int x, int y) {
+                select(x, y);
+            }
+        });
+        tool.setLaser(laser);
+        view.setTool(drawing ? tool : null);
+        set(set, null);
+    }
+
+    /** @return the strokes */
+    StrokeSet strokes() {
+        return layer == null ? StrokeSet.EMPTY : layer.strokes();
+    }
+
+    /** @return whether a stroke is selected */
+    boolean hasSelection() {
+        return layer != null && layer.selected() >= 0;
+    }
+
+    /**
+     * @param set     the new strokes
+     * @param message what happened, or null
+     */
+    void set(StrokeSet set, String message) {
+        StrokeTool3D.Cloth c = cloth.get();
+        layer.set(set, c == null ? null : c.pos(), c == null ? null : c.tri());
+        showOverlay();
+        changed.run();
+        if (message != null) status.show(message);
+    }
+
+    /**
+     * @param on    whether drags draw strokes
+     * @param laser whether they draw on the front and the back at once
+     */
+    void setDrawing(boolean on, boolean laser) {
+        view.setTool(on ? tool : null);
+        if (on) status.show("Drag on the body to draw a stroke" + (laser ? " on its front and back" : "") + "; right drag turns the view");
+    }
+
+    /** @param on laser mode */
+    void setLaser(boolean on) {
+        if (tool != null) tool.setLaser(on);
+    }
+
+    private void showOverlay() {
+        if (view.renderer() != null) view.renderer().setOverlay(layer.overlay());
+        view.requestFrame();
+        view.repaint();
+    }
+
+    private void preview(List<float[]> lines) {
+        layer.setPreview(lines);
+        showOverlay();
+    }
+
+    private void addDrawn(float[] front, float[] back, StrokeRays rays, boolean onCloth) {
+        if (front.length < 6) {
+            status.error("Stroke too short: drag across the " + (onCloth ? "cloth" : "body") + " (the stroke must stay on it)");
+            return;
+        }
+        StrokeSet s = strokes();
+        if (onCloth) {
+            s = s.withClothStroke(front, rays.clothTri(), rays.clothBary());
+            int k = s.nextNumber(Surface.CLOTH) - 1;
+            set(s, "Cloth stroke " + k + " drawn: pair it with body stroke " + k + " and press Wrap again");
+            return;
+        }
+        s = s.withBodyStroke(front);
+        String what = "Body stroke " + (s.nextNumber(Surface.BODY) - 1);
+        if (back != null && back.length >= 6) {
+            s = s.withBodyStroke(back);
+            what = "Laser strokes " + (s.nextNumber(Surface.BODY) - 2) + " (front) and " + (s.nextNumber(Surface.BODY) - 1) + " (back)";
+        }
+        set(s, what + " drawn");
+    }
+
+    /**
+     * Selects the stroke nearest a pixel (or none when none is near).
+     *
+     * @param x pixel x
+     * @param y pixel y
+     */
+    void select(int x, int y) {
+        view.camera().update(view.getWidth(), view.getHeight());
+        int i = layer.strokeAt(view.camera(), x, y, PICK_RADIUS);
+        layer.select(i);
+        showOverlay();
+        changed.run();
+        if (i >= 0) status.show(name(strokes().strokes().get(i)) + " selected: Delete removes it, N gives it another number");
+    }
+
+    private static String name(SurfaceStroke s) {
+        return (s.surface() == Surface.CLOTH ? "Cloth" : "Body") + " stroke " + s.order();
+    }
+
+    /** Deletes the selected stroke; the others keep their numbers. */
+    void deleteSelected() {
+        int i = layer.selected();
+        if (i < 0) {
+            status.error("No stroke selected: click a stroke first");
+            return;
+        }
+        String what = name(strokes().strokes().get(i));
+        layer.select(-1);
+        set(strokes().withRemoved(i), what + " deleted (Ctrl+R renumbers)");
+    }
+
+    /** Asks for a new number for the selected stroke. */
+    void askNumber() {
+        int i = layer.selected();
+        if (i < 0) {
+            status.error("No stroke selected: click a stroke first");
+            return;
+        }
+        SurfaceStroke s = strokes().strokes().get(i);
+        int n = strokes().count(s.surface());
+        String answer = JOptionPane.showInputDialog(view, "Number for this stroke (1 to " + n + "):", s.order());
+        if (answer == null) return;
+        try {
+            set(strokes().withNumber(i, Integer.parseInt(answer.trim())), name(s) + " is now number " + answer.trim());
+        } catch (IllegalArgumentException e) {
+            status.error("Stroke number: " + (e instanceof NumberFormatException ? "'" + answer.trim() + "' is not a whole number" : e.getMessage()));
+        }
+    }
+
+    /** Drops the stroke being drawn and the selection. */
+    void escape() {
+        if (tool != null) tool.cancel();
+        layer.select(-1);
+        showOverlay();
+        changed.run();
+    }
+}

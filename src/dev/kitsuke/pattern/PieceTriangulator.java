@@ -2,6 +2,7 @@ package dev.kitsuke.pattern;
 
 import java.util.Arrays;
 import java.util.Collection;
+import java.util.Random;
 import org.locationtech.jts.algorithm.locate.IndexedPointInAreaLocator;
 import org.locationtech.jts.geom.Coordinate;
 import org.locationtech.jts.geom.Geometry;
@@ -10,6 +11,7 @@ import org.locationtech.jts.geom.Location;
 import org.locationtech.jts.geom.Polygon;
 import org.locationtech.jts.geom.Envelope;
 import org.locationtech.jts.triangulate.IncrementalDelaunayTriangulator;
+import org.locationtech.jts.triangulate.quadedge.LocateFailureException;
 import org.locationtech.jts.triangulate.quadedge.QuadEdge;
 import org.locationtech.jts.triangulate.quadedge.QuadEdgeSubdivision;
 import org.locationtech.jts.triangulate.quadedge.Vertex;
@@ -70,16 +72,7 @@ final class PieceTriangulator {
             }
         }
         pts = Arrays.copyOf(pts, 2 * n);
-        // Delaunay over all points, inserted in (x, y) order as JTS's builder does; vertices carry their index
-        Integer[] order = new Integer[n];
-        for (int i = 0; i < n; i++) order[i] = i;
-        final double[] p = pts;
-        Arrays.sort(order, (i, j) -> p[2 * i] != p[2 * j] ? Double.compare(p[2 * i], p[2 * j]) : Double.compare(p[2 * i + 1], p[2 * j + 1]));
-        Envelope env = new Envelope();
-        for (int i = 0; i < n; i++) env.expandToInclude(pts[2 * i], pts[2 * i + 1]);
-        QuadEdgeSubdivision sub = new QuadEdgeSubdivision(env, 0);
-        IncrementalDelaunayTriangulator dt = new IncrementalDelaunayTriangulator(sub);
-        for (Integer i : order) dt.insertSite(new IndexedVertex(pts[2 * i], pts[2 * i + 1], i));
+        QuadEdgeSubdivision sub = delaunay(pts, n, s);
         // keep triangles with their centroid inside, wound as asked
         IndexedPointInAreaLocator inside = new IndexedPointInAreaLocator(poly);
         // each triangle once: from its edge leaving its smallest vertex index (no visited-set hashing)
@@ -112,5 +105,35 @@ final class PieceTriangulator {
             }
         }
         return new PieceTriangulator(pts, Arrays.copyOf(tri, count));
+    }
+
+    /**
+     * Delaunay over the points: inserted in (x, y) order as JTS's builder does, vertices carrying their
+     * index. JTS's walking point location can cycle on near-degenerate sites (locationtech/jts#1121); then
+     * it runs again on sites moved by a fixed pseudo-random amount of at most {@code jitter} times the
+     * edge length, growing tenfold per try (the output keeps the exact points).
+     */
+    private static QuadEdgeSubdivision delaunay(double[] pts, int n, double s) {
+        Integer[] order = new Integer[n];
+        for (int i = 0; i < n; i++) order[i] = i;
+        Arrays.sort(order, (i, j) -> pts[2 * i] != pts[2 * j] ? Double.compare(pts[2 * i], pts[2 * j]) : Double.compare(pts[2 * i + 1], pts[2 * j + 1]));
+        Envelope env = new Envelope();
+        for (int i = 0; i < n; i++) env.expandToInclude(pts[2 * i], pts[2 * i + 1]);
+        double jitter = 0;
+        for (int attempt = 0; ; attempt++) {
+            Random r = new Random(0x6b697473756b65L);
+            QuadEdgeSubdivision sub = new QuadEdgeSubdivision(env, 0);
+            IncrementalDelaunayTriangulator dt = new IncrementalDelaunayTriangulator(sub);
+            try {
+                for (Integer i : order) {
+                    double jx = jitter * s * (r.nextDouble() - 0.5), jy = jitter * s * (r.nextDouble() - 0.5);
+                    dt.insertSite(new IndexedVertex(pts[2 * i] + jx, pts[2 * i + 1] + jy, i));
+                }
+                return sub;
+            } catch (LocateFailureException e) {
+                if (attempt == 4) throw e;
+                jitter = jitter == 0 ? 1e-7 : jitter * 10;
+            }
+        }
     }
 }

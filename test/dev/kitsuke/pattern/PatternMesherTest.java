@@ -137,4 +137,26 @@ class PatternMesherTest {
         assertThat(topo.boundaryLoops(m.toLayoutMesh())).hasSize(1);
         assertThat(Math.abs(m.restArea(0) - p.outline().area()) / p.outline().area()).isLessThan(0.002);
     }
+
+    @Test
+    void randomStarPiecesMeshWithoutGapsOrOverlaps() {
+        java.util.Random r = new java.util.Random(7);
+        for (int k = 0; k < 150; k++) {
+            int n = 5 + r.nextInt(8);
+            double[] xy = new double[2 * n];
+            for (int i = 0; i < n; i++) {
+                double a = 2 * Math.PI * (i + 0.3 * r.nextDouble()) / n, rad = 0.1 + 0.3 * r.nextDouble();
+                xy[2 * i] = rad * Math.cos(a);
+                xy[2 * i + 1] = rad * Math.sin(a);
+            }
+            Piece p = new Piece("star " + k, Outline.polygon(xy));
+            double s = 0.01 + 0.02 * r.nextDouble();
+            PatternMesh m = PatternMesher.mesh(p, s);
+            double area = p.outline().area();
+            assertThat(Math.abs(m.restArea(0) - area) / area).as("area error of star %d", k).isLessThan(1e-3);
+            for (int f = 0; f < m.triangleCount(); f++) assertThat(m.restSignedArea(f)).isPositive();
+            assertThat(new MeshTopology(m.toLayoutMesh()).nonManifoldEdges).isZero();
+            assertThat(new MeshTopology(m.toLayoutMesh()).boundaryLoops(m.toLayoutMesh())).hasSize(1);
+        }
+    }
 }

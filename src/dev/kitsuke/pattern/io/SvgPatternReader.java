@@ -208,11 +208,20 @@ public final class SvgPatternReader {
             if (HIDDEN.contains(tag)) continue;
             Matrix3x2d m = new Matrix3x2d(ctm).mul(SvgTransforms.parse(attr(c, "transform"), where(c), new Matrix3x2d()));
             if (freesewing && "g".equals(tag) && attr(c, "id") != null && attr(c, "id").contains("-part-")) {
-                freesewingPart(c, m);
+                try {
+                    freesewingPart(c, m);
+                } catch (IllegalArgumentException e) {
+                    throw new BadInputException(where(c), "coordinates out of range (" + e.getMessage() + ")");
+                }
             } else if ("g".equals(tag) || "svg".equals(tag)) {
                 walk(c, m, freesewing);
             } else if ("path".equals(tag) && !freesewing) {
-                plainPath(c, m);
+                try {
+                    plainPath(c, m);
+                } catch (IllegalArgumentException e) {
+                    // a coordinate or transform so large that the geometry is no longer finite
+                    throw new BadInputException(where(c), "coordinates out of range (" + e.getMessage() + ")");
+                }
             }
         }
     }

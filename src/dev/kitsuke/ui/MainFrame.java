@@ -9,6 +9,7 @@ import dev.kitsuke.io.BadInputException;
 import dev.kitsuke.mesh.LengthUnit;
 import dev.kitsuke.mesh.TriMesh;
 import dev.kitsuke.pattern.Pattern;
+import dev.kitsuke.render.PngCapture;
 import dev.kitsuke.render.ViewPreset;
 import dev.kitsuke.ui.editor.PatternEditor;
 import dev.kitsuke.ui.view3d.View3DPanel;
@@ -19,6 +20,7 @@ import java.awt.event.InputEvent;
 import java.awt.event.KeyEvent;
 import java.awt.event.WindowAdapter;
 import java.awt.event.WindowEvent;
+import java.awt.image.BufferedImage;
 import java.io.File;
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -52,6 +54,8 @@ public final class MainFrame extends JFrame {
     private final JSplitPane split;
     private final transient Action openBody = action("Open body OBJ\u2026", "Load a character's body from a Wavefront OBJ file (metres)",
             KeyStroke.getKeyStroke(KeyEvent.VK_O, InputEvent.CTRL_DOWN_MASK), this::chooseBody);
+    private final transient Action saveView = action("Save 3D view as PNG\u2026", "Write the 3D view, as shown, to a PNG file",
+            KeyStroke.getKeyStroke(KeyEvent.VK_P, InputEvent.CTRL_DOWN_MASK | InputEvent.SHIFT_DOWN_MASK), this::chooseViewPng);
     private final transient Action quit = action("Quit", "Close Kitsuke",
             KeyStroke.getKeyStroke(KeyEvent.VK_Q, InputEvent.CTRL_DOWN_MASK), this::dispose);
     private final transient Action front = viewAction("Front", ViewPreset.FRONT, KeyEvent.VK_1);
@@ -167,6 +171,7 @@ public final class MainFrame extends JFrame {
         JMenu file = new JMenu("File");
         file.setMnemonic(KeyEvent.VK_F);
         file.add(openBody);
+        file.add(saveView);
         file.addSeparator();
         file.add(quit);
         JMenu view = new JMenu("View");
@@ -217,6 +222,41 @@ public final class MainFrame extends JFrame {
                 mesh.vertexCount(), mesh.triangleCount(), b[4] - b[1]));
         if (!warnings.isEmpty()) {
             status.show(warnings.get(0) + (warnings.size() > 1 ? " (+" + (warnings.size() - 1) + " more)" : ""));
+        }
+    }
+
+    private void chooseViewPng() {
+        JFileChooser chooser = new JFileChooser(lastDirectory);
+        chooser.setDialogTitle("Save 3D view as PNG");
+        chooser.setFileFilter(new FileNameExtensionFilter("PNG image (*.png)", "png"));
+        chooser.setSelectedFile(new File("kitsuke-view.png"));
+        if (chooser.showSaveDialog(this) != JFileChooser.APPROVE_OPTION) return;
+        lastDirectory = chooser.getCurrentDirectory();
+        Path file = chooser.getSelectedFile().toPath();
+        if (!file.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(".png")) file = file.resolveSibling(file.getFileName() + ".png");
+        saveViewPng(file);
+    }
+
+    /**
+     * Writes the 3D view as shown (frame and stroke numbers) to a PNG; a failure is one line in the
+     * status bar, and an older file is then left as it was.
+     *
+     * @param file the PNG to write
+     * @return whether it was written
+     */
+    public boolean saveViewPng(Path file) {
+        BufferedImage img = view3d.capture();
+        if (img == null) {
+            status.error("No 3D view to save" + (view3d.unavailableReason() != null ? " (3D view unavailable)" : " yet"));
+            return false;
+        }
+        try {
+            PngCapture.write(img, file);
+            status.show("Saved " + file);
+            return true;
+        } catch (java.io.IOException e) {
+            status.error(file + ": cannot write (" + e.getClass().getSimpleName() + ": " + e.getMessage() + ")");
+            return false;
         }
     }
 

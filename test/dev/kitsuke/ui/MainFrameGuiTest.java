@@ -111,6 +111,23 @@ class MainFrameGuiTest {
     }
 
     @Test
+    void theViewSavesAsShownAndAnUnwritablePlaceIsOneLine(@TempDir Path dir) throws Exception {
+        Assumptions.assumeTrue(frame.view3d().unavailableReason() == null, "no GL");
+        for (int i = 0; i < 200 && onEdt(() -> frame.view3d().snapshot()) == null; i++) Thread.sleep(100);
+        Path png = dir.resolve("view.png");
+        assertThat(onEdt(() -> frame.saveViewPng(png))).isTrue();
+        BufferedImage img = ImageIO.read(png.toFile());
+        assertThat(img.getWidth()).isEqualTo(onEdt(() -> frame.view3d().getWidth()));
+        int body = 0;
+        for (int y = 0; y < img.getHeight(); y++) for (int x = 0; x < img.getWidth(); x++) if ((img.getRGB(x, y) & 0xFFFFFF) != Palette.BACKGROUND_3D) body++;
+        assertThat(body).isGreaterThan(img.getWidth() * img.getHeight() / 20);
+        Path blocked = dir.resolve("not-a-dir");
+        Files.writeString(blocked, "x");
+        assertThat(onEdt(() -> frame.saveViewPng(blocked.resolve("view.png")))).isFalse();
+        assertThat(onEdt(() -> frame.status().message())).startsWith(blocked.resolve("view.png") + ": cannot write").doesNotContain("\n");
+    }
+
+    @Test
     void aBadBodyFileIsReportedInOneLineAndChangesNothing(@TempDir Path dir) throws Exception {
         Path bad = dir.resolve("broken.obj");
         Files.writeString(bad, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 7\n");

@@ -178,6 +178,20 @@ public final class View3DPanel extends JPanel {
         if (!inFlight) startFrame();
     }
 
+    /**
+     * The view as it is on screen, frame and painted marks (stroke numbers) together.
+     *
+     * @return a new image of the panel's size, or null before the first frame
+     */
+    public BufferedImage capture() {
+        if (shown == null) return null;
+        BufferedImage img = new BufferedImage(Math.max(1, getWidth()), Math.max(1, getHeight()), BufferedImage.TYPE_INT_ARGB);
+        Graphics2D g = img.createGraphics();
+        paint(g);
+        g.dispose();
+        return img;
+    }
+
     /** @return a copy of the frame on screen, or null before the first one */
     public BufferedImage snapshot() {
         if (shown == null) return null;

@@ -16,7 +16,9 @@ public final class BenchFigures {
             new BenchFigure("relaxIterationMs", "ms", PKG + "RelaxBenchmark.iteration", null, 1e6,
                     "one relaxation iteration with collision, 10k-vertex cloth (target <= 1.0 ms)"),
             new BenchFigure("trackerSpeedup", "x", PKG + "TrackerBenchmark.exactQuery", PKG + "TrackerBenchmark.trackerUpdate", 1,
-                    "exact BVH query time over Skin-style tracker update time, moving 10k-vertex cloth (target >= 10)"));
+                    "exact BVH query time over Skin-style tracker update time, moving 10k-vertex cloth (target >= 10)"),
+            new BenchFigure("wrapMs", "ms", PKG + "WrapBenchmark.wrap", null, 1e6,
+                    "Wrap of the default T-shirt on the default body, strokes to relaxed garment (target <= 150 ms)"));
 
     private BenchFigures() {
     }

@@ -40,6 +40,9 @@ public final class Relaxer {
     private boolean[] activeTri;
     /** #V vertices taking part in bending and the strain limit, or null for all. */
     private boolean[] activeVertex;
+    /** #E*2 the edges between active vertices (all edges when no mask is set), and their count. */
+    private final int[] activeEdges;
+    private int activeEdgeCount;
 
     /**
      * @param model  the cloth
@@ -54,6 +57,8 @@ public final class Relaxer {
         this.params = params;
         prev = new float[model.vertexCount * 3];
         acc = new float[model.vertexCount * 3];
+        activeEdges = model.edges.clone();
+        activeEdgeCount = model.edgeCount();
         accBend = new float[model.vertexCount * 3];
         triNormal = new float[model.triangleCount() * 3];
         far = new boolean[model.vertexCount];
@@ -74,6 +79,15 @@ public final class Relaxer {
     public void setActive(boolean[] activeTri, boolean[] activeVertex) {
         this.activeTri = activeTri;
         this.activeVertex = activeVertex;
+        // the bones see only edges between active vertices: an edge to a held, unplaced vertex means nothing
+        activeEdgeCount = 0;
+        for (int e = 0; e < model.edgeCount(); e++) {
+            int a = model.edges[2 * e], b = model.edges[2 * e + 1];
+            if (activeVertex != null && !(activeVertex[a] && activeVertex[b])) continue;
+            activeEdges[2 * activeEdgeCount] = a;
+            activeEdges[2 * activeEdgeCount + 1] = b;
+            activeEdgeCount++;
+        }
     }
 
     /**
@@ -130,7 +144,7 @@ public final class Relaxer {
         if (bones != null) {
             // bones: points and edges out of the capsules where the surface test cannot see (thin parts)
             bones.pushPointsOut(p, n, params.boneMargin(), s.pinned);
-            bones.pushEdgesOut(p, model.edges, model.edgeCount(), params.boneMargin(), s.pinned);
+            bones.pushEdgesOut(p, activeEdges, activeEdgeCount, params.boneMargin(), s.pinned);
         }
         // pins: exactly where they were
         holdPins(p, prev, s.pinned, n);

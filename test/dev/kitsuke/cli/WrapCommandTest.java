@@ -131,6 +131,22 @@ class WrapCommandTest {
     }
 
     @Test
+    void noOpenGlForPicturesExitsWith3AndWritesNothing() throws IOException {
+        Path s = scenario(BODY.toString(), "m", "'panel'", "[[200, 100], [200, 500]]", FRONT);
+        Path o = dir.resolve("o");
+        String before = System.getProperty("kitsuke.gl");
+        System.setProperty("kitsuke.gl", "none");
+        try {
+            assertThat(run("wrap", s.toString(), "--out", o.toString(), "--png")).isEqualTo(RenderCommand.EXIT_NO_GL);
+        } finally {
+            if (before == null) System.clearProperty("kitsuke.gl");
+            else System.setProperty("kitsuke.gl", before);
+        }
+        assertThat(err.toString().strip()).startsWith("kitsuke wrap: no OpenGL for --png: ").doesNotContain("\n");
+        assertThat(o).doesNotExist();
+    }
+
+    @Test
     void projectFilesAndOtherPatternKindsAreRefusedClearly() throws IOException {
         Path s = Files.writeString(dir.resolve("s.json"), "{ \"body\": \"" + BODY + "\", \"pattern\": \"shirt.kitsuke\" }");
         assertThat(run("wrap", s.toString(), "--out", dir.resolve("o").toString())).isEqualTo(2);

@@ -38,6 +38,7 @@ public final class StatusBar extends JPanel {
         JPanel right = new JPanel(new FlowLayout(FlowLayout.RIGHT, 12, 0));
         right.setOpaque(false);
         progress.setStringPainted(true);
+        progress.setToolTipText("What the running task is doing and how far it is");
         progress.setPreferredSize(new Dimension(220, progress.getPreferredSize().height));
         cancel.setToolTipText("Stop the running task and keep everything as it was before it (Esc)");
         cancel.addActionListener(e -> cancel());

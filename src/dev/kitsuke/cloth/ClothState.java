@@ -84,6 +84,11 @@ public final class ClothState {
         if (value) System.arraycopy(pos, 0, trackedAt, 0, pos.length);
     }
 
+    /** Marks the body arrays valid with {@code trackedAt} already filled in per vertex (refinement). */
+    void markTrackedAsRecorded() {
+        tracked = true;
+    }
+
     /** @return a deep copy */
     public ClothState copy() {
         ClothState s = new ClothState(vertexCount());

@@ -36,13 +36,22 @@ public final class Relaxer {
     private final boolean[] far;
     /** 6 floats of scratch for a fold's exact turn. */
     private final float[] turn = new float[6];
+    /** Bone capsules packed for culling, #bones*8: end a, axis b - a, radius, 1 / |b - a|^2 (0 for a point). */
+    private final float[] boneSeg;
+    /** Edges that may reach a bone this iteration, #E*2 (the first boneEdgeCount pairs are valid). */
+    private final int[] boneEdges;
+    /** Edges longer than this always go to the bone test: 2 x the longest rest edge. */
+    private final float boneCull;
+    /** #V clearance (distance beyond radius + margin) to the nearest capsule when last measured. */
+    private final float[] boneClear;
+    /** #V*3 where each vertex was when its clearance was measured. */
+    private final float[] boneAt;
+    /** Edges handed to the bone test in the last iteration. */
+    private int lastBoneEdges;
     /** #F triangles taking part, or null for all. */
     private boolean[] activeTri;
     /** #V vertices taking part in bending and the strain limit, or null for all. */
     private boolean[] activeVertex;
-    /** #E*2 the edges between active vertices (all edges when no mask is set), and their count. */
-    private final int[] activeEdges;
-    private int activeEdgeCount;
 
     /**
      * @param model  the cloth
@@ -57,11 +66,30 @@ public final class Relaxer {
         this.params = params;
         prev = new float[model.vertexCount * 3];
         acc = new float[model.vertexCount * 3];
-        activeEdges = model.edges.clone();
-        activeEdgeCount = model.edgeCount();
         accBend = new float[model.vertexCount * 3];
         triNormal = new float[model.triangleCount() * 3];
         far = new boolean[model.vertexCount];
+        java.util.List<dev.kitsuke.body.Bone> list = bones == null ? java.util.List.of() : bones.bones();
+        boneSeg = new float[list.size() * 8];
+        for (int b = 0; b < list.size(); b++) {
+            dev.kitsuke.body.Bone bone = list.get(b);
+            float dx = bone.bx() - bone.ax(), dy = bone.by() - bone.ay(), dz = bone.bz() - bone.az();
+            float l2 = dx * dx + dy * dy + dz * dz;
+            float[] seg = {bone.ax(), bone.ay(), bone.az(), dx, dy, dz, bone.radius(), l2 > 0 ? 1 / l2 : 0};
+            System.arraycopy(seg, 0, boneSeg, 8 * b, 8);
+        }
+        boneEdges = new int[list.isEmpty() ? 0 : model.edges.length];
+        boneClear = new float[list.isEmpty() ? 0 : model.vertexCount];
+        java.util.Arrays.fill(boneClear, Float.NEGATIVE_INFINITY);
+        boneAt = new float[list.isEmpty() ? 0 : model.vertexCount * 3];
+        float longest = 0;
+        for (float l : model.restLength) longest = Math.max(longest, l);
+        boneCull = 2 * longest;
+    }
+
+    /** @return how many edges the last iteration handed to the bone test (the others cannot reach a bone) */
+    public int lastBoneEdgeCount() {
+        return lastBoneEdges;
     }
 
     /** @return the weights */
@@ -74,20 +102,11 @@ public final class Relaxer {
      * has placed so far. Pin the vertices outside it (their positions mean nothing yet).
      *
      * @param activeTri    #F, the triangles taking part, or null for all (the arrays are kept, not copied)
-     * @param activeVertex #V, the vertices whose hinges and edges take part, or null for all
+     * @param activeVertex #V, the vertices whose hinges and edges take part (in the bone test too), or null for all
      */
     public void setActive(boolean[] activeTri, boolean[] activeVertex) {
         this.activeTri = activeTri;
         this.activeVertex = activeVertex;
-        // the bones see only edges between active vertices: an edge to a held, unplaced vertex means nothing
-        activeEdgeCount = 0;
-        for (int e = 0; e < model.edgeCount(); e++) {
-            int a = model.edges[2 * e], b = model.edges[2 * e + 1];
-            if (activeVertex != null && !(activeVertex[a] && activeVertex[b])) continue;
-            activeEdges[2 * activeEdgeCount] = a;
-            activeEdges[2 * activeEdgeCount + 1] = b;
-            activeEdgeCount++;
-        }
     }
 
     /**
@@ -141,10 +160,12 @@ public final class Relaxer {
             // collision: a vertex closer than the offset goes back to the offset along the normal
             collide(p, s.closest, s.normal, s.pinned, far, s.contact, params.clothOffset(), params.contactSlack(), n);
         }
-        if (bones != null) {
-            // bones: points and edges out of the capsules where the surface test cannot see (thin parts)
-            bones.pushPointsOut(p, n, params.boneMargin(), s.pinned);
-            bones.pushEdgesOut(p, activeEdges, activeEdgeCount, params.boneMargin(), s.pinned);
+        if (boneSeg.length > 0) {
+            // bones: points and edges out of the capsules where the surface test cannot see (thin parts);
+            // only the vertices and edges that can reach a capsule are handed over
+            int ne = nearBones(p, n, params.boneMargin());
+            if (ne < 0) bones.pushPointsOut(p, n, params.boneMargin(), s.pinned);
+            if (ne != 0) bones.pushEdgesOut(p, boneEdges, Math.abs(ne) - 1, params.boneMargin(), s.pinned);
         }
         // pins: exactly where they were
         holdPins(p, prev, s.pinned, n);
@@ -185,6 +206,66 @@ public final class Relaxer {
      * @param contact #V touching flags, or null without a body
      * @param normal  #V*3 body normals at the tracked points (read where contact is true)
      */
+    /**
+     * Culls the bone tests: marks the vertices within radius + margin + {@link #boneCull} of a capsule's
+     * axis ({@code far} is reused as the mark) and lists in {@link #boneEdges} the edges with a marked end
+     * or longer than boneCull; the others cannot come within radius + margin of any axis (a point of an
+     * edge that did would put both ends within that distance plus the edge's length). A vertex's
+     * clearance is measured again only once it has moved more than its last clearance less boneCull
+     * (distance is 1-Lipschitz), so settled cloth costs one distance per vertex.
+     *
+     * @return 0 when nothing can reach a bone; else (edge count + 1), negated when some vertex is inside a capsule
+     */
+    private int nearBones(float[] p, int n, float margin) {
+        boolean inside = false, any = false;
+        float[] seg = boneSeg;
+        for (int v = 0; v < n; v++) {
+            int i = 3 * v;
+            float px = p[i], py = p[i + 1], pz = p[i + 2];
+            float mx = px - boneAt[i], my = py - boneAt[i + 1], mz = pz - boneAt[i + 2];
+            if (boneClear[v] - (float) Math.sqrt(mx * mx + my * my + mz * mz) > boneCull) {
+                far[v] = false;
+                continue;
+            }
+            float clear = Float.POSITIVE_INFINITY;
+            for (int b = 0; b < seg.length; b += 8) {
+                float dx = seg[b + 3], dy = seg[b + 4], dz = seg[b + 5];
+                float rx = px - seg[b], ry = py - seg[b + 1], rz = pz - seg[b + 2];
+                float t = Math.max(0, Math.min(1, (rx * dx + ry * dy + rz * dz) * seg[b + 7]));
+                float ox = rx - t * dx, oy = ry - t * dy, oz = rz - t * dz;
+                clear = Math.min(clear, (float) Math.sqrt(ox * ox + oy * oy + oz * oz) - seg[b + 6] - margin);
+            }
+            boneClear[v] = clear;
+            boneAt[i] = px;
+            boneAt[i + 1] = py;
+            boneAt[i + 2] = pz;
+            far[v] = clear < boneCull;
+            any |= far[v];
+            inside |= clear < 0;
+        }
+        int[] edges = model.edges;
+        int count = 0;
+        float cull2 = boneCull * boneCull;
+        for (int e = 0; e < edges.length; e += 2) {
+            int a = edges[e], b = edges[e + 1];
+            // an edge to a held, unplaced vertex (outside the active part) means nothing yet
+            if (activeVertex != null && !(activeVertex[a] && activeVertex[b])) continue;
+            boolean take = far[a] || far[b];
+            if (!take) {
+                float dx = p[3 * b] - p[3 * a], dy = p[3 * b + 1] - p[3 * a + 1], dz = p[3 * b + 2] - p[3 * a + 2];
+                take = dx * dx + dy * dy + dz * dz > cull2;
+            }
+            if (take) {
+                boneEdges[2 * count] = a;
+                boneEdges[2 * count + 1] = b;
+                count++;
+            }
+        }
+        lastBoneEdges = count;
+        if (!any && count == 0) return 0;
+        return inside ? -(count + 1) : count + 1;
+    }
+
     static void gravity(float[] p, boolean[] pinned, boolean[] contact, float[] normal, int n, float step, float friction) {
         for (int v = 0; v < n; v++) {
             if (pinned[v]) continue;

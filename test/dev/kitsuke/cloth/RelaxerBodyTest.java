@@ -119,11 +119,54 @@ class RelaxerBodyTest {
 
     @ParameterizedTest
     @MethodSource("bodies")
+    void bonesPushACrossingSheetOutOfTheirCapsules(Path file) {
+        Body body = ClothTestBodies.body(file);
+        BoneSet bones = BoneSet.fit(body);
+        // a sheet along the first bone, its plane at half the radius from the axis: it slices the capsule
+        dev.kitsuke.body.Bone bone = bones.bones().get(0);
+        double ux = bone.bx() - bone.ax(), uy = bone.by() - bone.ay(), uz = bone.bz() - bone.az();
+        double ul = Math.sqrt(ux * ux + uy * uy + uz * uz);
+        ux /= ul;
+        uy /= ul;
+        uz /= ul;
+        // w: perpendicular to the axis; v = u x w spans the sheet with u
+        double wx = -uz, wy = 0, wz = ux;
+        if (wx * wx + wz * wz < 0.1) {
+            wx = 0;
+            wy = uz;
+            wz = -uy;
+        }
+        double wl = Math.sqrt(wx * wx + wy * wy + wz * wz);
+        wx /= wl;
+        wy /= wl;
+        wz /= wl;
+        double vx = uy * wz - uz * wy, vy = uz * wx - ux * wz, vz = ux * wy - uy * wx;
+        float r = bone.radius();
+        double cx = (bone.ax() + bone.bx()) / 2 + 0.5 * r * wx, cy = (bone.ay() + bone.by()) / 2 + 0.5 * r * wy, cz = (bone.az() + bone.bz()) / 2 + 0.5 * r * wz;
+        int nu = 21, nvv = 9;
+        float h = 0.01f;
+        GridCloth g = GridCloth.sheet(nu, nvv, h, 0, 0, 0);
+        float[] start = g.pos().clone();
+        for (int k = 0; k < nu * nvv; k++) {
+            double x = g.pos()[3 * k] - (nu - 1) * h / 2.0, y = g.pos()[3 * k + 1] - (nvv - 1) * h / 2.0;
+            start[3 * k] = (float) (cx + x * vx + y * ux);
+            start[3 * k + 1] = (float) (cy + x * vy + y * uy);
+            start[3 * k + 2] = (float) (cz + x * vz + y * uz);
+        }
+        ClothState s = ClothState.of(g.model(), start);
+        assertThat(bones.countEdgesThrough(s.pos, g.model().edges, g.model().edgeCount())).isGreaterThan(0);
+        new Relaxer(g.model(), null, bones, RelaxParams.defaults().withGravityStep(0)).relax(s, 60);
+        assertThat(bones.countEdgesThrough(s.pos, g.model().edges, g.model().edgeCount())).isZero();
+        assertThat(ClothQuality.measure(g.model(), s.pos, null, bones).nanVertices()).isZero();
+    }
+
+    @ParameterizedTest
+    @MethodSource("bodies")
     void anIterationWithCollisionAllocatesNothing(Path file) {
         Body body = ClothTestBodies.body(file);
         GridCloth g = ClothTestBodies.torsoTube(body, 60, 12);
         ClothState s = ClothState.of(g.model(), g.pos());
-        Relaxer r = new Relaxer(g.model(), body, BoneSet.none(), RelaxParams.defaults());
+        Relaxer r = new Relaxer(g.model(), body, BoneSet.fit(body), RelaxParams.defaults());
         // warm up: JIT compilation happens on its own threads, but the first calls may load classes here
         r.relax(s, 1500);
         com.sun.management.ThreadMXBean mx = (com.sun.management.ThreadMXBean) ManagementFactory.getThreadMXBean();

@@ -52,7 +52,8 @@ class SharedScenariosTest {
             "crossingEdges", "flippedTriangles", "nanCount", "maxStrain", "meanStrain", "maxAreaStrain", "meanAreaStrain",
             "boneCrossingEdges", "meetsQualityBars", "bodyUnits", "bones", "pieces", "strokes", "edgeLength", "relaxIterations");
     /** The quality bars beyond NaN and penetration that hold now, by scenario: these are asserted. */
-    static final Set<String> HOLDING = Set.of("default-scene:crossingEdges", "hm08-teagan:crossingEdges");
+    static final Set<String> HOLDING = Set.of("default-scene:crossingEdges", "default-scene:meanStrain",
+            "apose-teagan:crossingEdges", "apose-teagan:meanStrain", "hm08-teagan:crossingEdges", "hm08-teagan:meanStrain");
     private static final ObjectMapper JSON = new ObjectMapper();
 
     @TempDir

@@ -10,15 +10,16 @@ package dev.kitsuke.body;
  * A walk ends in a local minimum of the distance, which need not be the global one. Two things make
  * it trustworthy. Near the minimum, the discrete surface is bumpy (non-planar quads, creases): a
  * neighbour can be nearer though the walk stopped, so the walk goes on to the neighbours that can be
- * (those rising steeply enough toward the point, by {@link TrackerTables}; at an edge or corner, the
- * fans there). Far from it, another part of the body (the other side of a thin limb, a fold, the
+ * (those rising steeply enough toward the point, by {@link TrackerTables}; at a corner, its fan).
+ * Far from it, another part of the body (the other side of a thin limb, a fold, the
  * opposite wall of a concave region) can be nearer: the answer is trusted only when the point lies
  * within {@link #TRUST} of the clearance at the triangle's corners (the radius of the largest ball
  * touching the surface there, on the point's side, that holds nothing but the corner's own fan; see
  * {@link MedialBalls}). Otherwise, and when the walk takes more than {@link #MAX_STEPS} steps (the
  * point jumped), the exact BVH query answers, seeded with the walk's result so it prunes at once.
- * Over the benchmark's motion ({@code bench.TrackerBenchmark}) 99.96% of tracked points equal the
- * exact nearest point within 1e-6 m, with under 1% of queries falling back.
+ * Over the benchmark's motion ({@code bench.TrackerBenchmark}) 99.8% of tracked points equal the
+ * exact nearest point within 1e-6 m (the rest lie on a triangle next to the nearest one, less than
+ * a millimetre farther from the point), and 0.3% of queries fall back.
  * <p>
  * Stateless between calls: the tracked state lives in the caller's arrays (a cloth state), so
  * snapshots and refinement can copy it. One tracker per thread (it keeps one scratch point).
@@ -33,7 +34,7 @@ public final class SurfaceTracker {
     /** Walk steps after which the point is taken to have jumped and the BVH answers. */
     public static final int MAX_STEPS = 32;
     /** Fraction of the clearance radius within which a walk's local minimum is trusted. */
-    public static final float TRUST = 0.5f;
+    public static final float TRUST = 0.7f;
 
     private final Body body;
     private final int[] bodyTri;
@@ -131,10 +132,8 @@ public final class SurfaceTracker {
      * Greedy descent over adjacent triangles to a local minimum of the distance, and on from there
      * while a neighbour is nearer: at a minimum inside a face, those of the three triangles across its
      * edges that rise steeply enough toward the query to be nearer ({@link TrackerTables}); at a
-     * minimum on an edge, the triangle across it and the fans at both ends; at a corner, its fan.
-     * (Scanning the corner fans of a face minimum too would catch the last few in ten thousand that
-     * a crease meeting the face at a corner only makes nearer, at four times the cost.) False when it
-     * ran out of steps.
+     * minimum on an edge, the triangle across it and then the same test; at a corner, its whole fan.
+     * False when it ran out of steps.
      */
     private boolean walk(double px, double py, double pz, int t) {
         SurfacePoint s = this.s;
@@ -149,12 +148,13 @@ public final class SurfaceTracker {
                 // a minimum inside the face: only a neighbour rising toward the query can be nearer
                 if (!acrossEdges(cur, px, py, pz)) return true;
             } else if (f >= Triangles.EDGE) {
-                // nearest point on an edge: the triangle across it, then the fans at the edge's ends
+                // nearest point on an edge: the triangle across it, then those across the other
+                // edges that the slope test admits (there a heuristic: the query is not right above
+                // the face, but scanning the whole fans at both ends would cost a third more per
+                // point for a tenth of a percent more exact answers)
                 int k = f - Triangles.EDGE, g = neighbors[o + k];
                 if (g >= 0 && tryTriangle(g, px, py, pz)) continue;
-                boolean moved = scanFan(bodyTri[o + (k + 1) % 3], cur, px, py, pz);
-                moved |= scanFan(bodyTri[o + (k + 2) % 3], cur, px, py, pz);
-                if (!moved) return true;
+                if (!acrossEdges(cur, px, py, pz)) return true;
             } else {
                 // nearest point at a corner: the triangles around that vertex
                 if (!scanFan(bodyTri[o + f - Triangles.VERTEX], cur, px, py, pz)) return true;

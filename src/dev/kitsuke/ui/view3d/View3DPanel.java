@@ -48,6 +48,8 @@ public final class View3DPanel extends JPanel {
     private final transient java.util.List<ViewPainter> painters = new java.util.ArrayList<>();
     private transient BufferedImage shown;
     private transient BufferedImage drawing;
+    private int shownWidth;
+    private int shownHeight;
     private boolean inFlight;
     private boolean disposed;
     private boolean dirty;
@@ -192,7 +194,7 @@ public final class View3DPanel extends JPanel {
         return img;
     }
 
-    /** @return a copy of the frame on screen, or null before the first one */
+    /** @return a copy of the frame on screen (in device pixels), or null before the first one */
     public BufferedImage snapshot() {
         if (shown == null) return null;
         BufferedImage copy = new BufferedImage(shown.getWidth(), shown.getHeight(), BufferedImage.TYPE_INT_ARGB);
@@ -203,8 +205,11 @@ public final class View3DPanel extends JPanel {
     private void startFrame() {
         int w = getWidth(), h = getHeight();
         if (renderer == null || disposed || w <= 0 || h <= 0) return;
-        if (drawing == null || drawing.getWidth() != w || drawing.getHeight() != h) {
-            drawing = new BufferedImage(w, h, BufferedImage.TYPE_INT_ARGB);
+        // on a scaled (HiDPI) screen draw one GL pixel per device pixel, so the frame stays sharp
+        double scale = pixelScale();
+        int pw = (int) Math.ceil(w * scale), ph = (int) Math.ceil(h * scale);
+        if (drawing == null || drawing.getWidth() != pw || drawing.getHeight() != ph) {
+            drawing = new BufferedImage(pw, ph, BufferedImage.TYPE_INT_ARGB);
         }
         frameCamera.set(camera.update(w, h));
         inFlight = true;
@@ -220,17 +225,26 @@ public final class View3DPanel extends JPanel {
             BufferedImage swap = shown;
             shown = drawing;
             drawing = swap;
-            shownCamera.set(frameCamera);
+            // painters place marks in panel units: the same view, at the panel's size
+            shownCamera.set(frameCamera).update(w, h);
+            shownWidth = w;
+            shownHeight = h;
             repaint();
             if (dirty) startFrame();
         }));
+    }
+
+    private double pixelScale() {
+        java.awt.GraphicsConfiguration gc = getGraphicsConfiguration();
+        double s = gc == null ? 1 : gc.getDefaultTransform().getScaleX();
+        return Math.max(1, Math.min(4, s));
     }
 
     @Override
     protected void paintComponent(Graphics g) {
         super.paintComponent(g);
         if (shown != null) {
-            g.drawImage(shown, 0, 0, null);
+            g.drawImage(shown, 0, 0, shownWidth, shownHeight, null);
             Graphics2D g2 = (Graphics2D) g.create();
             g2.setRenderingHint(RenderingHints.KEY_ANTIALIASING, RenderingHints.VALUE_ANTIALIAS_ON);
             g2.setRenderingHint(RenderingHints.KEY_TEXT_ANTIALIASING, RenderingHints.VALUE_TEXT_ANTIALIAS_ON);

@@ -20,6 +20,8 @@ public final class BoneSet {
     private final List<Bone> bones;
     /** #B*7: a xyz, b - a xyz, radius. */
     private final float[] seg;
+    /** #B*6: each capsule's bounds, min xyz then max xyz (radius included, margin not). */
+    private final float[] box;
 
     /**
      * @param bones the bones, in order
@@ -32,6 +34,26 @@ public final class BoneSet {
             float[] s = {b.ax(), b.ay(), b.az(), b.bx() - b.ax(), b.by() - b.ay(), b.bz() - b.az(), b.radius()};
             System.arraycopy(s, 0, seg, 7 * i, 7);
         }
+        box = new float[6 * this.bones.size()];
+        for (int i = 0; i < this.bones.size(); i++) {
+            Bone b = this.bones.get(i);
+            box[6 * i] = Math.min(b.ax(), b.bx()) - b.radius();
+            box[6 * i + 1] = Math.min(b.ay(), b.by()) - b.radius();
+            box[6 * i + 2] = Math.min(b.az(), b.bz()) - b.radius();
+            box[6 * i + 3] = Math.max(b.ax(), b.bx()) + b.radius();
+            box[6 * i + 4] = Math.max(b.ay(), b.by()) + b.radius();
+            box[6 * i + 5] = Math.max(b.az(), b.bz()) + b.radius();
+        }
+    }
+
+    /** Whether the box spanned by points p and q (pos offsets), grown by margin, misses capsule b's box: a cheap early out. */
+    private boolean misses(float[] pos, int p, int q, int b, float margin) {
+        int o = 6 * (b / 7);
+        for (int k = 0; k < 3; k++) {
+            float lo = Math.min(pos[p + k], pos[q + k]) - margin, hi = Math.max(pos[p + k], pos[q + k]) + margin;
+            if (hi < box[o + k] || lo > box[o + 3 + k]) return true;
+        }
+        return false;
     }
 
     /**
@@ -125,6 +147,7 @@ public final class BoneSet {
             if (pinned != null && pinned[i]) continue;
             boolean any = false;
             for (int b = 0; b < seg.length; b += 7) {
+                if (misses(pos, 3 * i, 3 * i, b, margin)) continue;
                 double px = pos[3 * i], py = pos[3 * i + 1], pz = pos[3 * i + 2];
                 double dx = seg[b + 3], dy = seg[b + 4], dz = seg[b + 5], reach = seg[b + 6] + margin;
                 double len2 = dx * dx + dy * dy + dz * dz;
@@ -183,6 +206,7 @@ public final class BoneSet {
             if (pi && pj) continue;
             boolean any = false;
             for (int b = 0; b < seg.length; b += 7) {
+                if (misses(pos, 3 * i, 3 * j, b, margin)) continue;
                 if (edgeBone(pos, 3 * i, 3 * j, b, margin, pi, pj, true)) any = true;
             }
             if (any) moved++;
@@ -202,6 +226,7 @@ public final class BoneSet {
         int count = 0;
         for (int e = 0; e < ne; e++) {
             for (int b = 0; b < seg.length; b += 7) {
+                if (misses(pos, 3 * edges[2 * e], 3 * edges[2 * e + 1], b, 0)) continue;
                 if (edgeBone(pos, 3 * edges[2 * e], 3 * edges[2 * e + 1], b, 0, false, false, false)) {
                     count++;
                     break;

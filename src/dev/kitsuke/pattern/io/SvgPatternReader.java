@@ -24,6 +24,8 @@ import javax.xml.parsers.DocumentBuilderFactory;
 import javax.xml.parsers.ParserConfigurationException;
 import org.apache.batik.parser.ParseException;
 import org.apache.batik.parser.PathParser;
+import org.apache.batik.parser.PointsHandler;
+import org.apache.batik.parser.PointsParser;
 import org.joml.Matrix3x2d;
 import org.joml.Vector2d;
 import org.w3c.dom.Document;
@@ -37,7 +39,8 @@ import org.xml.sax.SAXParseException;
  * Reads a sewing pattern from SVG. Units come from the root's {@code width}/{@code height} and
  * {@code viewBox} (mm, cm, in, pt, pc, px at 96 dpi; no size: px); the y axis is turned to point up.
  * <ul>
- * <li>Any SVG: every closed subpath of every {@code path} outside {@code defs} and markers is a piece,
+ * <li>Any SVG: every closed subpath of every {@code path}, every {@code polygon} and every {@code rect}
+ *     (corners kept square) outside {@code defs} and markers is a piece,
  *     named by the path's {@code id}, placed in the layout where the drawing has it, its frame centred on
  *     its bounding box.</li>
  * <li>FreeSewing output (root attribute {@code freesewing}): each part group ({@code id} with
@@ -215,7 +218,7 @@ public final class SvgPatternReader {
                 }
             } else if ("g".equals(tag) || "svg".equals(tag)) {
                 walk(c, m, freesewing);
-            } else if ("path".equals(tag) && !freesewing) {
+            } else if (("path".equals(tag) || "polygon".equals(tag) || "rect".equals(tag)) && !freesewing) {
                 try {
                     plainPath(c, m);
                 } catch (IllegalArgumentException e) {
@@ -336,18 +339,60 @@ public final class SvgPatternReader {
                 m[0] * s.x1() + m[1] * s.y1() + m[2], m[3] * s.x1() + m[4] * s.y1() + m[5]);
     }
 
+    /** Subpaths of a {@code path}, or the one closed loop of a {@code polygon} or (square-cornered) {@code rect}. */
     private List<SvgPathBuilder.Subpath> parsePath(Element path) {
-        String d = attr(path, "d");
-        if (d == null || d.isBlank()) throw new BadInputException(where(path), "path has no data (d attribute)");
         SvgPathBuilder b = new SvgPathBuilder();
-        PathParser p = new PathParser();
-        p.setPathHandler(b);
+        String tag = local(path);
+        if ("rect".equals(tag)) {
+            double x = number(path, "x", 0), y = number(path, "y", 0), w = number(path, "width", -1), h = number(path, "height", -1);
+            if (!(w > 0 && h > 0)) throw new BadInputException(where(path), "rect needs a positive width and height");
+            b.movetoAbs((float) x, (float) y);
+            b.linetoAbs((float) (x + w), (float) y);
+            b.linetoAbs((float) (x + w), (float) (y + h));
+            b.linetoAbs((float) x, (float) (y + h));
+            b.closePath();
+            return b.subpaths;
+        }
+        String attrName = "polygon".equals(tag) ? "points" : "d";
+        String d = attr(path, attrName);
+        if (d == null || d.isBlank()) throw new BadInputException(where(path), tag + " has no " + attrName + " attribute");
         try {
-            p.parse(d);
+            if ("polygon".equals(tag)) {
+                PointsParser p = new PointsParser();
+                boolean[] first = {true};
+                p.setPointsHandler(new PointsHandler() {
+                    @Override public void startPoints() { }
+                    @Override public void endPoints() { b.closePath(); }
+
+                    @Override
+                    public void point(float x, float y) {
+                        if (first[0]) b.movetoAbs(x, y);
+                        else b.linetoAbs(x, y);
+                        first[0] = false;
+                    }
+                });
+                p.parse(d);
+            } else {
+                PathParser p = new PathParser();
+                p.setPathHandler(b);
+                p.parse(d);
+            }
         } catch (ParseException e) {
-            throw new BadInputException(where(path), "bad path data \"" + SvgTransforms.abbreviate(d) + "\"");
+            throw new BadInputException(where(path), "bad " + (attrName.equals("d") ? "path data" : "points") + " \"" + SvgTransforms.abbreviate(d) + "\"");
         }
         return b.subpaths;
+    }
+
+    private double number(Element e, String a, double absent) {
+        String v = attr(e, a);
+        if (v == null || v.isBlank()) return absent;
+        try {
+            double d = Double.parseDouble(v.strip());
+            if (Double.isFinite(d)) return d;
+        } catch (NumberFormatException ignored) {
+            // reported below
+        }
+        throw new BadInputException(where(e), a + " must be a number in user units, got \"" + SvgTransforms.abbreviate(v) + "\"");
     }
 
     private static boolean isClosed(SvgPathBuilder.Subpath s) {

@@ -132,6 +132,22 @@ class SvgPatternReaderTest {
     }
 
     @Test
+    void polygonsAndRectsArePiecesToo() {
+        Pattern p = svg("<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"100mm\" height=\"100mm\" viewBox=\"0 0 100 100\">"
+                + "<polygon id=\"tri\" points=\"0,0 40,0 0,30\"/><rect id=\"r\" x=\"50\" y=\"10\" width=\"20\" height=\"30\"/></svg>");
+        assertThat(p.pieces()).extracting(Piece::name).containsExactly("tri", "r");
+        assertThat(p.pieces().get(0).outline().area()).isCloseTo(0.5 * 0.04 * 0.03, within(1e-12));
+        assertThat(p.pieces().get(1).outline().area()).isCloseTo(0.02 * 0.03, within(1e-12));
+        String head = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"100mm\" height=\"100mm\" viewBox=\"0 0 100 100\">";
+        assertThatThrownBy(() -> svg(head + "<rect id=\"r\" width=\"-2\" height=\"3\"/></svg>"))
+                .hasMessage("t.svg: <rect id=\"r\">: rect needs a positive width and height");
+        assertThatThrownBy(() -> svg(head + "<rect id=\"r\" x=\"1cm\" width=\"2\" height=\"3\"/></svg>"))
+                .hasMessage("t.svg: <rect id=\"r\">: x must be a number in user units, got \"1cm\"");
+        assertThatThrownBy(() -> svg(head + "<polygon id=\"q\" points=\"0,0 1,x\"/></svg>"))
+                .hasMessageStartingWith("t.svg: <polygon id=\"q\">: bad points");
+    }
+
+    @Test
     void badFilesNameTheElementAndTheReason() {
         String head = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"100mm\" height=\"100mm\" viewBox=\"0 0 100 100\">";
         assertThatThrownBy(() -> svg("<svg><path d=\"M0 0\"")).isInstanceOf(BadInputException.class)

@@ -1,0 +1,74 @@
+package dev.kitsuke.scenario;
+
+import dev.kitsuke.body.Body;
+import dev.kitsuke.body.BoneSet;
+import dev.kitsuke.cloth.ClothModel;
+import dev.kitsuke.cloth.ClothQuality;
+import dev.kitsuke.cloth.ClothState;
+import dev.kitsuke.cloth.RelaxParams;
+import dev.kitsuke.cloth.Relaxer;
+import dev.kitsuke.drag.DragStroke;
+import dev.kitsuke.drag.Dragger;
+import dev.kitsuke.drag.PinMode;
+import dev.kitsuke.drag.Pins;
+import java.util.ArrayList;
+import java.util.List;
+
+/**
+ * Runs a scenario's {@link Step}s in order on a dressed garment (PAPER.md Technique 2 headless): pins,
+ * unpins, drags ({@link DragStroke} with the paper's attenuated pins and
+ * {@link Dragger#DEFAULT_RELAX_ITERATIONS} between events) and relaxations, measuring the cloth after
+ * each step.
+ */
+public final class StepRunner {
+    private StepRunner() {
+    }
+
+    /**
+     * @param steps  the steps
+     * @param body   the body the garment is on
+     * @param bones  its bones
+     * @param model  the garment
+     * @param state  its state, changed in place
+     * @param params the relaxation weights (those of the wrap)
+     * @return one result per step, in order
+     */
+    public static List<StepResult> run(List<Step> steps, Body body, BoneSet bones, ClothModel model, ClothState state, RelaxParams params) {
+        Relaxer relaxer = new Relaxer(model, body, bones, params);
+        Dragger dragger = new Dragger(model, relaxer);
+        List<StepResult> out = new ArrayList<>();
+        float[] before = new float[state.pos.length];
+        boolean[] wasPinned = new boolean[state.vertexCount()];
+        for (int i = 0; i < steps.size(); i++) {
+            Step step = steps.get(i);
+            System.arraycopy(state.pos, 0, before, 0, before.length);
+            System.arraycopy(state.pinned, 0, wasPinned, 0, wasPinned.length);
+            if (step instanceof Step.Pin p) {
+                for (int k = 0; k < p.points().length; k += 3) Pins.pin(state, p.points()[k], p.points()[k + 1], p.points()[k + 2]);
+            } else if (step instanceof Step.Unpin u) {
+                for (int k = 0; k < u.points().length; k += 3) Pins.unpin(state, u.points()[k], u.points()[k + 1], u.points()[k + 2]);
+            } else if (step instanceof Step.Drag d) {
+                int v = Pins.nearestVertex(state.pos, d.from()[0], d.from()[1], d.from()[2]);
+                DragStroke.perform(dragger, state, body, v, d.to(), d.mode(), PinMode.ATTENUATED, d.moves());
+            } else if (step instanceof Step.Relax r) {
+                relaxer.relax(state, r.iterations());
+            }
+            out.add(measure(i, step, model, state, before, wasPinned, body, bones));
+        }
+        return out;
+    }
+
+    private static StepResult measure(int i, Step step, ClothModel model, ClothState s, float[] before, boolean[] wasPinned, Body body, BoneSet bones) {
+        double sum = 0, max = 0, pinnedMoved = 0;
+        int n = s.vertexCount();
+        for (int v = 0; v < n; v++) {
+            double dx = s.pos[3 * v] - before[3 * v], dy = s.pos[3 * v + 1] - before[3 * v + 1], dz = s.pos[3 * v + 2] - before[3 * v + 2];
+            double d = Math.sqrt(dx * dx + dy * dy + dz * dz);
+            sum += d;
+            max = Math.max(max, d);
+            if (wasPinned[v] && s.pinned[v]) pinnedMoved = Math.max(pinnedMoved, d);
+        }
+        return new StepResult(i, step.kind(), ClothQuality.measure(model, s.pos, body, bones), n > 0 ? sum / n : 0, max,
+                Pins.count(s.pinned), pinnedMoved);
+    }
+}

@@ -22,9 +22,9 @@ public final class StepReader {
     public static final int DEFAULT_MOVES = 20;
 
     private final String name;
-    private final float scale;
+    private final double scale;
 
-    private StepReader(String name, float scale) {
+    private StepReader(String name, double scale) {
         this.name = name;
         this.scale = scale;
     }
@@ -37,7 +37,7 @@ public final class StepReader {
      * @throws BadInputException when a step is malformed
      */
     public static List<Step> read(JsonNode root, String name, double scale) {
-        return new StepReader(name, (float) scale).steps(root.get("steps"));
+        return new StepReader(name, scale).steps(root.get("steps"));
     }
 
     private List<Step> steps(JsonNode arr) {

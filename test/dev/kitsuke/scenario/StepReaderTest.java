@@ -1,0 +1,55 @@
+package dev.kitsuke.scenario;
+
+import static org.assertj.core.api.Assertions.assertThat;
+import static org.assertj.core.api.Assertions.assertThatThrownBy;
+
+import com.fasterxml.jackson.databind.JsonNode;
+import com.fasterxml.jackson.databind.ObjectMapper;
+import dev.kitsuke.drag.DragMode;
+import dev.kitsuke.io.BadInputException;
+import java.util.List;
+import org.junit.jupiter.api.Test;
+
+class StepReaderTest {
+    private static JsonNode json(String text) throws Exception {
+        return new ObjectMapper().readTree(text.replace('\'', '"'));
+    }
+
+    @Test
+    void readsEveryKindOfStepInOrderScaledToMetres() throws Exception {
+        List<Step> steps = StepReader.read(json("{'steps': [{'pin': [[0, 100, 10], [1, 2, 3]]}, {'unpin': [[0, 100, 10]]},"
+                + " {'drag': {'from': [0, 110, 14], 'to': [0, 100, 14], 'mode': 'vertex', 'moves': 5}}, {'drag': {'from': [0, 1, 2], 'to': [0, 1, 1]}},"
+                + " {'relax': 100}]}"), "s.json", 0.01);
+        assertThat(steps).extracting(Step::kind).containsExactly("pin", "unpin", "drag", "drag", "relax");
+        assertThat(((Step.Pin) steps.get(0)).points()).containsExactly(0f, 1f, 0.1f, 0.01f, 0.02f, 0.03f);
+        Step.Drag d = (Step.Drag) steps.get(2);
+        assertThat(d.mode()).isEqualTo(DragMode.VERTEX);
+        assertThat(d.moves()).isEqualTo(5);
+        assertThat(d.to()).containsExactly(0f, 1f, 0.14f);
+        Step.Drag dflt = (Step.Drag) steps.get(3);
+        assertThat(dflt.mode()).isEqualTo(DragMode.SURFACE);
+        assertThat(dflt.moves()).isEqualTo(StepReader.DEFAULT_MOVES);
+        assertThat(((Step.Relax) steps.get(4)).iterations()).isEqualTo(100);
+        assertThat(StepReader.read(json("{'version': 1}"), "s.json", 1)).isEmpty();
+    }
+
+    @Test
+    void badStepsAreRefusedNamingTheFileAndTheField() {
+        String[][] cases = {
+            {"{'steps': {}}", "s.json: steps: must be an array of steps"},
+            {"{'steps': [{'pin': [[0, 1]]}]}", "s.json: steps[0].pin[0]: needs 3 numbers [x, y, z]"},
+            {"{'steps': [{'fold': 1}]}", "s.json: steps[0].fold: unknown step"},
+            {"{'steps': [{'relax': 5}, {'relax': -1}]}", "s.json: steps[1].relax: must be a whole number 0..100000"},
+            {"{'steps': [{'drag': {'from': [0, 1, 0], 'to': [0, 1, 0], 'mode': 'fly'}}]}", "s.json: steps[0].drag.mode: \"fly\" is not one of"},
+            {"{'steps': [{'drag': {'from': [0, 1, 0], 'to': [0, 1, 0], 'moves': 0}}]}", "s.json: steps[0].drag.moves: must be a whole number 1..10000"},
+            {"{'steps': [{'drag': {'to': [0, 1, 0]}}]}", "s.json: steps[0].drag.from: missing"},
+            {"{'steps': [{'drag': {'from': [0, 1, 0], 'to': [0, 1, 0], 'speed': 2}}]}", "s.json: steps[0].drag.speed: unknown field"},
+            {"{'steps': [{'pin': [[0, 1, 'a']]}]}", "s.json: steps[0].pin[0][2]: is not a finite number"},
+            {"{'steps': [{'pin': [[0, 1, 0]], 'relax': 3}]}", "s.json: steps[0]: must be an object with one of"},
+        };
+        for (String[] c : cases) {
+            assertThatThrownBy(() -> StepReader.read(json(c[0]), "s.json", 1)).as(c[0])
+                    .isInstanceOf(BadInputException.class).hasMessageStartingWith(c[1]);
+        }
+    }
+}

@@ -59,7 +59,7 @@ public final class PatternInfoCommand implements Callable<Integer> {
             ObjectNode ms = n.putObject("mesh");
             ms.put("vertices", m.pieceVertexCount(i));
             ms.put("triangles", m.pieceTriangleStart(i + 1) - m.pieceTriangleStart(i));
-            ms.put("minAngle", m.minAngleDegrees(i));
+            ms.put("minAngleDegrees", m.minAngleDegrees(i));
             ms.put("area", m.restArea(i));
         }
         root.put("seamCount", p.seams().size());
@@ -78,7 +78,7 @@ public final class PatternInfoCommand implements Callable<Integer> {
         ObjectNode total = root.putObject("mesh");
         total.put("vertices", m.vertexCount());
         total.put("triangles", m.triangleCount());
-        total.put("minAngle", m.minAngleDegrees(-1));
+        total.put("minAngleDegrees", m.minAngleDegrees(-1));
         total.put("area", m.restArea(-1));
         total.put("outlineArea", p.area());
         spec.commandLine().getOut().println(json.writeValueAsString(root));

@@ -36,7 +36,7 @@ class PatternInfoCommandTest {
         assertThat(a.path("area").asDouble()).isCloseTo(0.02, within(1e-12));
         assertThat(a.path("perimeter").asDouble()).isCloseTo(0.6, within(1e-12));
         assertThat(a.path("mesh").path("triangles").asInt()).isGreaterThan(50);
-        assertThat(a.path("mesh").path("minAngle").asDouble()).isGreaterThanOrEqualTo(20);
+        assertThat(a.path("mesh").path("minAngleDegrees").asDouble()).isGreaterThanOrEqualTo(20);
         assertThat(j.path("seamCount").asInt()).isZero();
         assertThat(err.toString()).isEmpty();
     }

@@ -55,6 +55,8 @@ class SurfaceTrackerTest {
     @Test
     void agreesWithTheExactQueryOverTheBenchmarkMotion() {
         double[] figures = TrackerBenchmark.agreement(TestBodies.defaultBody(), 60);
+        System.out.printf(java.util.Locale.ROOT, "trackerAgreement %.5f (within %.0e m of the exact nearest point), fallbacks %.4f per point and step%n",
+                figures[0], TrackerBenchmark.AGREE, figures[1]);
         assertThat(figures[0]).as("fraction within 1e-6 m of the exact nearest point").isGreaterThanOrEqualTo(0.995);
         assertThat(figures[1]).as("BVH fallbacks per point and step").isLessThan(0.05);
     }

@@ -73,6 +73,39 @@ class BoneSetTest {
         assertThat(warnings).isEmpty();
     }
 
+    @Test
+    void fitsAtPoseToo() {
+        Body body = tPose(TestBodies.defaultBody());
+        BoneSet bones = BoneSet.fit(body);
+        assertThat(bones.bones()).extracting(Bone::name).containsExactlyElementsOf(NAMES);
+        assertEveryCapsuleInside(body, bones);
+        for (Bone b : bones.bones()) {
+            if (!b.name().startsWith("upperarm") && !b.name().startsWith("forearm")) continue;
+            // the arms now stretch out sideways: far more across than down
+            assertThat(Math.abs(b.bx() - b.ax())).as(b.name()).isGreaterThan(3 * Math.abs(b.by() - b.ay()));
+            assertThat(b.length()).as(b.name()).isGreaterThan(0.1f);
+        }
+    }
+
+    /**
+     * The default A-pose body with its arms raised 45 degrees about the shoulders to a T-pose (a
+     * smooth blend across the armpit, so the mesh stays one piece).
+     */
+    private static Body tPose(Body a) {
+        float[] p = a.mesh().pos.clone();
+        for (int i = 0; i < p.length; i += 3) {
+            float x = Math.abs(p[i]), y = p[i + 1];
+            double w = y > 0.95f ? Math.max(0, Math.min(1, (x - 0.15) / 0.1)) : x > 0.3f ? 1 : 0;
+            if (w == 0) continue;
+            w = w * w * (3 - 2 * w);
+            double angle = Math.signum(p[i]) * Math.toRadians(45) * w, sx = Math.signum(p[i]) * 0.17, sy = 1.30;
+            double dx = p[i] - sx, dy = y - sy;
+            p[i] = (float) (sx + Math.cos(angle) * dx - Math.sin(angle) * dy);
+            p[i + 1] = (float) (sy + Math.sin(angle) * dx + Math.cos(angle) * dy);
+        }
+        return new Body(new dev.kitsuke.mesh.TriMesh(p, a.mesh().tri));
+    }
+
     private static void assertEveryCapsuleInside(Body body, BoneSet bones) {
         for (Bone b : bones.bones()) {
             int outside = 0;

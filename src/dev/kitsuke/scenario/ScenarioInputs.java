@@ -17,13 +17,12 @@ import java.util.List;
  * @param bones       the bones the wrap uses (may be {@link BoneSet#none()})
  * @param bonesSource where they came from: the sidecar or bones file's name, {@code fitted}, or {@code none}
  * @param pattern     the pattern as read, with its ties to the file; its strokes are not set
- * @param mirrored    #pieces: the pieces given to the wrap mirrored (x to -x) because they were flipped
  * @param request     the wrap request: the pattern with the scenario's strokes in the piece frames, the
  *                    body strokes in metres
  * @param warnings    lines worth telling the user (a rescaled body, bones that could not be fitted)
  */
 public record ScenarioInputs(Scenario scenario, Body body, LengthUnit bodyUnit, BoneSet bones, String bonesSource,
-                             ImportedPattern pattern, boolean[] mirrored, WrapRequest request, List<String> warnings) {
+                             ImportedPattern pattern, WrapRequest request, List<String> warnings) {
     /**
      * @param scenario    the scenario
      * @param body        the body
@@ -31,21 +30,11 @@ public record ScenarioInputs(Scenario scenario, Body body, LengthUnit bodyUnit, 
      * @param bones       the bones
      * @param bonesSource where they came from
      * @param pattern     the pattern as read
-     * @param mirrored    the pieces mirrored for the wrap (copied)
      * @param request     the wrap request
      * @param warnings    the warning lines (copied)
      */
     public ScenarioInputs {
         if (bodyUnit == LengthUnit.AUTO) throw new IllegalArgumentException("the body unit must be resolved");
         warnings = List.copyOf(warnings);
-        mirrored = mirrored.clone();
-    }
-
-    /**
-     * @param piece a piece index
-     * @return whether the wrap was given that piece mirrored
-     */
-    public boolean isMirrored(int piece) {
-        return mirrored[piece];
     }
 }

@@ -46,14 +46,9 @@ public final class ScenarioOutputs {
             "Kitsuke wrap of " + inputs.scenario().file().getFileName(),
             "v: body file coordinates in " + inputs.bodyUnit().symbol() + "; vt: pattern rest coordinates in metres (piece frames)",
             "groups: pattern pieces"};
-        // rest coordinates of pieces mirrored for the wrap go back into the file's frame
-        float[] uv = result.model().restUv.clone();
+        // the pattern's own rest coordinates (the cloth's are mirrored for flipped pieces)
         int[] triPiece = result.mesh().triPiece();
-        for (int f = 0; f < triPiece.length; f++) {
-            if (!inputs.isMirrored(triPiece[f])) continue;
-            for (int k = 0; k < 3; k++) uv[6 * f + 2 * k] = -uv[6 * f + 2 * k];
-        }
-        ObjWriter.writeCornerUv(pos, result.model().tri, uv, triPiece, groups,
+        ObjWriter.writeCornerUv(pos, result.model().tri, result.mesh().cornerUv(), triPiece, groups,
                 folder.resolve(GARMENT), header);
         AtomicFiles.write(folder.resolve(METRICS), m.toJson().getBytes(StandardCharsets.UTF_8));
         return m;

@@ -7,8 +7,6 @@ import dev.kitsuke.io.BadInputException;
 import dev.kitsuke.mesh.LengthUnit;
 import dev.kitsuke.mesh.ObjReader;
 import dev.kitsuke.pattern.Pattern;
-import dev.kitsuke.pattern.Piece;
-import dev.kitsuke.pattern.Segment2D;
 import dev.kitsuke.pattern.Stroke2D;
 import dev.kitsuke.pattern.io.ImportedPattern;
 import dev.kitsuke.pattern.io.PatternFiles;
@@ -36,9 +34,6 @@ import java.util.Locale;
  * <li>Stroke k (1-based, {@code strokes[k-1]}): its piece by {@link PieceResolver}; its pattern points
  *     from the file's coordinates into the piece frame ({@link ImportedPattern#toPiece}); its body points
  *     from the body file's units to metres.</li>
- * <li>Flipped pieces (a GarmentCode panel whose loop runs clockwise) go to the wrap as their mirror
- *     images, unflipped ({@link #unflipped}); {@link ScenarioOutputs} writes their rest coordinates back
- *     in the file's frame.</li>
  * </ul>
  */
 public final class ScenarioRunner {
@@ -112,10 +107,9 @@ public final class ScenarioRunner {
             strokes.add(new Stroke2D(piece, pts, k + 1));
             bodyStrokes.add(onBody);
         }
-        boolean[] mirrored = new boolean[imported.pattern().pieces().size()];
-        Pattern pattern = unflipped(imported.pattern().withStrokes(strokes), mirrored);
+        Pattern pattern = imported.pattern().withStrokes(strokes);
         WrapRequest request = WrapRequest.of(body, bones, pattern, bodyStrokes, s.edgeLength()).withRelaxIterations(s.relaxIterations());
-        return new ScenarioInputs(s, body, unit, bones, bonesSource, imported, mirrored, request, warnings);
+        return new ScenarioInputs(s, body, unit, bones, bonesSource, imported, request, warnings);
     }
 
     /**
@@ -133,35 +127,6 @@ public final class ScenarioRunner {
         } catch (BadInputException e) {
             throw new BadInputException(inputs.scenario().file() + ": " + e.where(), e.reason());
         }
-    }
-
-    /**
-     * The pattern with each flipped piece replaced by its mirror image (x to -x), unflipped: seen from its
-     * front side it is the same piece, its seams join the same points, and its strokes are mirrored with it.
-     * The wrap takes rest triangles counter-clockwise only, which a flipped piece's are not.
-     */
-    static Pattern unflipped(Pattern p, boolean[] mirroredDest) {
-        double[] m = {-1, 0, 0, 0, 1, 0};
-        List<Piece> pieces = new ArrayList<>(p.pieces());
-        for (int i = 0; i < pieces.size(); i++) {
-            Piece pc = pieces.get(i);
-            mirroredDest[i] = pc.flipped();
-            if (!pc.flipped()) continue;
-            pieces.set(i, new Piece(pc.name(), pc.outline().transformed(m), -pc.tx(), pc.ty(), -pc.rotation(), false,
-                    pc.fold().map(f -> new Segment2D(-f.x0(), f.y0(), -f.x1(), f.y1())).orElse(null),
-                    pc.grain().map(g -> new Segment2D(-g.x0(), g.y0(), -g.x1(), g.y1())).orElse(null), pc.placement3d().orElse(null)));
-        }
-        List<Stroke2D> strokes = new ArrayList<>();
-        for (Stroke2D k : p.strokes()) {
-            if (!mirroredDest[k.piece()]) {
-                strokes.add(k);
-                continue;
-            }
-            float[] pts = k.points();
-            for (int j = 0; j < pts.length; j += 2) pts[j] = -pts[j];
-            strokes.add(new Stroke2D(k.piece(), pts, k.order()));
-        }
-        return new Pattern(pieces, p.seams(), strokes);
     }
 
     /** The bones sidecar beside a body file: {@code name.obj} gives {@code name.bones.json}. */

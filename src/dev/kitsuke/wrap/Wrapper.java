@@ -63,7 +63,7 @@ public final class Wrapper {
 
         PatternMesh mesh = PatternMesher.mesh(pattern, request.edgeLength());
         listener.meshed(mesh);
-        ClothModel model = ClothModel.builder().triangles(mesh.tri()).restCorners(mesh.cornerUv()).vertexCount(mesh.vertexCount()).build();
+        ClothModel model = ClothModel.builder().triangles(mesh.tri()).restCorners(counterClockwise(mesh)).vertexCount(mesh.vertexCount()).build();
         ClothState state = new ClothState(model.vertexCount);
         int nv = model.vertexCount, nf = model.triangleCount();
         boolean[] placedVertex = new boolean[nv];
@@ -187,6 +187,21 @@ public final class Wrapper {
             if (placedTri[f]) return true;
         }
         return false;
+    }
+
+    /**
+     * The rest corners with every flipped piece's triangles mirrored (u to -u). The mesher winds each
+     * triangle counter-clockwise seen from the piece's front, which for a flipped piece is clockwise in
+     * its own frame; the cloth wants its rest triangles counter-clockwise, and a mirror image has the
+     * same lengths and angles.
+     */
+    private static float[] counterClockwise(PatternMesh mesh) {
+        float[] uv = mesh.cornerUv().clone();
+        for (int f = 0; f < mesh.triangleCount(); f++) {
+            if (mesh.restSignedArea(f) >= 0) continue;
+            for (int k = 0; k < 3; k++) uv[6 * f + 2 * k] = -uv[6 * f + 2 * k];
+        }
+        return uv;
     }
 
     /** The pattern with its strokes in order of their numbers (pair k is the k-th). */

@@ -51,6 +51,18 @@ class WrapperTest {
     }
 
     @Test
+    void aFlippedPieceWrapsToo() {
+        Pattern p = scene.pattern().withPiece(1, scene.pattern().pieces().get(1).withFlipped(true));
+        WrapResult r = Wrapper.wrap(request(p, scene.bodyStrokes()), WrapListener.NONE);
+        assertThat(r.quality().nanVertices()).isZero();
+        assertThat(r.quality().penetratingVertices()).isZero();
+        // the flipped piece keeps its own (clockwise) rest frame in the mesh, mirrored only for the cloth
+        int f = r.mesh().pieceTriangleStart(1);
+        assertThat(r.mesh().restSignedArea(f)).isNegative();
+        assertThat(r.model().restArea[f]).isPositive();
+    }
+
+    @Test
     void wrappingTwiceGivesBitIdenticalPositions() {
         WrapRequest req = request(scene.pattern(), scene.bodyStrokes()).withRelaxIterations(5);
         float[] a = Wrapper.wrap(req, WrapListener.NONE).state().pos;

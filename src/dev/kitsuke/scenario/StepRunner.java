@@ -11,6 +11,7 @@ import dev.kitsuke.drag.DragStroke;
 import dev.kitsuke.drag.Dragger;
 import dev.kitsuke.drag.PinMode;
 import dev.kitsuke.drag.Pins;
+import dev.kitsuke.wrap.WrapResult;
 import java.util.ArrayList;
 import java.util.List;
 
@@ -22,6 +23,21 @@ import java.util.List;
  */
 public final class StepRunner {
     private StepRunner() {
+    }
+
+    /**
+     * Runs the {@code "steps"} of a scenario file on its dressed garment: points are read in the body
+     * file's units, as the strokes are.
+     *
+     * @param inputs the scenario's inputs ({@link ScenarioRunner#load})
+     * @param result its wrap ({@link ScenarioRunner#wrap}); its state is changed in place
+     * @return one result per step, in order (empty when the scenario has no steps)
+     * @throws dev.kitsuke.io.BadInputException when a step is malformed (nothing is run then)
+     */
+    public static List<StepResult> run(ScenarioInputs inputs, WrapResult result) {
+        Scenario s = inputs.scenario();
+        List<Step> steps = StepReader.read(ScenarioReader.tree(s.file()), s.file().toString(), inputs.bodyUnit().metres());
+        return run(steps, inputs.body(), inputs.bones(), result.model(), result.state(), inputs.request().params());
     }
 
     /**

@@ -11,17 +11,49 @@ import dev.kitsuke.wrap.WrapListener;
 import dev.kitsuke.wrap.WrapRequest;
 import dev.kitsuke.wrap.WrapResult;
 import dev.kitsuke.wrap.Wrapper;
+import dev.kitsuke.cloth.ClothState;
+import dev.kitsuke.drag.Pins;
+import dev.kitsuke.mesh.LengthUnit;
+import java.nio.file.Files;
+import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
+import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
 
 class StepRunnerTest {
+    private static Body body;
+    private static WrapRequest req;
+    private static WrapResult dressed;
+
+    @BeforeAll
+    static void wrap() {
+        body = BodyLoader.loadDefault(new ArrayList<>());
+        DefaultScene scene = DefaultScene.create();
+        req = WrapRequest.of(body, BoneSet.none(), scene.pattern(), scene.bodyStrokes(), 0.02).withRelaxIterations(20);
+        dressed = Wrapper.wrap(req, WrapListener.NONE);
+    }
+
+    @Test
+    void aScenarioFilesStepsRunInTheBodyFilesUnits(@TempDir Path dir) throws Exception {
+        Path file = dir.resolve("s.json");
+        Files.writeString(file, "{\"steps\": [{\"pin\": [[12, 95, -30]]}, {\"drag\": {\"from\": [0, 110, 30], \"to\": [0, 106, 30], \"moves\": 4}}]}");
+        Scenario sc = new Scenario(file, dir.resolve("body.obj"), "cm", null, dir.resolve("p.svg"), true, 0.02, List.of(), 20);
+        ScenarioInputs in = new ScenarioInputs(sc, body, LengthUnit.CM, BoneSet.none(), "none", null, new boolean[0], req, List.of());
+        ClothState s = dressed.state().copy();
+        WrapResult r = new WrapResult(dressed.mesh(), dressed.model(), s, dressed.quality(), 0);
+        List<StepResult> out = StepRunner.run(in, r);
+        assertThat(out).extracting(StepResult::kind).containsExactly("pin", "drag");
+        // 12, 95, -30 cm is the point of the other test's first pin, in metres there
+        assertThat(s.pinned[Pins.nearestVertex(dressed.state().pos, 0.12f, 0.95f, -0.3f)]).isTrue();
+        assertThat(out.get(1).maxDisplacement()).isBetween(0.02, 0.2);
+        assertThat(out.get(1).pinnedMoved()).isZero();
+    }
+
     @Test
     void stepsPinDragAndRelaxTheDressedGarmentWithOneResultEach() {
-        Body body = BodyLoader.loadDefault(new ArrayList<>());
-        DefaultScene scene = DefaultScene.create();
-        WrapRequest req = WrapRequest.of(body, BoneSet.none(), scene.pattern(), scene.bodyStrokes(), 0.02).withRelaxIterations(20);
-        WrapResult r = Wrapper.wrap(req, WrapListener.NONE);
+        WrapResult r = new WrapResult(dressed.mesh(), dressed.model(), dressed.state().copy(), dressed.quality(), 0);
         float[] start = r.state().pos.clone();
         List<Step> steps = List.of(
                 new Step.Pin(new float[] {0.12f, 0.95f, -0.3f, -0.12f, 0.95f, -0.3f}),

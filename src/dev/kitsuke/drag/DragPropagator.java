@@ -27,7 +27,8 @@ public final class DragPropagator {
      * to the surface at the parent stays tangent at the child, Fig. 10).
      *
      * @param tree   the tree (its order puts parents first)
-     * @param normal #V*3 unit normals to follow (the body's at the tracked points, or the cloth's)
+     * @param normal #V*3 unit normals to follow (the body's at the tracked points, or the cloth's); where a
+     *               normal is missing (zero, e.g. a cloth with no body) the vector goes on unturned
      * @param vec    #V*3 receives the drag vectors of the reached vertices
      * @param q      scratch rotation
      * @param t      scratch vector
@@ -44,8 +45,9 @@ public final class DragPropagator {
             float ax = normal[p], ay = normal[p + 1], az = normal[p + 2];
             float bx = normal[v], by = normal[v + 1], bz = normal[v + 2];
             float c = ax * bx + ay * by + az * bz;
-            if (!(c > JUMP_COS) || c >= 1f) {
-                // the same normal (nothing to turn) or a jump (no surface direction to follow)
+            boolean unit = ax * ax + ay * ay + az * az > 0.5f && bx * bx + by * by + bz * bz > 0.5f;
+            if (!unit || !(c > JUMP_COS) || c >= 1f) {
+                // the same normal (nothing to turn), a jump (no surface direction to follow), or no normal at all
                 vec[v] = vec[p];
                 vec[v + 1] = vec[p + 1];
                 vec[v + 2] = vec[p + 2];

@@ -214,4 +214,21 @@ class DraggerGarmentTest {
         }
         assertThat(meanDisplacement(start, s.pos, pieceVertices(back))).isGreaterThan(0.022);
     }
+
+    @Test
+    void theComparisonModesMoveTheBackAsFigure5Says() {
+        int g = frontVertex(1.10f);
+        float[] start = dressed.state().pos;
+        float[] to = below(dressed.state(), g, 0.10f);
+        double[] back = new double[DragMode.values().length];
+        for (DragMode mode : DragMode.values()) {
+            ClothState s = drag(dressed.state().copy(), g, to, mode, PinMode.ATTENUATED);
+            back[mode.ordinal()] = meanDisplacement(start, s.pos, pieceVertices(DraggerGarmentTest.back));
+            System.out.printf(Locale.ROOT, "mode %s: back mean displacement %.4f m; ", mode, back[mode.ordinal()]);
+            report("quality", ClothQuality.measure(model(), s.pos, body, bones));
+        }
+        // a rigid drag carries the back along in full (less what collision takes back); a vertex drag leaves it
+        assertThat(back[DragMode.RIGID.ordinal()]).isGreaterThan(0.08);
+        assertThat(back[DragMode.CLOTH_SURFACE.ordinal()]).isGreaterThan(5 * back[DragMode.VERTEX.ordinal()]);
+    }
 }

@@ -66,7 +66,7 @@ public final class DressingPane extends JPanel {
     private final transient ToggleAction relax;
     private final transient ToggleAction edgeStrainMap;
     private final transient ToggleAction areaStrainMap;
-    private final transient ToggleAction alongBody;
+    private final transient ToggleAction fromCloth;
 
     /**
      * @param view       the 3D view
@@ -109,9 +109,10 @@ public final class DressingPane extends JPanel {
                 + "<br>the legend is at the lower left.</html>", KeyStroke.getKeyStroke(KeyEvent.VK_T, ctrl), on -> setStrainMap(on, false));
         areaStrainMap = new ToggleAction("Area strain map", "<html><b>Area strain map (Ctrl+Shift+T)</b><br>Colour each cloth triangle by its area strain |A / A\u2080 \u2212 1|.</html>",
                 KeyStroke.getKeyStroke(KeyEvent.VK_T, ctrl | InputEvent.SHIFT_DOWN_MASK), on -> setStrainMap(on, true));
-        alongBody = new ToggleAction("Grow along the body", "<html><b>Grow along the body</b><br>Wrap by dropping each new triangle onto the body (Fig. 8 right), "
-                + "for comparison:<br>separately grown parts fold over each other (Fig. 9). Off: grow from the cloth itself, as the paper does.</html>",
-                null, on -> status.show(on ? "Wrap grows along the body (for comparison)" : "Wrap grows from the cloth itself"));
+        fromCloth = new ToggleAction("Grow flat from the cloth", "<html><b>Grow flat from the cloth</b><br>Wrap by continuing the placed cloth flat, "
+                + "only pushed out of the body (Fig. 8 left), for comparison.<br>Off (the default): each piece grows along the body from its strokes, "
+                + "its seams sewn afterwards.</html>",
+                null, on -> status.show(on ? "Wrap grows flat from the cloth (for comparison)" : "Wrap grows each piece along the body"));
         add(toolbar(extra), BorderLayout.NORTH);
         add(view, BorderLayout.CENTER);
         bindKeys();
@@ -171,7 +172,7 @@ public final class DressingPane extends JPanel {
 
     /** @return the actions for the window's Garment menu, in order (null: a separator) */
     public List<Action> menuActions() {
-        List<Action> out = new ArrayList<>(List.of(wrap, alongBody, relax, edgeStrainMap, areaStrainMap));
+        List<Action> out = new ArrayList<>(List.of(wrap, fromCloth, relax, edgeStrainMap, areaStrainMap));
         out.add(null);
         out.addAll(List.of(draw, laser, delete, number, renumber, clear));
         return out;
@@ -257,8 +258,11 @@ public final class DressingPane extends JPanel {
         double edge = edgeLength.getAsDouble();
         Garment before = garment;
         shown.stopRelaxing();
-        GrowthMode growth = alongBody.isOn() ? GrowthMode.ALONG_BODY : GrowthMode.FROM_CLOTH;
-        WrapTask t = new WrapTask(() -> WrapRequest.of(b, bonesFor(b, file), p, onBody, edge).withGrowth(growth), new WrapTask.View() {
+        boolean flat = fromCloth.isOn();
+        WrapTask t = new WrapTask(() -> {
+            WrapRequest r = WrapRequest.of(b, bonesFor(b, file), p, onBody, edge);
+            return flat ? r.withGrowth(GrowthMode.FROM_CLOTH) : r;
+        }, new WrapTask.View() {
             @Override
             public void frame(WrapTask.Frame f) {
                 status.progress(phaseText(f.phase(), f.fraction()), f.fraction());

@@ -14,6 +14,7 @@ import java.util.Map;
 import java.util.concurrent.Callable;
 import java.util.regex.Pattern;
 import java.util.regex.PatternSyntaxException;
+import org.openjdk.jmh.runner.RunnerException;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
@@ -23,7 +24,8 @@ import picocli.CommandLine.Spec;
  * {@code kitsuke bench [--quick] [--include REGEX] [--json FILE]}: runs the JMH benchmarks in the jar,
  * prints a table of the named figures and raw scores, then one JSON object
  * {@code {"figures": {name: value}, "units": {name: unit}, "benchmarks": {name: {score, error, unit}}}}.
- * JMH's progress goes to stderr.
+ * JMH's progress goes to stderr. Exit status 1, with one line on stderr, when JMH cannot run (another
+ * JMH run holds its lock in the temporary folder, or a benchmark fails).
  */
 @Command(name = "bench", mixinStandardHelpOptions = true,
         description = "Run the JMH benchmarks; print the figures (e.g. relaxNsPerVertex, trackerSpeedup) as a table and JSON.")
@@ -40,6 +42,12 @@ public final class BenchCommand implements Callable<Integer> {
     @Option(names = "--json", paramLabel = "FILE", description = "also write the JSON to FILE")
     private Path json;
 
+    private static String firstLine(String s) {
+        if (s == null) return "benchmark run failed";
+        int nl = s.indexOf('\n');
+        return nl < 0 ? s : s.substring(0, nl);
+    }
+
     @Override
     public Integer call() throws Exception {
         try {
@@ -47,7 +55,14 @@ public final class BenchCommand implements Callable<Integer> {
         } catch (PatternSyntaxException e) {
             throw new BadInputException("--include", "not a regular expression: " + e.getDescription());
         }
-        BenchRunner.Report r = BenchRunner.run(quick, include, System.err);
+        BenchRunner.Report r;
+        try {
+            r = BenchRunner.run(quick, include, System.err);
+        } catch (RunnerException e) {
+            // e.g. another JMH run holds its lock, or a benchmark failed: say so on one line
+            spec.commandLine().getErr().println("bench: " + firstLine(e.getMessage()));
+            return 1;
+        }
         if (r.scores().isEmpty()) throw new BadInputException("--include", "no benchmark matches " + include);
         PrintWriter out = spec.commandLine().getOut();
         out.printf("%-22s %14s  %-10s %s%n", "figure", "value", "unit", "what");

@@ -13,11 +13,14 @@ import dev.kitsuke.scenario.ScenarioMetrics;
 import dev.kitsuke.scenario.ScenarioOutputs;
 import dev.kitsuke.scenario.ScenarioReader;
 import dev.kitsuke.scenario.ScenarioRunner;
+import dev.kitsuke.scenario.StepResult;
+import dev.kitsuke.scenario.StepRunner;
 import dev.kitsuke.wrap.WrapListener;
 import dev.kitsuke.wrap.WrapResult;
 import java.io.IOException;
 import java.io.PrintWriter;
 import java.nio.file.Path;
+import java.util.List;
 import java.util.Locale;
 import java.util.concurrent.Callable;
 import picocli.CommandLine.Command;
@@ -76,13 +79,15 @@ public final class WrapCommand implements Callable<Integer> {
         }
         try (Renderer r = renderer) {
             WrapResult result = ScenarioRunner.wrap(inputs, WrapListener.NONE);
-            ScenarioMetrics m = ScenarioMetrics.of(inputs, result);
+            // the steps (pins, drags, relaxation) change the garment in place; the top figures stay the wrap's
+            List<StepResult> steps = StepRunner.run(inputs, result);
+            ScenarioMetrics m = ScenarioMetrics.of(inputs, result, steps);
             if (m.nanCount() > 0) {
                 err.println("kitsuke wrap: the wrap left " + m.nanCount() + " vertices that are not finite; nothing written");
                 return EXIT_SOLVER_FAULT;
             }
             try (OutputFolder folder = OutputFolder.stage(out)) {
-                ScenarioOutputs.write(inputs, result, folder.staging());
+                ScenarioOutputs.write(inputs, result, steps, folder.staging());
                 if (r != null) render(r, inputs, result, folder);
                 folder.commit();
             } catch (IOException e) {

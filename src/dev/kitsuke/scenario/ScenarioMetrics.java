@@ -1,5 +1,7 @@
 package dev.kitsuke.scenario;
 
+import java.util.List;
+
 import com.fasterxml.jackson.annotation.JsonPropertyOrder;
 import com.fasterxml.jackson.core.JsonProcessingException;
 import com.fasterxml.jackson.databind.ObjectMapper;
@@ -33,28 +35,31 @@ import dev.kitsuke.wrap.WrapResult;
  * @param strokes             stroke pairs
  * @param edgeLength          target cloth edge length (metres)
  * @param relaxIterations     relaxation iterations after growth
+ * @param steps               one entry per scenario step run after the wrap, with the figures after it
  */
 @JsonPropertyOrder({"wrapMillis", "clothVertices", "clothTriangles", "clothEdges", "penetratingVertices", "crossingEdges",
     "flippedTriangles", "nanCount", "maxStrain", "meanStrain", "maxAreaStrain", "meanAreaStrain", "boneCrossingEdges",
-    "meetsQualityBars", "bodyUnits", "bones", "pieces", "strokes", "edgeLength", "relaxIterations"})
+    "meetsQualityBars", "bodyUnits", "bones", "pieces", "strokes", "edgeLength", "relaxIterations", "steps"})
 public record ScenarioMetrics(long wrapMillis, int clothVertices, int clothTriangles, int clothEdges, int penetratingVertices,
                               int crossingEdges, int flippedTriangles, int nanCount, double maxStrain, double meanStrain,
                               double maxAreaStrain, double meanAreaStrain, int boneCrossingEdges, boolean meetsQualityBars,
-                              String bodyUnits, String bones, int pieces, int strokes, double edgeLength, int relaxIterations) {
+                              String bodyUnits, String bones, int pieces, int strokes, double edgeLength, int relaxIterations,
+                              List<StepResult> steps) {
     private static final ObjectMapper JSON = JsonMapper.builder().enable(SerializationFeature.INDENT_OUTPUT).build();
 
     /**
      * @param inputs the scenario's inputs
      * @param result its wrap
+     * @param steps  what each of the scenario's steps did after the wrap (empty for none)
      * @return the metrics
      */
-    public static ScenarioMetrics of(ScenarioInputs inputs, WrapResult result) {
+    public static ScenarioMetrics of(ScenarioInputs inputs, WrapResult result, List<StepResult> steps) {
         ClothQuality q = result.quality();
         Scenario s = inputs.scenario();
         return new ScenarioMetrics(result.millis(), q.vertices(), q.triangles(), q.edges(), q.penetratingVertices(), q.crossingEdges(),
                 q.flippedTriangles(), q.nanVertices(), q.edgeStrainMax(), q.edgeStrainMean(), q.areaStrainMax(), q.areaStrainMean(),
                 q.boneCrossingEdges(), q.meetsBars(), inputs.bodyUnit().symbol(), inputs.bonesSource(),
-                inputs.request().pattern().pieces().size(), s.strokes().size(), s.edgeLength(), s.relaxIterations());
+                inputs.request().pattern().pieces().size(), s.strokes().size(), s.edgeLength(), s.relaxIterations(), List.copyOf(steps));
     }
 
     /** @return the metrics as indented JSON, fields in the documented order, ending with a newline */

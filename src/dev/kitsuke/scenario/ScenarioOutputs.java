@@ -27,15 +27,16 @@ public final class ScenarioOutputs {
 
     /**
      * @param inputs the scenario's inputs
-     * @param result its wrap
+     * @param result its wrap (after its steps)
+     * @param steps  what the scenario's steps did
      * @param folder where to write
      * @return the metrics written
      * @throws IOException when a file cannot be written
      * @throws IllegalStateException when the garment has vertices that are not finite (a solver fault;
      *                               nothing is written then)
      */
-    public static ScenarioMetrics write(ScenarioInputs inputs, WrapResult result, Path folder) throws IOException {
-        ScenarioMetrics m = ScenarioMetrics.of(inputs, result);
+    public static ScenarioMetrics write(ScenarioInputs inputs, WrapResult result, List<StepResult> steps, Path folder) throws IOException {
+        ScenarioMetrics m = ScenarioMetrics.of(inputs, result, steps);
         if (m.nanCount() > 0) throw new IllegalStateException("the wrap left " + m.nanCount() + " vertices that are not finite");
         float[] pos = result.state().pos.clone();
         float scale = (float) (1 / inputs.bodyUnit().metres());

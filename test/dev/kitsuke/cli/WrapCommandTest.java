@@ -7,6 +7,8 @@ import dev.kitsuke.mesh.ObjReader;
 import dev.kitsuke.mesh.ObjWriter;
 import dev.kitsuke.mesh.TriMesh;
 import java.awt.image.BufferedImage;
+import com.fasterxml.jackson.databind.JsonNode;
+import com.fasterxml.jackson.databind.ObjectMapper;
 import java.io.IOException;
 import java.io.PrintWriter;
 import java.io.StringWriter;
@@ -85,6 +87,24 @@ class WrapCommandTest {
         BufferedImage img = ImageIO.read(outDir.resolve("front.png").toFile());
         assertThat(img.getWidth()).isEqualTo(160);
         assertThat(img.getHeight()).isEqualTo(200);
+    }
+
+    @Test
+    void stepsAfterTheWrapPinDragAndRelaxAndEachGetsAnEntryInTheMetrics() throws IOException {
+        Path s = scenario(BODY.toString(), "m", "'panel'", "[[200, 100], [200, 500]]", FRONT);
+        String withSteps = Files.readString(s).replaceFirst("\\}\\s*$", ", \"steps\": [ {\"pin\": [[0, 1.30, 0.09]]},"
+                + " {\"drag\": {\"from\": [0, 1.0, 0.13], \"to\": [0, 0.97, 0.13], \"mode\": \"surface\", \"moves\": 3}},"
+                + " {\"relax\": 5} ] }");
+        Files.writeString(s, withSteps);
+        Path outDir = dir.resolve("out");
+        assertThat(run("wrap", s.toString(), "--out", outDir.toString())).as(err.toString()).isZero();
+        JsonNode steps = new ObjectMapper().readTree(outDir.resolve("metrics.json").toFile()).get("steps");
+        assertThat(steps).hasSize(3);
+        assertThat(steps.get(0).get("kind").asText()).isEqualTo("pin");
+        assertThat(steps.get(1).get("kind").asText()).isEqualTo("drag");
+        assertThat(steps.get(1).get("maxDisplacement").asDouble()).isPositive();
+        assertThat(steps.get(1).get("pinnedMoved").asDouble()).isZero();
+        assertThat(steps.get(2).get("quality").get("nanVertices").asInt()).isZero();
     }
 
     @Test

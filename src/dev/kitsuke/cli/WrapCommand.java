@@ -82,8 +82,10 @@ public final class WrapCommand implements Callable<Integer> {
             // the steps (pins, drags, relaxation) change the garment in place; the top figures stay the wrap's
             List<StepResult> steps = StepRunner.run(inputs, result);
             ScenarioMetrics m = ScenarioMetrics.of(inputs, result, steps);
-            if (m.nanCount() > 0) {
-                err.println("kitsuke wrap: the wrap left " + m.nanCount() + " vertices that are not finite; nothing written");
+            // the steps after the wrap may have changed that: check the garment as it will be written
+            int nan = ScenarioOutputs.nonFinite(result.state().pos);
+            if (nan > 0) {
+                err.println("kitsuke wrap: the garment has " + nan + " vertices that are not finite; nothing written");
                 return EXIT_SOLVER_FAULT;
             }
             try (OutputFolder folder = OutputFolder.stage(out)) {

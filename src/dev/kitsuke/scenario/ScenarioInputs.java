@@ -19,10 +19,11 @@ import java.util.List;
  * @param pattern     the pattern as read, with its ties to the file; its strokes are not set
  * @param request     the wrap request: the pattern with the scenario's strokes in the piece frames, the
  *                    body strokes in metres
+ * @param steps       the scenario's steps, run after the wrap (points in metres), checked
  * @param warnings    lines worth telling the user (a rescaled body, bones that could not be fitted)
  */
 public record ScenarioInputs(Scenario scenario, Body body, LengthUnit bodyUnit, BoneSet bones, String bonesSource,
-                             ImportedPattern pattern, WrapRequest request, List<String> warnings) {
+                             ImportedPattern pattern, WrapRequest request, List<Step> steps, List<String> warnings) {
     /**
      * @param scenario    the scenario
      * @param body        the body
@@ -31,10 +32,12 @@ public record ScenarioInputs(Scenario scenario, Body body, LengthUnit bodyUnit, 
      * @param bonesSource where they came from
      * @param pattern     the pattern as read
      * @param request     the wrap request
+     * @param steps       the steps (copied)
      * @param warnings    the warning lines (copied)
      */
     public ScenarioInputs {
         if (bodyUnit == LengthUnit.AUTO) throw new IllegalArgumentException("the body unit must be resolved");
+        steps = List.copyOf(steps);
         warnings = List.copyOf(warnings);
     }
 }

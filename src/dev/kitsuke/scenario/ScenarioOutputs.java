@@ -26,6 +26,18 @@ public final class ScenarioOutputs {
     }
 
     /**
+     * @param pos #V*3 positions
+     * @return how many vertices have a coordinate that is not finite
+     */
+    public static int nonFinite(float[] pos) {
+        int n = 0;
+        for (int v = 0; v < pos.length; v += 3) {
+            if (!(Float.isFinite(pos[v]) && Float.isFinite(pos[v + 1]) && Float.isFinite(pos[v + 2]))) n++;
+        }
+        return n;
+    }
+
+    /**
      * @param inputs the scenario's inputs
      * @param result its wrap (after its steps)
      * @param steps  what the scenario's steps did
@@ -37,7 +49,8 @@ public final class ScenarioOutputs {
      */
     public static ScenarioMetrics write(ScenarioInputs inputs, WrapResult result, List<StepResult> steps, Path folder) throws IOException {
         ScenarioMetrics m = ScenarioMetrics.of(inputs, result, steps);
-        if (m.nanCount() > 0) throw new IllegalStateException("the wrap left " + m.nanCount() + " vertices that are not finite");
+        int nan = nonFinite(result.state().pos);
+        if (nan > 0) throw new IllegalStateException("the garment has " + nan + " vertices that are not finite");
         float[] pos = result.state().pos.clone();
         float scale = (float) (1 / inputs.bodyUnit().metres());
         if (scale != 1) for (int i = 0; i < pos.length; i++) pos[i] *= scale;

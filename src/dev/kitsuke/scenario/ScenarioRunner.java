@@ -109,7 +109,8 @@ public final class ScenarioRunner {
         }
         Pattern pattern = imported.pattern().withStrokes(strokes);
         WrapRequest request = WrapRequest.of(body, bones, pattern, bodyStrokes, s.edgeLength()).withRelaxIterations(s.relaxIterations());
-        return new ScenarioInputs(s, body, unit, bones, bonesSource, imported, request, warnings);
+        List<Step> steps = StepReader.read(ScenarioReader.tree(s.file()), s.file().toString(), unit.metres());
+        return new ScenarioInputs(s, body, unit, bones, bonesSource, imported, request, steps, warnings);
     }
 
     /**

@@ -32,12 +32,9 @@ public final class StepRunner {
      * @param inputs the scenario's inputs ({@link ScenarioRunner#load})
      * @param result its wrap ({@link ScenarioRunner#wrap}); its state is changed in place
      * @return one result per step, in order (empty when the scenario has no steps)
-     * @throws dev.kitsuke.io.BadInputException when a step is malformed (nothing is run then)
      */
     public static List<StepResult> run(ScenarioInputs inputs, WrapResult result) {
-        Scenario s = inputs.scenario();
-        List<Step> steps = StepReader.read(ScenarioReader.tree(s.file()), s.file().toString(), inputs.bodyUnit().metres());
-        return run(steps, inputs.body(), inputs.bones(), result.model(), result.state(), inputs.request().params());
+        return run(inputs.steps(), inputs.body(), inputs.bones(), result.model(), result.state(), inputs.request().params());
     }
 
     /**

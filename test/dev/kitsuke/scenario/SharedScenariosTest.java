@@ -50,7 +50,7 @@ class SharedScenariosTest {
     static final Path SHARED = REPO.resolve("../shared").normalize();
     static final List<String> FIELDS = List.of("wrapMillis", "clothVertices", "clothTriangles", "clothEdges", "penetratingVertices",
             "crossingEdges", "flippedTriangles", "nanCount", "maxStrain", "meanStrain", "maxAreaStrain", "meanAreaStrain",
-            "boneCrossingEdges", "meetsQualityBars", "bodyUnits", "bones", "pieces", "strokes", "edgeLength", "relaxIterations");
+            "boneCrossingEdges", "meetsQualityBars", "bodyUnits", "bones", "pieces", "strokes", "edgeLength", "relaxIterations", "steps");
     /** The quality bars beyond NaN and penetration that hold now, by scenario: these are asserted. */
     static final Set<String> HOLDING = Set.of("default-scene:crossingEdges", "default-scene:meanStrain",
             "apose-teagan:crossingEdges", "apose-teagan:meanStrain", "hm08-teagan:crossingEdges", "hm08-teagan:meanStrain");

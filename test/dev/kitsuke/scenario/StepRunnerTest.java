@@ -40,7 +40,8 @@ class StepRunnerTest {
         Path file = dir.resolve("s.json");
         Files.writeString(file, "{\"steps\": [{\"pin\": [[12, 95, -30]]}, {\"drag\": {\"from\": [0, 110, 30], \"to\": [0, 106, 30], \"moves\": 4}}]}");
         Scenario sc = new Scenario(file, dir.resolve("body.obj"), "cm", null, dir.resolve("p.svg"), true, 0.02, List.of(), 20);
-        ScenarioInputs in = new ScenarioInputs(sc, body, LengthUnit.CM, BoneSet.none(), "none", null, req, List.of());
+        List<Step> read = StepReader.read(ScenarioReader.tree(file), file.toString(), LengthUnit.CM.metres());
+        ScenarioInputs in = new ScenarioInputs(sc, body, LengthUnit.CM, BoneSet.none(), "none", null, req, read, List.of());
         ClothState s = dressed.state().copy();
         WrapResult r = new WrapResult(dressed.mesh(), dressed.model(), s, dressed.quality(), 0);
         List<StepResult> out = StepRunner.run(in, r);

@@ -52,6 +52,8 @@ public final class DressingPane extends JPanel {
     private transient Body body;
     private transient Path bodyFile;
     private transient BoneSet bones;
+    /** The body {@link #bones} belong to (guarded by this). */
+    private transient Body bonesBody;
     private final transient StrokeEditing editing;
     private transient Garment garment;
     private transient WrapTask task;
@@ -195,7 +197,10 @@ public final class DressingPane extends JPanel {
         relax.setOn(false);
         body = loaded;
         bodyFile = file;
-        bones = null;
+        synchronized (this) {
+            bones = null;
+            bonesBody = null;
+        }
         garment = null;
         shown.show(null);
         status.garment("");
@@ -272,12 +277,15 @@ public final class DressingPane extends JPanel {
             @Override
             public void finished(WrapResult r) {
                 ended();
-                dressed(new Garment(r, p, b, bones, RelaxParams.defaults()), again);
+                // another body was opened meanwhile: this garment belongs to the old one
+                if (body != b) return;
+                dressed(new Garment(r, p, b, bonesFor(b, file), RelaxParams.defaults()), again);
             }
 
             @Override
             public void refused(String message) {
                 ended();
+                if (body != b) return;
                 restore(before);
                 DressingPane.this.refused(message);
             }
@@ -285,6 +293,7 @@ public final class DressingPane extends JPanel {
             @Override
             public void cancelled() {
                 ended();
+                if (body != b) return;
                 restore(before);
                 status.show("Wrap cancelled: the scene is as it was before");
             }
@@ -292,6 +301,7 @@ public final class DressingPane extends JPanel {
             @Override
             public void failed(Throwable e) {
                 ended();
+                if (body != b) return;
                 restore(before);
                 status.error("Wrap failed: " + e);
             }
@@ -310,13 +320,16 @@ public final class DressingPane extends JPanel {
 
     /** The bones the relaxation keeps cloth edges out of: the sidecar beside the OBJ, else fitted, else none (worker thread). */
     private synchronized BoneSet bonesFor(Body b, Path file) {
-        if (bones != null) return bones;
+        if (bones != null && bonesBody == b) return bones;
+        BoneSet fitted;
         try {
-            bones = file == null ? BoneSet.fit(b) : BoneSet.loadOrFit(file, b, new ArrayList<>());
+            fitted = file == null ? BoneSet.fit(b) : BoneSet.loadOrFit(file, b, new ArrayList<>());
         } catch (BadInputException e) {
-            bones = BoneSet.none();
+            fitted = BoneSet.none();
         }
-        return bones;
+        bones = fitted;
+        bonesBody = b;
+        return fitted;
     }
 
     private void ended() {

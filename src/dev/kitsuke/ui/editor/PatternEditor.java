@@ -358,7 +358,7 @@ public final class PatternEditor extends JPanel implements EditorContext {
     }
 
     /**
-     * Shares another undo manager (for example one over the whole session): from now on edits go to it
+     * Shares another undo manager (for example one over the whole window): from now on edits go to it
      * and Undo/Redo use it.
      *
      * @param shared the manager

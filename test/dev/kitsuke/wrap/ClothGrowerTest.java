@@ -67,25 +67,31 @@ class ClothGrowerTest {
         }
     }
 
+    /** A flat 1 cm grid whose first triangle is placed at its rest position in the xy plane. */
+    private record Sheet(int[] tri, float[] uv, MeshTopology topo, float[] pos, boolean[] pv, boolean[] pt) {
+        static Sheet seeded(int n) {
+            int[] tri = grid(n);
+            int nv = (n + 1) * (n + 1);
+            Sheet g = new Sheet(tri, cornerUv(tri, n, 0.01f), new MeshTopology(new TriMesh(new float[nv * 3], tri)),
+                    new float[nv * 3], new boolean[nv], new boolean[tri.length / 3]);
+            g.pt[0] = true;
+            for (int k = 0; k < 3; k++) {
+                int v = tri[k];
+                g.pv[v] = true;
+                g.pos[3 * v] = (v % (n + 1)) * 0.01f;
+                g.pos[3 * v + 1] = (v / (n + 1)) * 0.01f;
+            }
+            return g;
+        }
+    }
+
     @Test
     void theFrontAdvancesInOrderOfRestDistanceAndCancelStops() {
         int n = 10;
-        int[] tri = grid(n);
-        float[] uv = cornerUv(tri, n, 0.01f);
-        int nv = (n + 1) * (n + 1);
-        MeshTopology topo = new MeshTopology(new TriMesh(new float[nv * 3], tri));
-        float[] pos = new float[nv * 3];
-        boolean[] pv = new boolean[nv];
-        boolean[] pt = new boolean[tri.length / 3];
-        pt[0] = true;
-        for (int k = 0; k < 3; k++) {
-            int v = tri[k];
-            pv[v] = true;
-            pos[3 * v] = (v % (n + 1)) * 0.01f;
-            pos[3 * v + 1] = (v / (n + 1)) * 0.01f;
-        }
+        Sheet g = Sheet.seeded(n);
+        int nv = g.pv.length;
         int[] calls = {0};
-        int placed = ClothGrower.grow(tri, uv, topo, pos, pv, pt, GrowthMode.FROM_CLOTH, 0.03, (p, v, onto) -> { },
+        int placed = ClothGrower.grow(g.tri, g.uv, g.topo, g.pos, g.pv, g.pt, GrowthMode.FROM_CLOTH, 0.03, (p, v, onto) -> { },
                 (ptri, pvert, count) -> {
                     // the far corner of the grid is the last to be reached
                     if (calls[0]++ == 0) assertThat(pvert[nv - 1]).isFalse();
@@ -98,22 +104,10 @@ class ClothGrowerTest {
     @Test
     void alongBodyAsksTheProjectorToPutEachNewVertexOnTheSurface() {
         int n = 4;
-        int[] tri = grid(n);
-        float[] uv = cornerUv(tri, n, 0.01f);
-        int nv = (n + 1) * (n + 1);
-        MeshTopology topo = new MeshTopology(new TriMesh(new float[nv * 3], tri));
-        float[] pos = new float[nv * 3];
-        boolean[] pv = new boolean[nv];
-        boolean[] pt = new boolean[tri.length / 3];
-        pt[0] = true;
-        for (int k = 0; k < 3; k++) {
-            int v = tri[k];
-            pv[v] = true;
-            pos[3 * v] = (v % (n + 1)) * 0.01f;
-            pos[3 * v + 1] = (v / (n + 1)) * 0.01f;
-        }
+        Sheet g = Sheet.seeded(n);
+        int nv = g.pv.length;
         List<Boolean> onto = new ArrayList<>();
-        ClothGrower.grow(tri, uv, topo, pos, pv, pt, GrowthMode.ALONG_BODY, 1, (p, v, o) -> onto.add(o), null);
+        ClothGrower.grow(g.tri, g.uv, g.topo, g.pos, g.pv, g.pt, GrowthMode.ALONG_BODY, 1, (p, v, o) -> onto.add(o), null);
         assertThat(onto).hasSize(nv - 3).containsOnly(true);
     }
 }

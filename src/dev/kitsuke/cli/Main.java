@@ -28,6 +28,8 @@ import picocli.CommandLine.Command;
 public final class Main implements Callable<Integer> {
     /** Exit status for bad input. */
     public static final int EXIT_BAD_INPUT = 2;
+    /** Exit status for a fault that is not the user's (a bug): reported on one line. */
+    public static final int EXIT_INTERNAL_ERROR = 1;
 
     /**
      * @param args command-line arguments
@@ -53,7 +55,10 @@ public final class Main implements Callable<Integer> {
                 line.getErr().println(ex.getMessage());
                 return EXIT_BAD_INPUT;
             }
-            throw ex;
+            // not the user's mistake: one line, with the trace only when asked for
+            line.getErr().println("kitsuke: internal error: " + ex + (Boolean.getBoolean("kitsuke.debug") ? "" : " (run with -Dkitsuke.debug=true for details)"));
+            if (Boolean.getBoolean("kitsuke.debug")) ex.printStackTrace(line.getErr());
+            return EXIT_INTERNAL_ERROR;
         });
         cl.setParameterExceptionHandler((ex, a) -> {
             ex.getCommandLine().getErr().println(ex.getMessage());

@@ -19,6 +19,7 @@ import dev.kitsuke.wrap.WrapListener;
 import dev.kitsuke.wrap.WrapResult;
 import java.io.IOException;
 import java.io.PrintWriter;
+import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
 import java.util.Locale;
@@ -92,6 +93,11 @@ public final class WrapCommand implements Callable<Integer> {
                 ScenarioOutputs.write(inputs, result, steps, folder.staging());
                 if (r != null) render(r, inputs, result, folder);
                 folder.commit();
+                // pictures of an earlier run beside this run's garment would show another garment
+                if (r == null) {
+                    Files.deleteIfExists(out.resolve("front.png"));
+                    Files.deleteIfExists(out.resolve("back.png"));
+                }
             } catch (IOException e) {
                 throw new BadInputException(out.toString(), "cannot write (" + e.getClass().getSimpleName() + ": " + e.getMessage() + ")");
             }

@@ -108,6 +108,16 @@ class WrapCommandTest {
     }
 
     @Test
+    void aRunWithoutPicturesRemovesPicturesOfAnEarlierRun() throws IOException {
+        Path s = scenario(BODY.toString(), "m", "'panel'", "[[200, 100], [200, 500]]", FRONT);
+        Path outDir = Files.createDirectories(dir.resolve("out"));
+        Files.writeString(outDir.resolve("front.png"), "old");
+        Files.writeString(outDir.resolve("notes.txt"), "mine");
+        assertThat(run("wrap", s.toString(), "--out", outDir.toString())).as(err.toString()).isZero();
+        assertThat(listing(outDir)).containsExactly("garment.obj", "metrics.json", "notes.txt");
+    }
+
+    @Test
     void theSameScenarioGivesTheSameGarmentBitForBit() throws IOException {
         Path s = scenario(BODY.toString(), "m", "'panel'", "[[200, 100], [200, 500]]", FRONT);
         assertThat(run("wrap", s.toString(), "--out", dir.resolve("a").toString())).as(err.toString()).isZero();

@@ -6,7 +6,7 @@ public enum GrowthMode {
      * The paper's choice (Fig. 8 left): each new triangle continues the placed cloth flat, unfolded
      * about the edge it shares with it, and the collision step only pushes it out of the body. On our
      * bodies the flat sheets stand off the sides and the arms and meet in the air, leaving tangles at
-     * the seams that relaxation does not undo; see README, "Growth".
+     * the seams that relaxation does not undo; see README, "How Wrap grows a garment".
      */
     FROM_CLOTH,
     /**

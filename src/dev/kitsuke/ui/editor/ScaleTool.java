@@ -2,19 +2,16 @@ package dev.kitsuke.ui.editor;
 
 import dev.kitsuke.pattern.Pattern;
 import dev.kitsuke.pattern.PatternEdits;
-import java.awt.Graphics2D;
 import java.awt.event.MouseEvent;
 import java.awt.geom.Point2D;
-import javax.swing.SwingUtilities;
 
 /**
  * Scales a piece uniformly about the centre of its bounding box: press on a piece and drag away from
  * the centre to enlarge, toward it to shrink; Shift snaps to 5% steps. The piece's strokes scale with it.
  */
-public final class ScaleTool extends PatternTool {
+public final class ScaleTool extends PivotTool {
     private static final double MIN_FACTOR = 0.05;
-    private int piece = -1;
-    private double cx, cy, r0;
+    private double r0;
 
     /** @param ctx the editor */
     public ScaleTool(EditorContext ctx) {
@@ -48,45 +45,20 @@ public final class ScaleTool extends PatternTool {
     }
 
     @Override
-    public void pressed(MouseEvent e, Point2D p) {
-        if (!SwingUtilities.isLeftMouseButton(e)) return;
-        Pattern pat = ctx.document().pattern();
-        piece = TransformPivot.pick(ctx, p);
-        if (piece < 0) return;
-        double[] c = TransformPivot.centre(pat.pieces().get(piece));
-        cx = c[0];
-        cy = c[1];
+    protected void begin(Point2D p) {
         r0 = Math.max(ctx.metres(10), Math.hypot(p.getX() - cx, p.getY() - cy));
     }
 
     @Override
-    public void dragged(MouseEvent e, Point2D p) {
-        if (piece < 0) return;
+    protected Pattern transformed(MouseEvent e, Point2D p) {
         double f = Math.max(MIN_FACTOR, Math.hypot(p.getX() - cx, p.getY() - cy) / r0);
         if (e.isShiftDown()) f = Math.max(MIN_FACTOR, Math.rint(f * 20) / 20);
-        ctx.setPreview(PatternEdits.scale(ctx.document().pattern(), piece, f));
         ctx.status(String.format("Scale %.0f%%", f * 100));
-        ctx.repaint();
+        return PatternEdits.scale(ctx.document().pattern(), piece, f);
     }
 
     @Override
-    public void released(MouseEvent e, Point2D p) {
-        if (piece < 0) return;
-        if (ctx.preview() != null) commit("Scale piece", ctx.preview());
-        piece = -1;
-    }
-
-    @Override
-    public boolean cancel() {
-        if (piece < 0) return false;
-        piece = -1;
-        ctx.setPreview(null);
-        ctx.repaint();
-        return true;
-    }
-
-    @Override
-    public void paint(Graphics2D g, ViewTransform view) {
-        TransformPivot.paint(g, view, ctx, piece);
+    protected String editName() {
+        return "Scale piece";
     }
 }

@@ -11,9 +11,11 @@ import dev.kitsuke.drag.DragStroke;
 import dev.kitsuke.drag.Dragger;
 import dev.kitsuke.drag.PinMode;
 import dev.kitsuke.drag.Pins;
+import dev.kitsuke.io.BadInputException;
 import dev.kitsuke.wrap.WrapResult;
 import java.util.ArrayList;
 import java.util.List;
+import java.util.Locale;
 
 /**
  * Runs a scenario's {@link Step}s in order on a dressed garment (PAPER.md Technique 2 headless): pins,
@@ -22,6 +24,9 @@ import java.util.List;
  * each step.
  */
 public final class StepRunner {
+    /** Farthest a step's point may lie from the cloth vertex (or pin) it names, metres. */
+    public static final double MAX_OFF_CLOTH = 0.05;
+
     private StepRunner() {
     }
 
@@ -34,8 +39,31 @@ public final class StepRunner {
      * @return one result per step, in order (empty when the scenario has no steps)
      */
     public static List<StepResult> run(ScenarioInputs inputs, WrapResult result) {
-        return run(inputs.steps(), inputs.body(), inputs.bones(), result.model(), result.state(), inputs.request().params());
+        try {
+            return run(inputs.steps(), inputs.body(), inputs.bones(), result.model(), result.state(), inputs.request().params());
+        } catch (BadInputException e) {
+            throw new BadInputException(inputs.scenario().file() + ": " + e.where(), e.reason());
+        }
     }
+
+    /**
+     * Vertex v if it lies within {@link #MAX_OFF_CLOTH} of point k of pts, for a step's point: a point
+     * far from the cloth is a mistake in the scenario, not a wish to grab the nearest thing.
+     */
+    private static int near(float[] pos, int v, float[] pts, int k, String where, String what) {
+        double d = v < 0 ? Double.POSITIVE_INFINITY
+                : Math.sqrt(sq(pos[3 * v] - pts[k]) + sq(pos[3 * v + 1] - pts[k + 1]) + sq(pos[3 * v + 2] - pts[k + 2]));
+        if (!(d <= MAX_OFF_CLOTH)) {
+            throw new BadInputException(where, String.format(Locale.ROOT, "no %s within %.0f cm of the point (nearest %s)",
+                    what, MAX_OFF_CLOTH * 100, v < 0 ? "none" : String.format(Locale.ROOT, "%.1f cm", d * 100)));
+        }
+        return v;
+    }
+
+    private static double sq(double x) {
+        return x * x;
+    }
+
 
     /**
      * @param steps  the steps
@@ -56,12 +84,21 @@ public final class StepRunner {
             Step step = steps.get(i);
             System.arraycopy(state.pos, 0, before, 0, before.length);
             System.arraycopy(state.pinned, 0, wasPinned, 0, wasPinned.length);
+            String at = "steps[" + i + "]";
             if (step instanceof Step.Pin p) {
-                for (int k = 0; k < p.points().length; k += 3) Pins.pin(state, p.points()[k], p.points()[k + 1], p.points()[k + 2]);
+                for (int k = 0; k < p.points().length; k += 3) {
+                    near(state.pos, Pins.nearestVertex(state.pos, p.points()[k], p.points()[k + 1], p.points()[k + 2]), p.points(), k,
+                            at + ".pin[" + k / 3 + "]", "cloth vertex");
+                    Pins.pin(state, p.points()[k], p.points()[k + 1], p.points()[k + 2]);
+                }
             } else if (step instanceof Step.Unpin u) {
-                for (int k = 0; k < u.points().length; k += 3) Pins.unpin(state, u.points()[k], u.points()[k + 1], u.points()[k + 2]);
+                for (int k = 0; k < u.points().length; k += 3) {
+                    int v = Pins.unpin(state, u.points()[k], u.points()[k + 1], u.points()[k + 2]);
+                    near(state.pos, v, u.points(), k, at + ".unpin[" + k / 3 + "]", "pin");
+                }
             } else if (step instanceof Step.Drag d) {
-                int v = Pins.nearestVertex(state.pos, d.from()[0], d.from()[1], d.from()[2]);
+                int v = near(state.pos, Pins.nearestVertex(state.pos, d.from()[0], d.from()[1], d.from()[2]), d.from(), 0,
+                        at + ".drag.from", "cloth vertex");
                 DragStroke.perform(dragger, state, body, v, d.to(), d.mode(), PinMode.ATTENUATED, d.moves());
             } else if (step instanceof Step.Relax r) {
                 relaxer.relax(state, r.iterations());

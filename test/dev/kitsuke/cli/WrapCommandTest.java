@@ -108,6 +108,16 @@ class WrapCommandTest {
     }
 
     @Test
+    void aStepPointFarFromTheClothIsRefusedAndNothingIsWritten() throws IOException {
+        Path s = scenario(BODY.toString(), "m", "'panel'", "[[200, 100], [200, 500]]", FRONT);
+        Files.writeString(s, Files.readString(s).replaceFirst("\\}\\s*$", ", \"steps\": [ {\"relax\": 2}, {\"pin\": [[0, 1.0, 0.13], [2, 2, 2]]} ] }"));
+        Path outDir = dir.resolve("out");
+        assertThat(run("wrap", s.toString(), "--out", outDir.toString())).isEqualTo(2);
+        assertThat(err.toString().strip()).startsWith(s + ": steps[1].pin[1]: no cloth vertex within 5 cm").doesNotContain("\n");
+        assertThat(outDir).doesNotExist();
+    }
+
+    @Test
     void aRunWithoutPicturesRemovesPicturesOfAnEarlierRun() throws IOException {
         Path s = scenario(BODY.toString(), "m", "'panel'", "[[200, 100], [200, 500]]", FRONT);
         Path outDir = Files.createDirectories(dir.resolve("out"));

@@ -35,10 +35,23 @@ class StepRunnerTest {
         dressed = Wrapper.wrap(req, WrapListener.NONE);
     }
 
+    /** The dressed garment's vertex nearest to a rough point: steps name points on the cloth. */
+    private static float[] onCloth(float x, float y, float z) {
+        int v = Pins.nearestVertex(dressed.state().pos, x, y, z);
+        float[] p = dressed.state().pos;
+        return new float[] {p[3 * v], p[3 * v + 1], p[3 * v + 2]};
+    }
+
+    private static String cm(float[] p) {
+        return "[" + p[0] * 100 + ", " + p[1] * 100 + ", " + p[2] * 100 + "]";
+    }
+
     @Test
     void aScenarioFilesStepsRunInTheBodyFilesUnits(@TempDir Path dir) throws Exception {
         Path file = dir.resolve("s.json");
-        Files.writeString(file, "{\"steps\": [{\"pin\": [[12, 95, -30]]}, {\"drag\": {\"from\": [0, 110, 30], \"to\": [0, 106, 30], \"moves\": 4}}]}");
+        float[] pin = onCloth(0.12f, 0.95f, -0.3f), from = onCloth(0, 1.1f, 0.3f);
+        Files.writeString(file, "{\"steps\": [{\"pin\": [" + cm(pin) + "]}, {\"drag\": {\"from\": " + cm(from)
+                + ", \"to\": [0, 106, 30], \"moves\": 4}}]}");
         Scenario sc = new Scenario(file, dir.resolve("body.obj"), "cm", null, dir.resolve("p.svg"), true, 0.02, List.of(), 20);
         List<Step> read = StepReader.read(ScenarioReader.tree(file), file.toString(), LengthUnit.CM.metres());
         ScenarioInputs in = new ScenarioInputs(sc, body, LengthUnit.CM, BoneSet.none(), "none", null, req, read, List.of());
@@ -46,8 +59,8 @@ class StepRunnerTest {
         WrapResult r = new WrapResult(dressed.mesh(), dressed.model(), s, dressed.quality(), 0);
         List<StepResult> out = StepRunner.run(in, r);
         assertThat(out).extracting(StepResult::kind).containsExactly("pin", "drag");
-        // 12, 95, -30 cm is the point of the other test's first pin, in metres there
-        assertThat(s.pinned[Pins.nearestVertex(dressed.state().pos, 0.12f, 0.95f, -0.3f)]).isTrue();
+        // the pin, given in centimetres, lands on the vertex at that point in metres
+        assertThat(s.pinned[Pins.nearestVertex(dressed.state().pos, pin[0], pin[1], pin[2])]).isTrue();
         assertThat(out.get(1).maxDisplacement()).isBetween(0.02, 0.2);
         assertThat(out.get(1).pinnedMoved()).isZero();
     }
@@ -56,10 +69,11 @@ class StepRunnerTest {
     void stepsPinDragAndRelaxTheDressedGarmentWithOneResultEach() {
         WrapResult r = new WrapResult(dressed.mesh(), dressed.model(), dressed.state().copy(), dressed.quality(), 0);
         float[] start = r.state().pos.clone();
+        float[] a = onCloth(0.12f, 0.95f, -0.3f), b = onCloth(-0.12f, 0.95f, -0.3f);
         List<Step> steps = List.of(
-                new Step.Pin(new float[] {0.12f, 0.95f, -0.3f, -0.12f, 0.95f, -0.3f}),
-                new Step.Drag(new float[] {0, 1.1f, 0.3f}, new float[] {0, 1.04f, 0.3f}, DragMode.SURFACE, 10),
-                new Step.Unpin(new float[] {0.12f, 0.95f, -0.3f}),
+                new Step.Pin(new float[] {a[0], a[1], a[2], b[0], b[1], b[2]}),
+                new Step.Drag(onCloth(0, 1.1f, 0.3f), new float[] {0, 1.04f, 0.3f}, DragMode.SURFACE, 10),
+                new Step.Unpin(a),
                 new Step.Relax(10));
         List<StepResult> out = StepRunner.run(steps, body, BoneSet.none(), r.model(), r.state(), req.params());
         assertThat(out).extracting(StepResult::kind).containsExactly("pin", "drag", "unpin", "relax");

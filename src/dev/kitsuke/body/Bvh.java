@@ -181,8 +181,19 @@ final class Bvh {
      * {@code s.bu}, {@code s.bv}, {@code s.feature}); only strictly nearer candidates replace it.
      */
     void nearest(int node, double px, double py, double pz, SurfacePoint s) {
+        nearestAwayFrom(node, px, py, pz, null, -1, s);
+    }
+
+    /**
+     * As {@link #nearest}, but skipping the triangles on vertex {@code skip} ({@code tri}: the
+     * mesh's #F*3 corner indices): the nearest surface away from that vertex's own fan. With
+     * {@code skip} -1 nothing is skipped and {@code tri} is not read.
+     */
+    void nearestAwayFrom(int node, double px, double py, double pz, int[] tri, int skip, SurfacePoint s) {
         if (count[node] > 0) {
             for (int i = first[node], end = i + count[node]; i < end; i++) {
+                int f = 3 * order[i];
+                if (skip >= 0 && (tri[f] == skip || tri[f + 1] == skip || tri[f + 2] == skip)) continue;
                 double d2 = Triangles.closest(tv, 9 * i, px, py, pz, s);
                 if (d2 < s.bestD2) {
                     s.bestD2 = d2;
@@ -197,40 +208,6 @@ final class Bvh {
         int l = first[node], r = l + 1;
         double dl = boxDistance2(l, px, py, pz), dr = boxDistance2(r, px, py, pz);
         // the nearer child first, so the bound shrinks early and the other is often pruned
-        if (dr < dl) {
-            int t = l;
-            l = r;
-            r = t;
-            double td = dl;
-            dl = dr;
-            dr = td;
-        }
-        if (dl < s.bestD2) nearest(l, px, py, pz, s);
-        if (dr < s.bestD2) nearest(r, px, py, pz, s);
-    }
-
-    /**
-     * As {@link #nearest}, but skipping the triangles on vertex {@code skip} ({@code tri}: the
-     * mesh's #F*3 corner indices): the nearest surface away from that vertex's own fan.
-     */
-    void nearestAwayFrom(int node, double px, double py, double pz, int[] tri, int skip, SurfacePoint s) {
-        if (count[node] > 0) {
-            for (int i = first[node], end = i + count[node]; i < end; i++) {
-                int f = 3 * order[i];
-                if (tri[f] == skip || tri[f + 1] == skip || tri[f + 2] == skip) continue;
-                double d2 = Triangles.closest(tv, 9 * i, px, py, pz, s);
-                if (d2 < s.bestD2) {
-                    s.bestD2 = d2;
-                    s.tri = order[i];
-                    s.bu = s.su;
-                    s.bv = s.sv;
-                    s.feature = s.sfeature;
-                }
-            }
-            return;
-        }
-        int l = first[node], r = l + 1;
-        double dl = boxDistance2(l, px, py, pz), dr = boxDistance2(r, px, py, pz);
         if (dr < dl) {
             int t = l;
             l = r;

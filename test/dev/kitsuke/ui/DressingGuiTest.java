@@ -16,8 +16,6 @@ import java.awt.event.MouseEvent;
 import java.awt.image.BufferedImage;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.util.concurrent.Callable;
-import java.util.concurrent.atomic.AtomicReference;
 import javax.imageio.ImageIO;
 import javax.swing.AbstractButton;
 import javax.swing.JComponent;
@@ -53,20 +51,6 @@ class DressingGuiTest {
         if (frame != null) SwingUtilities.invokeAndWait(frame::dispose);
     }
 
-    private static <T> T onEdt(Callable<T> c) throws Exception {
-        AtomicReference<T> r = new AtomicReference<>();
-        AtomicReference<Exception> err = new AtomicReference<>();
-        SwingUtilities.invokeAndWait(() -> {
-            try {
-                r.set(c.call());
-            } catch (Exception e) {
-                err.set(e);
-            }
-        });
-        if (err.get() != null) throw err.get();
-        return r.get();
-    }
-
     private static AbstractButton button(Container c, String text) {
         for (Component k : c.getComponents()) {
             if (k instanceof AbstractButton b && text.equals(b.getText()) && b.isShowing()) return b;
@@ -79,19 +63,19 @@ class DressingGuiTest {
     }
 
     private static void click(String text) throws Exception {
-        AbstractButton b = onEdt(() -> button(frame.dressing(), text));
+        AbstractButton b = Edt.call(() -> button(frame.dressing(), text));
         assertThat(b).as("button " + text).isNotNull();
         SwingUtilities.invokeAndWait(b::doClick);
     }
 
     private static void awaitWrap() throws Exception {
-        for (int i = 0; i < 1800 && onEdt(() -> frame.dressing().wrapping()); i++) Thread.sleep(100);
-        assertThat(onEdt(() -> frame.dressing().wrapping())).as("wrap finished within 3 minutes").isFalse();
+        for (int i = 0; i < 1800 && Edt.call(() -> frame.dressing().wrapping()); i++) Thread.sleep(100);
+        assertThat(Edt.call(() -> frame.dressing().wrapping())).as("wrap finished within 3 minutes").isFalse();
     }
 
     private static void save(JComponent c, String name) throws Exception {
         Thread.sleep(1500);
-        BufferedImage img = onEdt(() -> {
+        BufferedImage img = Edt.call(() -> {
             BufferedImage i = new BufferedImage(c.getWidth(), c.getHeight(), BufferedImage.TYPE_INT_RGB);
             c.paint(i.getGraphics());
             return i;
@@ -104,21 +88,21 @@ class DressingGuiTest {
     @Test
     @Order(1)
     void pressingWrapOnTheDefaultSceneDressesTheBodyAndShowsTheFigures() throws Exception {
-        assertThat(onEdt(() -> frame.dressing().quality())).isNull();
+        assertThat(Edt.call(() -> frame.dressing().quality())).isNull();
         click("Wrap");
-        assertThat(onEdt(() -> frame.status().busy())).as("progress bar while wrapping").isTrue();
+        assertThat(Edt.call(() -> frame.status().busy())).as("progress bar while wrapping").isTrue();
         // the growth is watched: part of the garment shows before the wrap is done
         Thread.sleep(4000);
-        if (onEdt(() -> frame.dressing().wrapping())) save(frame.dressing(), "gui-wrap-growing.png");
+        if (Edt.call(() -> frame.dressing().wrapping())) save(frame.dressing(), "gui-wrap-growing.png");
         awaitWrap();
-        ClothQuality q = onEdt(() -> frame.dressing().quality());
+        ClothQuality q = Edt.call(() -> frame.dressing().quality());
         assertThat(q).as("a garment after Wrap").isNotNull();
         assertThat(q.nanVertices()).isZero();
         assertThat(q.triangles()).isGreaterThan(1000);
-        assertThat(onEdt(() -> frame.status().busy())).isFalse();
-        String figures = onEdt(() -> frame.status().garmentText());
+        assertThat(Edt.call(() -> frame.status().busy())).isFalse();
+        String figures = Edt.call(() -> frame.status().garmentText());
         assertThat(figures).contains("NaN 0").contains("inside " + q.penetratingVertices()).contains("strain max").contains("wrap ");
-        assertThat(onEdt(() -> frame.status().message())).startsWith("Wrapped in ");
+        assertThat(Edt.call(() -> frame.status().message())).startsWith("Wrapped in ");
 
         save(frame.getRootPane(), "gui-wrap.png");
         for (ViewPreset side : new ViewPreset[] {ViewPreset.BACK, ViewPreset.SIDE}) {
@@ -133,11 +117,11 @@ class DressingGuiTest {
     void strainMapAndWireframeToggleOnAndOff() throws Exception {
         click("Strain");
         click("Wireframe");
-        assertThat(onEdt(() -> button(frame.dressing(), "Strain").isSelected())).isTrue();
+        assertThat(Edt.call(() -> button(frame.dressing(), "Strain").isSelected())).isTrue();
         save(frame.dressing(), "gui-wrap-strain.png");
         click("Strain");
         click("Wireframe");
-        assertThat(onEdt(() -> button(frame.dressing(), "Wireframe").isSelected())).isFalse();
+        assertThat(Edt.call(() -> button(frame.dressing(), "Wireframe").isSelected())).isFalse();
     }
 
     @Test
@@ -147,71 +131,71 @@ class DressingGuiTest {
         Thread.sleep(2500);
         click("Relax");
         Thread.sleep(500);
-        ClothQuality q = onEdt(() -> frame.dressing().quality());
+        ClothQuality q = Edt.call(() -> frame.dressing().quality());
         assertThat(q.nanVertices()).isZero();
-        assertThat(onEdt(() -> frame.status().garmentText())).contains("NaN 0");
+        assertThat(Edt.call(() -> frame.status().garmentText())).contains("NaN 0");
     }
 
     @Test
     @Order(4)
     void cancellingAWrapKeepsTheGarmentAsItWas() throws Exception {
-        ClothQuality before = onEdt(() -> frame.dressing().quality());
+        ClothQuality before = Edt.call(() -> frame.dressing().quality());
         click("Wrap");
         SwingUtilities.invokeAndWait(() -> frame.dressing().cancelWrap());
         awaitWrap();
-        assertThat(onEdt(() -> frame.dressing().quality())).isSameAs(before);
-        assertThat(onEdt(() -> frame.status().message())).startsWith("Wrap cancelled");
+        assertThat(Edt.call(() -> frame.dressing().quality())).isSameAs(before);
+        assertThat(Edt.call(() -> frame.status().message())).startsWith("Wrap cancelled");
     }
 
     @Test
     @Order(5)
     void strokesDrawnWithTheMouseAreNumberedAndTheLaserDrawsTwo() throws Exception {
         SwingUtilities.invokeAndWait(() -> frame.dressing().setStrokes(frame.dressing().strokes().without(Surface.CLOTH), null));
-        int before = onEdt(() -> frame.dressing().strokes().count(Surface.BODY));
+        int before = Edt.call(() -> frame.dressing().strokes().count(Surface.BODY));
         click("Draw");
         // drag down the right thigh, below the shirt, seen from the front
         drag(new Vector3f(-0.1f, 0.85f, 0.1f), new Vector3f(-0.1f, 0.72f, 0.1f), 0);
-        assertThat(onEdt(() -> frame.dressing().strokes().count(Surface.BODY))).isEqualTo(before + 1);
-        assertThat(onEdt(() -> frame.dressing().strokes().sorted(Surface.BODY).get(before).order())).isEqualTo(before + 1);
+        assertThat(Edt.call(() -> frame.dressing().strokes().count(Surface.BODY))).isEqualTo(before + 1);
+        assertThat(Edt.call(() -> frame.dressing().strokes().sorted(Surface.BODY).get(before).order())).isEqualTo(before + 1);
         click("Laser");
         drag(new Vector3f(0.1f, 0.85f, 0.1f), new Vector3f(0.1f, 0.72f, 0.1f), 0);
-        assertThat(onEdt(() -> frame.dressing().strokes().count(Surface.BODY))).isEqualTo(before + 3);
+        assertThat(Edt.call(() -> frame.dressing().strokes().count(Surface.BODY))).isEqualTo(before + 3);
         save(frame.dressing(), "gui-strokes.png");
         click("Laser");
 
         // click the first new stroke to select it, delete it: the others keep their numbers until renumbered
         drag(new Vector3f(-0.1f, 0.8f, 0.1f), new Vector3f(-0.1f, 0.8f, 0.1f), 0);
-        assertThat(onEdt(() -> frame.status().message())).startsWith("Body stroke " + (before + 1) + " selected");
+        assertThat(Edt.call(() -> frame.status().message())).startsWith("Body stroke " + (before + 1) + " selected");
         click("Delete");
-        assertThat(onEdt(() -> frame.dressing().strokes().sorted(Surface.BODY).stream().map(s -> s.order()).toList()))
+        assertThat(Edt.call(() -> frame.dressing().strokes().sorted(Surface.BODY).stream().map(s -> s.order()).toList()))
                 .endsWith(before + 2, before + 3);
         click("Renumber");
-        assertThat(onEdt(() -> frame.dressing().strokes().sorted(Surface.BODY).stream().map(s -> s.order()).toList()))
+        assertThat(Edt.call(() -> frame.dressing().strokes().sorted(Surface.BODY).stream().map(s -> s.order()).toList()))
                 .endsWith(before + 1, before + 2);
 
         // a drag that starts on the shirt draws on the cloth
         drag(new Vector3f(0.03f, 1.2f, 0.14f), new Vector3f(0.03f, 1.05f, 0.14f), 0);
-        assertThat(onEdt(() -> frame.dressing().strokes().count(Surface.CLOTH))).isEqualTo(1);
+        assertThat(Edt.call(() -> frame.dressing().strokes().count(Surface.CLOTH))).isEqualTo(1);
         save(frame.dressing(), "gui-cloth-stroke.png");
-        assertThat(onEdt(() -> button(frame.dressing(), "Wrap again"))).isNotNull();
+        assertThat(Edt.call(() -> button(frame.dressing(), "Wrap again"))).isNotNull();
         click("Draw");
 
         // wrap again with strokes that do not pair: refused with one line, nothing changes
-        ClothQuality q = onEdt(() -> frame.dressing().quality());
+        ClothQuality q = Edt.call(() -> frame.dressing().quality());
         click("Wrap again");
         awaitWrap();
-        String message = onEdt(() -> frame.status().message());
+        String message = Edt.call(() -> frame.status().message());
         assertThat(message).startsWith("Cannot wrap: ").contains("1 on the pattern but " + (before + 2) + " on the body")
                 .doesNotContain("\n").doesNotContain("Exception");
         closeDialog();
-        assertThat(onEdt(() -> frame.dressing().quality())).isSameAs(q);
+        assertThat(Edt.call(() -> frame.dressing().quality())).isSameAs(q);
     }
 
     /** Drags in the 3D view between the screen images of two world points. */
     private static void drag(Vector3f from, Vector3f to, int modifiers) throws Exception {
         JComponent view = frame.view3d();
         Vector3f a = new Vector3f(), b = new Vector3f();
-        onEdt(() -> {
+        Edt.call(() -> {
             frame.view3d().camera().update(view.getWidth(), view.getHeight());
             frame.view3d().camera().project(from.x, from.y, from.z, a);
             frame.view3d().camera().project(to.x, to.y, to.z, b);
@@ -232,7 +216,7 @@ class DressingGuiTest {
     private static void closeDialog() throws Exception {
         JDialog dialog = null;
         for (int i = 0; i < 50 && dialog == null; i++) {
-            dialog = onEdt(() -> {
+            dialog = Edt.call(() -> {
                 for (Window w : Window.getWindows()) if (w instanceof JDialog d && d.isShowing()) return d;
                 return null;
             });

@@ -10,7 +10,6 @@ import java.awt.Window;
 import java.awt.image.BufferedImage;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.util.concurrent.atomic.AtomicReference;
 import javax.imageio.ImageIO;
 import javax.swing.JDialog;
 import javax.swing.SwingUtilities;
@@ -39,32 +38,18 @@ class MainFrameGuiTest {
         if (frame != null) SwingUtilities.invokeAndWait(frame::dispose);
     }
 
-    private static <T> T onEdt(java.util.concurrent.Callable<T> c) throws Exception {
-        AtomicReference<T> r = new AtomicReference<>();
-        AtomicReference<Exception> err = new AtomicReference<>();
-        SwingUtilities.invokeAndWait(() -> {
-            try {
-                r.set(c.call());
-            } catch (Exception e) {
-                err.set(e);
-            }
-        });
-        if (err.get() != null) throw err.get();
-        return r.get();
-    }
-
     @Test
     void bothPanesShowAndTheLeftOneShowsTheBody() throws Exception {
-        assertThat(onEdt(() -> frame.split().getLeftComponent())).isSameAs(frame.dressing());
-        assertThat(onEdt(() -> frame.split().getRightComponent())).isSameAs(frame.editor());
-        assertThat(onEdt(() -> frame.view3d().isShowing() && frame.editor().isShowing())).isTrue();
-        assertThat(onEdt(() -> frame.view3d().getWidth() > 200 && frame.editor().getWidth() > 200)).isTrue();
+        assertThat(Edt.call(() -> frame.split().getLeftComponent())).isSameAs(frame.dressing());
+        assertThat(Edt.call(() -> frame.split().getRightComponent())).isSameAs(frame.editor());
+        assertThat(Edt.call(() -> frame.view3d().isShowing() && frame.editor().isShowing())).isTrue();
+        assertThat(Edt.call(() -> frame.view3d().getWidth() > 200 && frame.editor().getWidth() > 200)).isTrue();
         Assumptions.assumeTrue(frame.view3d().unavailableReason() == null, () -> "no GL: " + frame.view3d().unavailableReason());
 
         BufferedImage view = null;
         for (int i = 0; i < 200 && view == null; i++) {
             Thread.sleep(100);
-            view = onEdt(() -> frame.view3d().snapshot());
+            view = Edt.call(() -> frame.view3d().snapshot());
         }
         assertThat(view).as("a 3D frame within 20 s").isNotNull();
         int body = 0;
@@ -73,7 +58,7 @@ class MainFrameGuiTest {
         }
         assertThat(body).as("body pixels").isGreaterThan(view.getWidth() * view.getHeight() / 20);
 
-        BufferedImage window = onEdt(() -> {
+        BufferedImage window = Edt.call(() -> {
             BufferedImage img = new BufferedImage(frame.getRootPane().getWidth(), frame.getRootPane().getHeight(), BufferedImage.TYPE_INT_RGB);
             frame.getRootPane().paint(img.getGraphics());
             return img;
@@ -90,13 +75,13 @@ class MainFrameGuiTest {
         String message = "";
         for (int i = 0; i < 200 && !message.endsWith(" bones"); i++) {
             Thread.sleep(100);
-            message = onEdt(() -> frame.status().message());
+            message = Edt.call(() -> frame.status().message());
         }
         assertThat(message).isEqualTo("10 bones");
         int yellow = 0;
         for (int i = 0; i < 100 && yellow < 500; i++) {
             Thread.sleep(100);
-            BufferedImage view = onEdt(() -> frame.view3d().snapshot());
+            BufferedImage view = Edt.call(() -> frame.view3d().snapshot());
             yellow = 0;
             for (int y = 0; y < view.getHeight(); y++) {
                 for (int x = 0; x < view.getWidth(); x++) {
@@ -106,38 +91,38 @@ class MainFrameGuiTest {
             }
         }
         assertThat(yellow).as("bone pixels").isGreaterThanOrEqualTo(500);
-        ImageIO.write(onEdt(() -> frame.view3d().snapshot()), "png", Path.of("target/gui-bones.png").toFile());
+        ImageIO.write(Edt.call(() -> frame.view3d().snapshot()), "png", Path.of("target/gui-bones.png").toFile());
         SwingUtilities.invokeAndWait(() -> frame.setBonesShown(false));
     }
 
     @Test
     void theViewSavesAsShownAndAnUnwritablePlaceIsOneLine(@TempDir Path dir) throws Exception {
         Assumptions.assumeTrue(frame.view3d().unavailableReason() == null, "no GL");
-        for (int i = 0; i < 200 && onEdt(() -> frame.view3d().snapshot()) == null; i++) Thread.sleep(100);
+        for (int i = 0; i < 200 && Edt.call(() -> frame.view3d().snapshot()) == null; i++) Thread.sleep(100);
         Path png = dir.resolve("view.png");
-        assertThat(onEdt(() -> frame.saveViewPng(png))).isTrue();
+        assertThat(Edt.call(() -> frame.saveViewPng(png))).isTrue();
         BufferedImage img = ImageIO.read(png.toFile());
-        assertThat(img.getWidth()).isEqualTo(onEdt(() -> frame.view3d().getWidth()));
+        assertThat(img.getWidth()).isEqualTo(Edt.call(() -> frame.view3d().getWidth()));
         int body = 0;
         for (int y = 0; y < img.getHeight(); y++) for (int x = 0; x < img.getWidth(); x++) if ((img.getRGB(x, y) & 0xFFFFFF) != Palette.BACKGROUND_3D) body++;
         assertThat(body).isGreaterThan(img.getWidth() * img.getHeight() / 20);
         Path blocked = dir.resolve("not-a-dir");
         Files.writeString(blocked, "x");
-        assertThat(onEdt(() -> frame.saveViewPng(blocked.resolve("view.png")))).isFalse();
-        assertThat(onEdt(() -> frame.status().message())).startsWith(blocked.resolve("view.png") + ": cannot write").doesNotContain("\n");
+        assertThat(Edt.call(() -> frame.saveViewPng(blocked.resolve("view.png")))).isFalse();
+        assertThat(Edt.call(() -> frame.status().message())).startsWith(blocked.resolve("view.png") + ": cannot write").doesNotContain("\n");
     }
 
     @Test
     void aBadBodyFileIsReportedInOneLineAndChangesNothing(@TempDir Path dir) throws Exception {
         Path bad = dir.resolve("broken.obj");
         Files.writeString(bad, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 7\n");
-        String infoBefore = onEdt(() -> frame.status().infoText());
-        var worker = onEdt(() -> frame.openBody(bad));
+        String infoBefore = Edt.call(() -> frame.status().infoText());
+        var worker = Edt.call(() -> frame.openBody(bad));
         String expected = bad + ":4: vertex index 7 out of range (3 defined so far)";
         String message = null;
         for (int i = 0; i < 100; i++) {
             Thread.sleep(100);
-            message = onEdt(() -> frame.status().message());
+            message = Edt.call(() -> frame.status().message());
             if (message.equals(expected)) break;
         }
         assertThat(worker.isDone()).isTrue();
@@ -145,7 +130,7 @@ class MainFrameGuiTest {
         // the error dialog says the same line; close it
         JDialog dialog = null;
         for (int i = 0; i < 50 && dialog == null; i++) {
-            dialog = onEdt(() -> {
+            dialog = Edt.call(() -> {
                 for (Window w : Window.getWindows()) if (w instanceof JDialog d && d.isShowing()) return d;
                 return null;
             });
@@ -154,6 +139,6 @@ class MainFrameGuiTest {
         assertThat(dialog).isNotNull();
         JDialog shown = dialog;
         SwingUtilities.invokeLater(shown::dispose);
-        assertThat(onEdt(() -> frame.status().infoText())).isEqualTo(infoBefore);
+        assertThat(Edt.call(() -> frame.status().infoText())).isEqualTo(infoBefore);
     }
 }

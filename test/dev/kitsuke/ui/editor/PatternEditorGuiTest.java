@@ -7,6 +7,7 @@ import dev.kitsuke.pattern.Pattern;
 import dev.kitsuke.pattern.PatternMesh;
 import dev.kitsuke.pattern.Seam;
 import dev.kitsuke.pattern.Stroke2D;
+import dev.kitsuke.ui.Edt;
 import java.awt.Dimension;
 import java.awt.GraphicsEnvironment;
 import java.awt.event.ActionEvent;
@@ -18,8 +19,6 @@ import java.awt.image.BufferedImage;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
-import java.util.concurrent.Callable;
-import java.util.concurrent.atomic.AtomicReference;
 import java.util.stream.IntStream;
 import javax.imageio.ImageIO;
 import javax.swing.JFrame;
@@ -61,20 +60,6 @@ class PatternEditorGuiTest {
         if (frame != null) SwingUtilities.invokeAndWait(frame::dispose);
     }
 
-    private static <T> T onEdt(Callable<T> c) throws Exception {
-        AtomicReference<T> r = new AtomicReference<>();
-        AtomicReference<Exception> err = new AtomicReference<>();
-        SwingUtilities.invokeAndWait(() -> {
-            try {
-                r.set(c.call());
-            } catch (Exception e) {
-                err.set(e);
-            }
-        });
-        if (err.get() != null) throw err.get();
-        return r.get();
-    }
-
     private static void mouse(int id, double x, double y, int clicks) throws Exception {
         SwingUtilities.invokeAndWait(() -> {
             PatternCanvas c = editor.canvas();
@@ -114,7 +99,7 @@ class PatternEditorGuiTest {
     void aTwoPieceGarmentDrawnSewnFlippedStrokedAndMeshed() throws Exception {
         // front: a 20 x 30 cm rectangle, closed by clicking its first point
         key(KeyEvent.VK_P, 0);
-        assertThat(onEdt(() -> editor.activeTool())).isInstanceOf(DrawPieceTool.class);
+        assertThat(Edt.call(() -> editor.activeTool())).isInstanceOf(DrawPieceTool.class);
         for (double[] p : new double[][] {{0, 0}, {0.2, 0}, {0.2, 0.3}, {0, 0.3}}) click(p[0], p[1]);
         click(0, 0);
         // back: a rectangle whose top is a curve pulled by dragging, closed with Enter
@@ -124,7 +109,7 @@ class PatternEditorGuiTest {
         drag(new double[][] {{0.4, 0.34}, {0.37, 0.34}, {0.34, 0.34}});
         click(0.3, 0.3);
         key(KeyEvent.VK_ENTER, 0);
-        Pattern p = onEdt(() -> editor.document().pattern());
+        Pattern p = Edt.call(() -> editor.document().pattern());
         assertThat(p.pieces()).extracting(pc -> pc.outline().size()).containsExactly(4, 5);
         assertThat(p.pieces().get(1).outline().edges()).anySatisfy(e -> assertThat(e.isCubic()).isTrue());
 
@@ -132,7 +117,7 @@ class PatternEditorGuiTest {
         key(KeyEvent.VK_W, 0);
         click(0.2, 0.04);
         click(0.3, 0.04);
-        p = onEdt(() -> editor.document().pattern());
+        p = Edt.call(() -> editor.document().pattern());
         assertThat(p.seams()).hasSize(1);
         Seam s = p.seams().get(0);
         assertThat(List.of(s.pieceA(), s.pieceB())).containsExactly(0, 1);
@@ -146,7 +131,7 @@ class PatternEditorGuiTest {
             c.dispatchEvent(new MouseEvent(c, MouseEvent.MOUSE_PRESSED, System.currentTimeMillis(), InputEvent.BUTTON3_DOWN_MASK,
                     (int) sp.getX(), (int) sp.getY(), 1, true, MouseEvent.BUTTON3));
         });
-        javax.swing.JMenuItem reverse = onEdt(() -> {
+        javax.swing.JMenuItem reverse = Edt.call(() -> {
             for (java.awt.Window w : java.awt.Window.getWindows()) {
                 for (javax.swing.JPopupMenu m : findAll(w, javax.swing.JPopupMenu.class)) {
                     for (java.awt.Component k : m.getComponents()) {
@@ -161,47 +146,47 @@ class PatternEditorGuiTest {
             reverse.doClick();
             javax.swing.MenuSelectionManager.defaultManager().clearSelectedPath();
         });
-        assertThat(onEdt(() -> editor.document().pattern().seams().get(0).reversed())).isFalse();
+        assertThat(Edt.call(() -> editor.document().pattern().seams().get(0).reversed())).isFalse();
         key(KeyEvent.VK_Z, InputEvent.CTRL_DOWN_MASK);
-        assertThat(onEdt(() -> editor.document().pattern().seams().get(0).reversed())).isTrue();
+        assertThat(Edt.call(() -> editor.document().pattern().seams().get(0).reversed())).isTrue();
 
         // select the back and flip it with F
         key(KeyEvent.VK_V, 0);
         click(0.4, 0.1);
         key(KeyEvent.VK_F, 0);
-        assertThat(onEdt(() -> editor.document().pattern().pieces().get(1).flipped())).isTrue();
-        assertThat(onEdt(() -> editor.statusMessage())).contains("back (inner) side");
+        assertThat(Edt.call(() -> editor.document().pattern().pieces().get(1).flipped())).isTrue();
+        assertThat(Edt.call(() -> editor.statusMessage())).contains("back (inner) side");
 
         // strokes 1 and 2 across the two pieces
         key(KeyEvent.VK_K, 0);
         drag(line(0.03, 0.2, 0.17, 0.2, 8));
         drag(line(0.33, 0.2, 0.47, 0.2, 8));
-        p = onEdt(() -> editor.document().pattern());
+        p = Edt.call(() -> editor.document().pattern());
         assertThat(p.strokes()).extracting(Stroke2D::order).containsExactly(1, 2);
         assertThat(p.strokes()).extracting(Stroke2D::piece).containsExactly(0, 1);
 
         // undo the second stroke, redo it
         key(KeyEvent.VK_Z, InputEvent.CTRL_DOWN_MASK);
-        assertThat(onEdt(() -> editor.document().pattern().strokes())).hasSize(1);
+        assertThat(Edt.call(() -> editor.document().pattern().strokes())).hasSize(1);
         key(KeyEvent.VK_Y, InputEvent.CTRL_DOWN_MASK);
-        assertThat(onEdt(() -> editor.document().pattern().strokes())).hasSize(2);
+        assertThat(Edt.call(() -> editor.document().pattern().strokes())).hasSize(2);
 
         // the wireframe, meshed in the background at 1 cm
         key(KeyEvent.VK_M, 0);
         PatternMesh mesh = null;
         for (int i = 0; i < 200 && mesh == null; i++) {
             Thread.sleep(50);
-            mesh = onEdt(() -> editor.meshOverlay().showsPattern(editor.document().pattern()) ? editor.meshOverlay().mesh() : null);
+            mesh = Edt.call(() -> editor.meshOverlay().showsPattern(editor.document().pattern()) ? editor.meshOverlay().mesh() : null);
         }
         assertThat(mesh).as("mesh made").isNotNull();
         PatternMesh m = mesh;
         assertThat(m.pieceCount()).isEqualTo(2);
         assertThat(m.restArea(0)).isCloseTo(0.06, org.assertj.core.api.Assertions.within(1e-4));
         assertThat(m.triangleCount()).isGreaterThan(1000);
-        assertThat(onEdt(() -> editor.statusMessage())).startsWith("Mesh at 1.0 cm");
+        assertThat(Edt.call(() -> editor.statusMessage())).startsWith("Mesh at 1.0 cm");
 
         // every tool button and command has a tooltip
-        assertThat(onEdt(() -> allTooltips(editor))).isTrue();
+        assertThat(Edt.call(() -> allTooltips(editor))).isTrue();
 
         key(KeyEvent.VK_A, 0);
         click(0.4, 0.1);
@@ -234,7 +219,7 @@ class PatternEditorGuiTest {
     }
 
     private static void save(Path out) throws Exception {
-        BufferedImage img = onEdt(() -> {
+        BufferedImage img = Edt.call(() -> {
             BufferedImage b = new BufferedImage(frame.getContentPane().getWidth(), frame.getContentPane().getHeight(), BufferedImage.TYPE_INT_RGB);
             var g = b.createGraphics();
             frame.getContentPane().paint(g);

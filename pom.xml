@@ -27,6 +27,7 @@
     <jackson.version>2.21.4</jackson.version>
     <jmh.version>1.37</jmh.version>
     <batik.version>1.19</batik.version>
+    <jgltf.version>2.0.4</jgltf.version>
     <!-- GUI tests need a display; the gui profile turns them on -->
     <kitsuke.excludedGroups>gui</kitsuke.excludedGroups>
   </properties>
@@ -65,6 +66,14 @@
     <dependency><groupId>com.fasterxml.jackson.core</groupId><artifactId>jackson-databind</artifactId><version>${jackson.version}</version></dependency>
     <dependency><groupId>org.apache.xmlgraphics</groupId><artifactId>batik-parser</artifactId><version>${batik.version}</version></dependency>
     <dependency><groupId>org.openjdk.jmh</groupId><artifactId>jmh-core</artifactId><version>${jmh.version}</version></dependency>
+    <!-- glTF export (MIT); Jackson comes from the project's own version -->
+    <dependency>
+      <groupId>de.javagl</groupId><artifactId>jgltf-model-builder</artifactId><version>${jgltf.version}</version>
+      <exclusions>
+        <exclusion><groupId>com.fasterxml.jackson.core</groupId><artifactId>jackson-databind</artifactId></exclusion>
+        <exclusion><groupId>com.fasterxml.jackson.core</groupId><artifactId>jackson-core</artifactId></exclusion>
+      </exclusions>
+    </dependency>
 
     <dependency><groupId>org.junit.jupiter</groupId><artifactId>junit-jupiter</artifactId><scope>test</scope></dependency>
     <dependency><groupId>org.assertj</groupId><artifactId>assertj-core</artifactId><version>${assertj.version}</version><scope>test</scope></dependency>

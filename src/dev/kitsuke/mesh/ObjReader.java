@@ -95,7 +95,7 @@ public final class ObjReader {
         if (nt == 0) throw new BadInputException(name, "empty mesh (no faces)");
         int[] t = Arrays.copyOf(tri, nt * 3);
         TriMesh mesh = new TriMesh(Arrays.copyOf(v, nv * 3), t, perVertexUv(t));
-        return new ObjFile(mesh, List.copyOf(groups.keySet()), Arrays.copyOf(triGroup, nt), polygons);
+        return new ObjFile(mesh, List.copyOf(groups.keySet()), Arrays.copyOf(triGroup, nt), polygons, cornerUv());
     }
 
     private void parseLine(String raw, int lineNo) {
@@ -153,6 +153,19 @@ public final class ObjReader {
             }
             triGroup[nt++] = group;
         }
+    }
+
+    /** The uv of each triangle corner, when every corner has one; else null. */
+    private float[] cornerUv() {
+        if (nvt == 0) return null;
+        float[] uv = new float[nt * 6];
+        for (int i = 0; i < nt * 3; i++) {
+            int u = triUv[i];
+            if (u < 0) return null;
+            uv[2 * i] = vt[2 * u];
+            uv[2 * i + 1] = vt[2 * u + 1];
+        }
+        return uv;
     }
 
     /** One uv per vertex when the file gives every corner of a vertex the same one; else null. */

@@ -103,6 +103,26 @@ public final class ObjWriter {
      */
     public static void writeCornerUv(float[] pos, int[] tri, float[] cornerUv, int[] triGroup, List<String> groups,
                                      Writer w, String[] header) throws IOException {
+        writeCornerUv(pos, tri, cornerUv, triGroup, groups, w, header, null);
+    }
+
+    /**
+     * Writes OBJ text with per-corner texture coordinates and a material (see {@link #writeCornerUv(float[], int[],
+     * float[], int[], List, Writer, String[])}).
+     *
+     * @param pos      #V*3 positions
+     * @param tri      #F*3 vertex indices
+     * @param cornerUv #F*6 (u, v) of each triangle corner
+     * @param triGroup #F group index of each triangle, or null
+     * @param groups   group names, or null
+     * @param w        the destination; flushed by the caller
+     * @param header   comment lines
+     * @param mtl      a material library to reference and the material every face uses, or null: {@code {lib, material}}
+     * @throws IOException when writing fails
+     * @throws IllegalArgumentException when the arrays' lengths do not match
+     */
+    public static void writeCornerUv(float[] pos, int[] tri, float[] cornerUv, int[] triGroup, List<String> groups,
+                                     Writer w, String[] header, String[] mtl) throws IOException {
         int nf = tri.length / 3, nv = pos.length / 3;
         if (cornerUv.length != 6 * nf) throw new IllegalArgumentException("cornerUv needs 6 floats per triangle");
         if (triGroup != null && (triGroup.length != nf || groups == null)) throw new IllegalArgumentException("triGroup needs one group per triangle and names");
@@ -133,8 +153,10 @@ public final class ObjWriter {
             cornerVt[c] = found;
         }
         for (String h : header) w.write("# " + h + "\n");
+        if (mtl != null) w.write("mtllib " + mtl[0] + "\n");
         for (int i = 0; i < pos.length; i += 3) w.write("v " + pos[i] + " " + pos[i + 1] + " " + pos[i + 2] + "\n");
         for (int k = 0; k < count; k++) w.write("vt " + vt[2 * k] + " " + vt[2 * k + 1] + "\n");
+        if (mtl != null) w.write("usemtl " + mtl[1] + "\n");
         int group = -1;
         for (int f = 0; f < nf; f++) {
             if (triGroup != null && triGroup[f] != group) {

@@ -1,0 +1,60 @@
+package dev.kitsuke.export;
+
+import static org.assertj.core.api.Assertions.assertThat;
+import static org.assertj.core.api.Assertions.assertThatThrownBy;
+
+import dev.kitsuke.io.BadInputException;
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+/** Sizes and target files the user gives: accepted as meant, or refused with one line naming the argument. */
+class ExportArgumentsTest {
+    @TempDir
+    Path dir;
+
+    @Test
+    void parsesSizes() {
+        assertThat(ImageSize.parse("1920x1080", "--size")).isEqualTo(new ImageSize(1920, 1080));
+        assertThat(ImageSize.parse(" 640 X 480 ", "--size")).isEqualTo(new ImageSize(640, 480));
+        assertThat(ImageSize.parse("800\u00d7600", "--size").toString()).isEqualTo("800x600");
+    }
+
+    @Test
+    void refusesBadSizes() {
+        for (String bad : new String[] {"", "800", "800x", "x600", "-800x600", "800x600x3", "8.5x600", "axb"}) {
+            assertThatThrownBy(() -> ImageSize.parse(bad, "--size")).as(bad).isInstanceOf(BadInputException.class)
+                    .hasMessageStartingWith("--size: expected WIDTHxHEIGHT").hasMessageNotContaining("\n");
+        }
+        assertThatThrownBy(() -> ImageSize.parse("8x600", "--size")).hasMessage("--size: each side must be 16..8192 pixels, got 8x600");
+        assertThatThrownBy(() -> ImageSize.parse("9000x600", "--size")).hasMessageContaining("16..8192");
+    }
+
+    @Test
+    void checksTargets() throws IOException {
+        assertThat(ExportTarget.check(dir.resolve("a.OBJ"), ".obj", "--obj")).isEqualTo(dir.resolve("a.OBJ"));
+        assertThat(ExportTarget.check(dir.resolve("new/sub/a.glb"), ".glb", "--glb")).isNotNull();
+        assertThatThrownBy(() -> ExportTarget.check(dir.resolve("a.png"), ".obj", "--obj")).hasMessageContaining("--obj: ").hasMessageContaining("is not a .obj file name");
+        assertThatThrownBy(() -> ExportTarget.check(dir.resolve(".obj"), ".obj", "--obj")).isInstanceOf(BadInputException.class);
+        Path folder = Files.createDirectory(dir.resolve("f.svg"));
+        assertThatThrownBy(() -> ExportTarget.check(folder, ".svg", "--svg")).hasMessageEndingWith("is a folder");
+        Path file = Files.writeString(dir.resolve("plain"), "x");
+        assertThatThrownBy(() -> ExportTarget.check(file.resolve("a.png"), ".png", "--png")).hasMessageEndingWith("is not a folder");
+        assertThat(ExportTarget.withExtension(Path.of("x/shirt"), ".obj")).isEqualTo(Path.of("x/shirt.obj"));
+        assertThat(ExportTarget.withExtension(Path.of("x/shirt.OBJ"), ".obj")).isEqualTo(Path.of("x/shirt.OBJ"));
+    }
+
+    @Test
+    void splitsSeamVerticesOncePerDistinctUv() {
+        // two triangles sharing edge 1-2; vertex 2's corners disagree (a seam), vertex 1's agree
+        int[] tri = {0, 1, 2, 2, 1, 3};
+        float[] uv = {0, 0, 1, 0, 0, 1, 5, 5, 1, 0, 1, 1};
+        CornerSplit s = CornerSplit.of(tri, uv, 4);
+        assertThat(s.source()).containsExactly(0, 1, 2, 2, 3);
+        assertThat(s.tri()).containsExactly(0, 1, 2, 3, 1, 4);
+        assertThat(s.uv()).containsExactly(0, 0, 1, 0, 0, 1, 5, 5, 1, 1);
+        assertThat(s.gather(new float[] {10, 11, 12, 13}, 1)).containsExactly(10, 11, 12, 12, 13);
+    }
+}

@@ -6,6 +6,7 @@ import dev.kitsuke.cloth.ClothQuality;
 import dev.kitsuke.cloth.RelaxParams;
 import dev.kitsuke.io.BadInputException;
 import dev.kitsuke.pattern.Pattern;
+import dev.kitsuke.ui.undo.EditHistory;
 import dev.kitsuke.ui.view3d.StrokeTool3D;
 import dev.kitsuke.ui.view3d.View3DPanel;
 import dev.kitsuke.wrap.ClothStrokeConverter;
@@ -39,7 +40,8 @@ import javax.swing.SwingUtilities;
  * The left pane: the 3D view with its tool bar, and dressing by strokes (PAPER.md Technique 1). It
  * holds the strokes drawn on the body and the cloth, runs Wrap off the event thread (the growth is
  * watched; Cancel restores the scene), holds the garment and relaxes it on demand, and shows the
- * garment's quality figures in the status bar.
+ * garment's quality figures in the status bar. Every change of the strokes, the garment and the scene
+ * is an undoable edit in the window's {@link EditHistory} (see {@link DressingHistory}).
  */
 public final class DressingPane extends JPanel {
     private static final long serialVersionUID = 1L;
@@ -55,6 +57,7 @@ public final class DressingPane extends JPanel {
     /** The body {@link #bones} belong to (guarded by this). */
     private transient Body bonesBody;
     private final transient StrokeEditing editing;
+    private final transient DressingHistory history;
     private transient Garment garment;
     private transient WrapTask task;
 
@@ -76,15 +79,20 @@ public final class DressingPane extends JPanel {
      * @param pattern    the pattern to wrap (the editor's, as it is now)
      * @param edgeLength the cloth edge length to mesh with, metres
      * @param extra      more toggles for the tool bar (wireframe, bones), or none
+     * @param undo       the window's edit history, which this pane's edits go to
      */
-    public DressingPane(View3DPanel view, StatusBar status, Supplier<Pattern> pattern, DoubleSupplier edgeLength, List<Action> extra) {
+    public DressingPane(View3DPanel view, StatusBar status, Supplier<Pattern> pattern, DoubleSupplier edgeLength, List<Action> extra,
+            EditHistory undo) {
         super(new BorderLayout());
         this.view = view;
         this.status = status;
         this.pattern = pattern;
         this.edgeLength = edgeLength;
-        shown = new GarmentView(view);
-        editing = new StrokeEditing(view, status, this::clothNow, this::updateActions);
+        DressingHistory[] h = new DressingHistory[1];
+        shown = new GarmentView(view, (g, from) -> h[0].relaxed(g, from));
+        history = h[0] = new DressingHistory(undo, shown, this::restored);
+        undo.addGate(this::beforeUndo);
+        editing = new StrokeEditing(view, status, this::clothNow, this::updateActions, history);
         int ctrl = InputEvent.CTRL_DOWN_MASK;
         wrap = action("Wrap", "<html><b>Wrap (Ctrl+Enter, or W in the 3D view)</b><br>Put the garment on the body: pattern stroke <i>k</i> goes along body stroke <i>k</i>,"
                 + "<br>the rest grows from there. With strokes on the cloth: wrap again with those (Fig. 3).</html>",
@@ -100,11 +108,11 @@ public final class DressingPane extends JPanel {
         delete = action("Delete stroke", "<html><b>Delete stroke (Delete)</b><br>Remove the selected stroke (click a stroke to select it); the others keep their numbers.</html>",
                 null, editing::deleteSelected);
         renumber = action("Renumber", "<html><b>Renumber strokes (Ctrl+R)</b><br>Close the gaps: number the strokes on the body and on the cloth 1, 2, 3...</html>",
-                null, () -> setStrokes(strokes().withRenumbered(), "Strokes renumbered"));
+                null, () -> editing.edit("Renumber strokes", strokes().withRenumbered(), "Strokes renumbered"));
         number = action("Set number\u2026", "<html><b>Set the stroke's number (N)</b><br>Give the selected stroke another number; the strokes between shift by one.</html>",
                 null, editing::askNumber);
         clear = action("Clear strokes", "<html><b>Clear strokes (Shift+Delete)</b><br>Remove every stroke drawn in the 3D view, on the body and on the cloth.</html>",
-                null, () -> setStrokes(StrokeSet.EMPTY, "Strokes cleared"));
+                null, () -> editing.edit("Clear strokes", StrokeSet.EMPTY, "Strokes cleared"));
         relax = new ToggleAction("Relax", "<html><b>Relax (Ctrl+Space)</b><br>Run the cloth relaxation continuously while on (gravity, stretch, bending, collision).</html>",
                 KeyStroke.getKeyStroke(KeyEvent.VK_SPACE, ctrl), this::setRelaxing);
         edgeStrainMap = new ToggleAction("Strain map", "<html><b>Strain map (Ctrl+T)</b><br>Colour each cloth triangle by its largest edge strain |l / l\u2080 \u2212 1|;"
@@ -195,16 +203,44 @@ public final class DressingPane extends JPanel {
     public void setBody(Body loaded, Path file, List<float[]> onBody) {
         cancelWrap();
         relax.setOn(false);
-        body = loaded;
-        bodyFile = file;
-        synchronized (this) {
-            bones = null;
-            bonesBody = null;
+        show(new Scene(loaded, file, null, StrokeSet.ofBody(onBody)));
+    }
+
+    /**
+     * What a wrap or another body replaces, by reference (the garment's own edits restore its state).
+     *
+     * @param body     the body
+     * @param bodyFile its OBJ, or null for the embedded default
+     * @param garment  the garment on it, or null
+     * @param strokes  the strokes of the 3D view
+     */
+    record Scene(Body body, Path bodyFile, Garment garment, StrokeSet strokes) {
+    }
+
+    /** @return the scene now */
+    Scene scene() {
+        return new Scene(body, bodyFile, garment, strokes());
+    }
+
+    /**
+     * Shows a scene without posting an edit (a new body, an undo or redo); relaxation and wraps have
+     * stopped before.
+     *
+     * @param s the scene
+     */
+    void show(Scene s) {
+        garment = s.garment();
+        if (s.body() != body) {
+            body = s.body();
+            bodyFile = s.bodyFile();
+            editing.setBody(body, s.strokes(), laser.isOn(), draw.isOn());
+        } else {
+            editing.show(s.strokes(), null);
         }
-        garment = null;
-        shown.show(null);
+        shown.show(garment);
         status.garment("");
-        editing.setBody(loaded, StrokeSet.ofBody(onBody), laser.isOn(), draw.isOn());
+        if (garment != null) showQuality(garment.quality());
+        updateActions();
     }
 
     private StrokeTool3D.Cloth clothNow() {
@@ -217,13 +253,45 @@ public final class DressingPane extends JPanel {
     }
 
     /**
-     * Replaces the strokes (an edit of them).
+     * Replaces the strokes (an undoable edit of them).
      *
      * @param set     the new strokes
      * @param message what happened, for the status bar, or null
      */
     public void setStrokes(StrokeSet set, String message) {
-        editing.set(set, message);
+        editing.edit("Edit strokes", set, message);
+    }
+
+    /**
+     * Posts one undoable edit of the garment: from {@code before} to the garment as it is now (a drag
+     * or a pin click records a snapshot when it starts and calls this when it ends). Nothing without a
+     * garment, or when nothing changed.
+     *
+     * @param presentationName what the edit did, for the Edit menu ("Drag cloth", "Pin")
+     * @param before           the garment's {@link Garment#snapshot()} before the edit
+     */
+    void recordGarmentChange(String presentationName, Garment.Snapshot before) {
+        if (garment != null && before.model() == garment.model()) history.garment(presentationName, garment, before);
+    }
+
+    /** @return the window's edit history */
+    public EditHistory history() {
+        return history.history();
+    }
+
+    /** Before an undo or redo: none while a wrap runs; a relaxation run ends (and becomes an edit) first. */
+    private String beforeUndo() {
+        if (task != null) return "Wait for the wrap to finish, or cancel it (Esc), before undoing";
+        if (relax.isOn()) relax.setOn(false);
+        return null;
+    }
+
+    /** An undo or redo put a garment back as it was: show it, with its figures and the cloth strokes on it. */
+    private void restored(Garment g) {
+        if (g != garment) return;
+        shown.show(g);
+        editing.show(strokes(), null);
+        showQuality(g.quality());
     }
 
     private void escape() {
@@ -279,7 +347,9 @@ public final class DressingPane extends JPanel {
                 ended();
                 // another body was opened meanwhile: this garment belongs to the old one
                 if (body != b) return;
+                Scene from = scene();
                 dressed(new Garment(r, p, b, bonesFor(b, file), RelaxParams.defaults()), again);
+                history.scene(again ? "Wrap again" : "Wrap", from, scene(), DressingPane.this::show);
             }
 
             @Override
@@ -355,7 +425,7 @@ public final class DressingPane extends JPanel {
         ClothQuality q = g.quality();
         shown.show(g);
         // cloth strokes name triangles of the garment they were drawn on: a new garment drops them
-        setStrokes(strokes().without(Surface.CLOTH), null);
+        editing.show(strokes().without(Surface.CLOTH), null);
         status.show(String.format(Locale.ROOT, "%s in %.2f s: %,d cloth triangles%s", again ? "Wrapped again" : "Wrapped",
                 g.result().millis() / 1000.0, q.triangles(), q.meetsBars() ? ", within the quality bars" : ""));
         showQuality(q);
@@ -393,7 +463,7 @@ public final class DressingPane extends JPanel {
         shown.stopRelaxing();
         if (!on || garment == null) return;
         shown.startRelaxing(garment, () -> {
-            if (strokes().count(Surface.CLOTH) > 0) setStrokes(strokes(), null);
+            if (strokes().count(Surface.CLOTH) > 0) editing.show(strokes(), null);
         }, this::showQuality);
         status.show("Relaxing the garment (Ctrl+Space stops)");
     }

@@ -10,11 +10,13 @@ import dev.kitsuke.cloth.Relaxer;
 import dev.kitsuke.pattern.Pattern;
 import dev.kitsuke.pattern.PatternMesh;
 import dev.kitsuke.wrap.WrapResult;
+import java.util.Arrays;
 
 /**
  * The garment on the body in the window: what a wrap made, the pattern it was made from, and its
  * state as relaxation moves it. The relaxation thread and the event thread share it: every access
- * to the state goes through this object's lock, and readers get copies.
+ * to the state goes through this object's lock, and readers get copies. A {@link Snapshot} copies what
+ * edits change (positions, pins), for undo.
  */
 final class Garment {
     private final WrapResult result;
@@ -102,5 +104,52 @@ final class Garment {
     /** @return the figures measured last */
     synchronized ClothQuality quality() {
         return quality;
+    }
+
+    /**
+     * What an edit of the garment changes, copied: positions, pins, contacts and the figures. Not the
+     * tracked body points, which the relaxation finds again (they follow from the positions). About 14
+     * bytes a vertex.
+     *
+     * @param model   the cloth these arrays index
+     * @param pos     #V*3 positions
+     * @param pinned  #V pins
+     * @param contact #V contacts with the body at the last collision step
+     * @param quality the figures measured last
+     */
+    record Snapshot(ClothModel model, float[] pos, boolean[] pinned, boolean[] contact, ClothQuality quality) {
+        /**
+         * @param o another snapshot
+         * @return whether both hold the same cloth, bit for bit (the figures aside)
+         */
+        boolean sameCloth(Snapshot o) {
+            return o.model == model && Arrays.equals(o.pos, pos) && Arrays.equals(o.pinned, pinned) && Arrays.equals(o.contact, contact);
+        }
+
+        /** @return the bytes its arrays take */
+        long bytes() {
+            return 4L * pos.length + pinned.length + contact.length;
+        }
+    }
+
+    /** @return a copy of what edits change, as it is now */
+    synchronized Snapshot snapshot() {
+        return new Snapshot(model(), state.pos.clone(), state.pinned.clone(), state.contact.clone(), quality);
+    }
+
+    /**
+     * Puts the garment back as a snapshot of it was (undo, redo). The tracked body points are found
+     * again at the next relaxation step.
+     *
+     * @param s a snapshot of this garment
+     * @throws IllegalArgumentException when it is of another cloth
+     */
+    synchronized void restore(Snapshot s) {
+        if (s.model() != model()) throw new IllegalArgumentException("snapshot of another cloth");
+        System.arraycopy(s.pos(), 0, state.pos, 0, state.pos.length);
+        System.arraycopy(s.pinned(), 0, state.pinned, 0, state.pinned.length);
+        System.arraycopy(s.contact(), 0, state.contact, 0, state.contact.length);
+        state.setTracked(false);
+        quality = s.quality();
     }
 }

@@ -25,15 +25,19 @@ final class GarmentView {
     }
 
     private final View3DPanel view;
-    private final RelaxLoop loop = new RelaxLoop();
+    private final RelaxLoop loop;
     private final AtomicBoolean framePending = new AtomicBoolean();
     private volatile Strain strain = Strain.NONE;
     private StrainMap legend;
     private Garment shown;
 
-    /** @param view the 3D view */
-    GarmentView(View3DPanel view) {
+    /**
+     * @param view    the 3D view
+     * @param relaxed told of each relaxation run when it stops (one edit of the garment)
+     */
+    GarmentView(View3DPanel view, RelaxLoop.Recorder relaxed) {
         this.view = view;
+        this.loop = new RelaxLoop(relaxed);
     }
 
     /** @param g the garment to show, or null for none */
@@ -104,9 +108,19 @@ final class GarmentView {
         });
     }
 
-    /** Stops relaxing and waits for the burst under way. */
+    /** Stops relaxing and waits for the burst under way; the run goes to the recorder. */
     void stopRelaxing() {
         loop.stop();
+    }
+
+    /**
+     * @param g  a garment edited while it may be relaxing
+     * @param at a snapshot of it after the edit
+     * @return where its relaxation run so far started (the run goes on from {@code at}), or null when
+     *         it is not relaxing
+     */
+    Garment.Snapshot restartRelaxing(Garment g, Garment.Snapshot at) {
+        return loop.restart(g, at);
     }
 
     /** Colours the cloth by strain when a strain map is on, else by its sides (any thread). */

@@ -12,6 +12,8 @@ import dev.kitsuke.pattern.Pattern;
 import dev.kitsuke.render.PngCapture;
 import dev.kitsuke.render.ViewPreset;
 import dev.kitsuke.ui.editor.PatternEditor;
+import dev.kitsuke.ui.undo.EditHistory;
+import dev.kitsuke.ui.undo.StateEdit;
 import dev.kitsuke.ui.view3d.View3DPanel;
 import java.awt.BorderLayout;
 import java.awt.Dimension;
@@ -43,7 +45,7 @@ import javax.swing.filechooser.FileNameExtensionFilter;
 
 /**
  * Kitsuke's window: the 3D view on the left, the 2D pattern editor on the right, a menu bar, a
- * toolbar and a status bar.
+ * toolbar and a status bar. One {@link EditHistory} holds the edits of both panes (Edit > Undo, Redo).
  */
 public final class MainFrame extends JFrame {
     private static final long serialVersionUID = 1L;
@@ -51,6 +53,7 @@ public final class MainFrame extends JFrame {
     private final View3DPanel view3d;
     private final PatternEditor editor;
     private final StatusBar status = new StatusBar();
+    private final transient EditHistory history = new EditHistory();
     private final JSplitPane split;
     private final transient Action openBody = action("Open body OBJ\u2026", "Load a character's body from a Wavefront OBJ file (metres)",
             KeyStroke.getKeyStroke(KeyEvent.VK_O, InputEvent.CTRL_DOWN_MASK), this::chooseBody);
@@ -64,6 +67,7 @@ public final class MainFrame extends JFrame {
     private final transient Action reset;
     private transient Body body;
     private transient Path bodyFile;
+    private String bodyName;
     private boolean bonesShown;
     private final DressingPane dressing;
     private final transient ToggleAction wireframe = new ToggleAction("Wireframe", "<html><b>Wireframe (Ctrl+W)</b><br>Draw the edges of the body and the cloth</html>",
@@ -85,8 +89,10 @@ public final class MainFrame extends JFrame {
         super("Kitsuke");
         view3d = View3DPanel.open();
         editor = new PatternEditor(pattern);
+        editor.useUndoManager(history);
+        history.addReporter(status::show);
         dressing = new DressingPane(view3d, status, () -> editor.document().pattern(), () -> editor.meshOverlay().edgeLength(),
-                List.of(wireframe, bones));
+                List.of(wireframe, bones), history);
         reset = action("Reset view", "Front view, whole body in view", KeyStroke.getKeyStroke(KeyEvent.VK_0, InputEvent.CTRL_DOWN_MASK),
                 view3d::resetView);
         setDefaultCloseOperation(JFrame.DISPOSE_ON_CLOSE);
@@ -98,6 +104,10 @@ public final class MainFrame extends JFrame {
             }
         });
         setJMenuBar(menus());
+        // the Edit menu's Redo has Ctrl+Shift+Z; Ctrl+Y works from anywhere in the window too
+        getRootPane().getInputMap(javax.swing.JComponent.WHEN_IN_FOCUSED_WINDOW)
+                .put(KeyStroke.getKeyStroke(KeyEvent.VK_Y, InputEvent.CTRL_DOWN_MASK), "redo");
+        getRootPane().getActionMap().put("redo", action("Redo", "Redo", null, history::redoStep));
         split = new JSplitPane(JSplitPane.HORIZONTAL_SPLIT, dressing, editor);
         split.setResizeWeight(0.5);
         split.setContinuousLayout(true);
@@ -154,6 +164,15 @@ public final class MainFrame extends JFrame {
     /** @return the body shown now */
     public Body body() {
         return body;
+    }
+
+    /**
+     * @return the window's edit history (both panes; listeners are told after every edit, undo and redo:
+     *         the window has unsaved changes while {@link EditHistory#lastEdit()} is not the edit it was
+     *         saved after)
+     */
+    public EditHistory history() {
+        return history;
     }
 
     /** @return the status bar */
@@ -214,6 +233,7 @@ public final class MainFrame extends JFrame {
 
     private void showBody(Body loaded, String name, List<String> warnings) {
         body = loaded;
+        bodyName = name;
         setTitle("Kitsuke \u2014 " + name);
         TriMesh mesh = loaded.mesh();
         view3d.setBody(mesh);
@@ -290,11 +310,13 @@ public final class MainFrame extends JFrame {
                 try {
                     Body loaded = get();
                     status.show("Opened " + file);
+                    Opened from = new Opened(bodyName, dressing.scene());
                     bodyFile = file;
                     showBody(loaded, file.getFileName().toString(), warnings);
                     setBonesShown(bonesShown);
                     // strokes drawn on the old body do not lie on the new one
                     dressing.setBody(loaded, file, List.of());
+                    history.addEdit(new StateEdit<>("Open body " + file.getFileName(), from, new Opened(bodyName, dressing.scene()), MainFrame.this::show));
                 } catch (ExecutionException e) {
                     Throwable cause = e.getCause();
                     String line = cause instanceof BadInputException ? cause.getMessage()
@@ -308,6 +330,18 @@ public final class MainFrame extends JFrame {
         };
         worker.execute();
         return worker;
+    }
+
+    /** A body shown with its name, and the scene on it. */
+    private record Opened(String name, DressingPane.Scene scene) {
+    }
+
+    /** Shows a body and its scene again (undo, redo of opening a body). */
+    private void show(Opened o) {
+        bodyFile = o.scene().bodyFile();
+        showBody(o.scene().body(), o.name(), List.of());
+        setBonesShown(bonesShown);
+        dressing.show(o.scene());
     }
 
     private Action viewAction(String name, ViewPreset preset, int key) {

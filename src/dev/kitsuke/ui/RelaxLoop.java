@@ -5,7 +5,9 @@ import dev.kitsuke.cloth.ClothQuality;
 /**
  * Relaxes the garment continuously on a background thread while it is on (the Relax toggle):
  * bursts of a few iterations, each followed by the positions for the view, at most about 30 bursts a
- * second, and the quality figures about twice a second (they cost more than a burst).
+ * second, and the quality figures about twice a second (they cost more than a burst). A run, from
+ * start to stop, is one edit of the garment: the loop keeps a snapshot of where it started and hands
+ * it to its {@link Recorder} when it stops.
  */
 final class RelaxLoop {
     /** Iterations per burst. */
@@ -22,8 +24,25 @@ final class RelaxLoop {
         void measured(ClothQuality q);
     }
 
+    /** Hears of every run that ended (event thread). */
+    interface Recorder {
+        /**
+         * @param garment the garment relaxed
+         * @param from    a snapshot of it where the run started (or was last {@link #restart restarted})
+         */
+        void ran(Garment garment, Garment.Snapshot from);
+    }
+
+    private final Recorder recorder;
     private volatile boolean running;
     private Thread thread;
+    private Garment relaxing;
+    private Garment.Snapshot from;
+
+    /** @param recorder told of each run when it stops */
+    RelaxLoop(Recorder recorder) {
+        this.recorder = recorder;
+    }
 
     /**
      * Starts relaxing (stops a loop that runs).
@@ -33,13 +52,15 @@ final class RelaxLoop {
      */
     void start(Garment garment, Sink sink) {
         stop();
+        relaxing = garment;
+        from = garment.snapshot();
         running = true;
         thread = new Thread(() -> loop(garment, sink), "kitsuke-relax");
         thread.setDaemon(true);
         thread.start();
     }
 
-    /** Stops relaxing and waits for the burst under way to end. */
+    /** Stops relaxing, waits for the burst under way to end, and tells the recorder of the run. */
     void stop() {
         running = false;
         Thread t = thread;
@@ -50,6 +71,26 @@ final class RelaxLoop {
         } catch (InterruptedException e) {
             Thread.currentThread().interrupt();
         }
+        Garment g = relaxing;
+        Garment.Snapshot start = from;
+        relaxing = null;
+        from = null;
+        recorder.ran(g, start);
+    }
+
+    /**
+     * Lets another edit of the garment in while it relaxes: the run so far ends where that edit began,
+     * and the run goes on from where it ended.
+     *
+     * @param garment the garment edited
+     * @param at      a snapshot of it after the edit, where the run goes on from
+     * @return the snapshot of where the run so far started, or null when this garment is not relaxing
+     */
+    Garment.Snapshot restart(Garment garment, Garment.Snapshot at) {
+        if (thread == null || relaxing != garment) return null;
+        Garment.Snapshot start = from;
+        from = at;
+        return start;
     }
 
     /** @return whether it is relaxing */

@@ -15,7 +15,8 @@ import javax.swing.JOptionPane;
 /**
  * The strokes of the 3D view and the edits on them: drawing (with the {@link StrokeTool3D}),
  * selecting by a click near a stroke, deleting, giving a stroke another number, renumbering. Each
- * edit replaces the {@link StrokeSet}, redraws the overlay and says what happened in the status bar.
+ * edit replaces the {@link StrokeSet}, redraws the overlay, says what happened in the status bar and
+ * posts an undoable edit (the sets before and after; the set is immutable).
  */
 final class StrokeEditing {
     /** How near a click must fall to a stroke's line to select it, pixels. */
@@ -25,6 +26,7 @@ final class StrokeEditing {
     private final StatusBar status;
     private final Supplier<StrokeTool3D.Cloth> cloth;
     private final Runnable changed;
+    private final DressingHistory history;
     private StrokeLayer layer;
     private StrokeTool3D tool;
 
@@ -33,12 +35,14 @@ final class StrokeEditing {
      * @param status  the status bar
      * @param cloth   the garment now, or null when there is none
      * @param changed run after every change of the strokes or the selection
+     * @param history where the edits go
      */
-    StrokeEditing(View3DPanel view, StatusBar status, Supplier<StrokeTool3D.Cloth> cloth, Runnable changed) {
+    StrokeEditing(View3DPanel view, StatusBar status, Supplier<StrokeTool3D.Cloth> cloth, Runnable changed, DressingHistory history) {
         this.view = view;
         this.status = status;
         this.cloth = cloth;
         this.changed = changed;
+        this.history = history;
     }
 
     /**
@@ -66,7 +70,7 @@ final class StrokeEditing {
         });
         tool.setLaser(laser);
         view.setTool(drawing ? tool : null);
-        set(set, null);
+        show(set, null);
     }
 
     /** @return the strokes */
@@ -80,10 +84,25 @@ final class StrokeEditing {
     }
 
     /**
+     * Replaces the strokes as an undoable edit (none when they are the same).
+     *
+     * @param name    what the edit does, for the Edit menu ("Delete stroke")
      * @param set     the new strokes
      * @param message what happened, or null
      */
-    void set(StrokeSet set, String message) {
+    void edit(String name, StrokeSet set, String message) {
+        StrokeSet before = strokes();
+        show(set, message);
+        history.strokes(name, before, set, s -> show(s, null));
+    }
+
+    /**
+     * Shows strokes without an edit (a new body, an undo, cloth strokes following the cloth).
+     *
+     * @param set     the strokes
+     * @param message what happened, or null
+     */
+    void show(StrokeSet set, String message) {
         StrokeTool3D.Cloth c = cloth.get();
         layer.set(set, c == null ? null : c.pos(), c == null ? null : c.tri());
         showOverlay();
@@ -125,7 +144,7 @@ final class StrokeEditing {
         if (onCloth) {
             s = s.withClothStroke(front, rays.clothTri(), rays.clothBary());
             int k = s.nextNumber(Surface.CLOTH) - 1;
-            set(s, "Cloth stroke " + k + " drawn: pair it with body stroke " + k + " and press Wrap again");
+            edit("Draw cloth stroke", s, "Cloth stroke " + k + " drawn: pair it with body stroke " + k + " and press Wrap again");
             return;
         }
         s = s.withBodyStroke(front);
@@ -134,7 +153,7 @@ final class StrokeEditing {
             s = s.withBodyStroke(back);
             what = "Laser strokes " + (s.nextNumber(Surface.BODY) - 2) + " (front) and " + (s.nextNumber(Surface.BODY) - 1) + " (back)";
         }
-        set(s, what + " drawn");
+        edit(back != null && back.length >= 6 ? "Draw laser strokes" : "Draw stroke", s, what + " drawn");
     }
 
     /**
@@ -165,7 +184,7 @@ final class StrokeEditing {
         }
         String what = name(strokes().strokes().get(i));
         layer.select(-1);
-        set(strokes().withRemoved(i), what + " deleted (Ctrl+R renumbers)");
+        edit("Delete stroke", strokes().withRemoved(i), what + " deleted (Ctrl+R renumbers)");
     }
 
     /** Asks for a new number for the selected stroke. */
@@ -180,7 +199,7 @@ final class StrokeEditing {
         String answer = JOptionPane.showInputDialog(view, "Number for this stroke (1 to " + n + "):", s.order());
         if (answer == null) return;
         try {
-            set(strokes().withNumber(i, Integer.parseInt(answer.trim())), name(s) + " is now number " + answer.trim());
+            edit("Set stroke number", strokes().withNumber(i, Integer.parseInt(answer.trim())), name(s) + " is now number " + answer.trim());
         } catch (IllegalArgumentException e) {
             status.error("Stroke number: " + (e instanceof NumberFormatException ? "'" + answer.trim() + "' is not a whole number" : e.getMessage()));
         }

@@ -3,6 +3,7 @@ package dev.kitsuke.ui.editor;
 import dev.kitsuke.pattern.Pattern;
 import dev.kitsuke.pattern.PatternMesher;
 import dev.kitsuke.pattern.Piece;
+import dev.kitsuke.ui.undo.EditHistory;
 import java.awt.BorderLayout;
 import java.awt.event.ActionEvent;
 import java.awt.event.InputEvent;
@@ -35,13 +36,14 @@ import javax.swing.JToolBar;
 import javax.swing.KeyStroke;
 import javax.swing.SpinnerNumberModel;
 import javax.swing.UIManager;
-import javax.swing.undo.UndoManager;
+import javax.swing.event.ChangeListener;
 
 /**
  * The 2D pattern editor (the right pane): a tool bar of gestures and commands, the {@link PatternCanvas}
  * with the pattern drawn on it, and a status bar. Implements the {@link EditorContext} its tools edit.
- * Edits go through a {@link PatternDocument}; its edit stream feeds an {@link UndoManager}, the editor's
- * own unless {@link #useUndoManager} shares another.
+ * Edits go through a {@link PatternDocument}; its edit stream feeds an {@link EditHistory}, the editor's
+ * own unless {@link #useUndoManager} shares the window's. Undo and Redo (its tool bar and Edit menu)
+ * follow that history, whichever pane made the edit.
  */
 public final class PatternEditor extends JPanel implements EditorContext {
     private static final long serialVersionUID = 1L;
@@ -55,7 +57,8 @@ public final class PatternEditor extends JPanel implements EditorContext {
     private final Map<String, JToggleButton> toolButtons = new LinkedHashMap<>();
     private final JLabel message = new JLabel(" ");
     private final JLabel where = new JLabel(" ");
-    private transient UndoManager undo = new UndoManager();
+    private transient EditHistory undo = new EditHistory();
+    private final transient ChangeListener historyChanged = e -> updateUndoActions();
     private transient Selection selection = Selection.NONE;
     private transient Pattern preview;
     private final Action undoAction, redoAction;
@@ -70,6 +73,7 @@ public final class PatternEditor extends JPanel implements EditorContext {
         mesh = new MeshOverlay(this::status, canvas::repaint);
         document.addUndoableEditListener(e -> undo.addEdit(e.getEdit()));
         document.addChangeListener(this::changed);
+        undo.addChangeListener(historyChanged);
         canvas.addLayer(new PatternLayer(this, mesh));
 
         for (PatternTool t : List.of(new SelectTool(this), new PointTool(this), new DrawPieceTool(this), new RotateTool(this),
@@ -358,46 +362,38 @@ public final class PatternEditor extends JPanel implements EditorContext {
     }
 
     /**
-     * Shares another undo manager (for example one over the whole window): from now on edits go to it
-     * and Undo/Redo use it.
+     * Shares another edit history (the window's): from now on edits go to it, and Undo/Redo use it and
+     * show its next steps.
      *
-     * @param shared the manager
+     * @param shared the history
      */
-    public void useUndoManager(UndoManager shared) {
+    public void useUndoManager(EditHistory shared) {
+        undo.removeChangeListener(historyChanged);
         undo = shared;
+        shared.addChangeListener(historyChanged);
         updateUndoActions();
     }
 
-    /** @return the undo manager in use */
-    public UndoManager undoManager() {
+    /** @return the edit history in use */
+    public EditHistory undoManager() {
         return undo;
     }
 
-    /** Undoes the last edit, if any. */
+    /** Undoes the last edit, if any (of either pane, with a shared history). */
     public void undo() {
-        if (!undo.canUndo()) {
-            status("Nothing to undo");
-            return;
-        }
-        String what = undo.getUndoPresentationName();
-        undo.undo();
-        status(what);
+        status(undo.undoStep());
     }
 
     /** Redoes the last undone edit, if any. */
     public void redo() {
-        if (!undo.canRedo()) {
-            status("Nothing to redo");
-            return;
-        }
-        String what = undo.getRedoPresentationName();
-        undo.redo();
-        status(what);
+        status(undo.redoStep());
     }
 
     private void updateUndoActions() {
         undoAction.setEnabled(undo.canUndo());
         redoAction.setEnabled(undo.canRedo());
+        undoAction.putValue(Action.NAME, undo.getUndoPresentationName());
+        redoAction.putValue(Action.NAME, undo.getRedoPresentationName());
     }
 
     /**

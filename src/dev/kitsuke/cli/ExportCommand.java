@@ -1,0 +1,137 @@
+package dev.kitsuke.cli;
+
+import dev.kitsuke.export.ExportScene;
+import dev.kitsuke.export.ExportTarget;
+import dev.kitsuke.export.GarmentSurface;
+import dev.kitsuke.export.GltfExporter;
+import dev.kitsuke.export.ImageSize;
+import dev.kitsuke.export.ObjExporter;
+import dev.kitsuke.io.BadInputException;
+import dev.kitsuke.pattern.io.SvgPatternWriter;
+import dev.kitsuke.render.Camera;
+import dev.kitsuke.render.GlUnavailableException;
+import dev.kitsuke.render.PngCapture;
+import dev.kitsuke.render.Renderer;
+import dev.kitsuke.render.ViewPreset;
+import dev.kitsuke.scenario.ScenarioInputs;
+import dev.kitsuke.scenario.ScenarioOutputs;
+import dev.kitsuke.scenario.ScenarioReader;
+import dev.kitsuke.scenario.ScenarioRunner;
+import dev.kitsuke.scenario.StepRunner;
+import dev.kitsuke.wrap.WrapListener;
+import dev.kitsuke.wrap.WrapResult;
+import java.io.IOException;
+import java.io.PrintWriter;
+import java.nio.file.Path;
+import java.util.Locale;
+import java.util.concurrent.Callable;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Model.CommandSpec;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+import picocli.CommandLine.Spec;
+
+/**
+ * {@code kitsuke export INPUT --obj F | --glb F | --png F [--size WxH] | --svg F}: writes the garment as
+ * OBJ + MTL, body and garment as glTF binary, a picture of body and garment, or the pattern as SVG; any
+ * of them together. INPUT is a scenario ({@code .json}), wrapped first with its steps as {@code kitsuke
+ * wrap} does. Every argument is checked, and the wrap done, before anything is written; each file is
+ * written atomically.
+ */
+@Command(name = "export", mixinStandardHelpOptions = true,
+        description = "Export a dressed scene: garment OBJ + MTL, body and garment glTF (.glb), a PNG, the pattern SVG.")
+public final class ExportCommand implements Callable<Integer> {
+    @Parameters(paramLabel = "INPUT", description = "a scenario (.json, format version 1), wrapped first")
+    Path input;
+
+    @Option(names = "--obj", paramLabel = "FILE.obj", description = "the garment, with FILE.mtl beside it (vt: pattern coordinates, metres)")
+    Path obj;
+
+    @Option(names = "--glb", paramLabel = "FILE.glb", description = "body and garment as glTF 2.0 binary (metres)")
+    Path glb;
+
+    @Option(names = "--png", paramLabel = "FILE.png", description = "a picture of body and garment (no display needed)")
+    Path png;
+
+    @Option(names = "--size", defaultValue = "800x1000", paramLabel = "WxH", description = "the picture's size in pixels (default: ${DEFAULT-VALUE})")
+    String size;
+
+    @Option(names = "--view", defaultValue = "front", paramLabel = "front|back|side",
+            converter = RenderCommand.ViewConverter.class, description = "where the picture looks from (default: ${DEFAULT-VALUE})")
+    ViewPreset view;
+
+    @Option(names = "--svg", paramLabel = "FILE.svg", description = "the pattern, laid out as in the editor (millimetres)")
+    Path svg;
+
+    @Spec
+    CommandSpec spec;
+
+    @Override
+    public Integer call() throws IOException {
+        if (obj == null && glb == null && png == null && svg == null) {
+            throw new BadInputException("export", "nothing to write: give --obj, --glb, --png or --svg");
+        }
+        if (obj != null) ExportTarget.check(obj, ".obj", "--obj");
+        if (glb != null) ExportTarget.check(glb, ".glb", "--glb");
+        if (png != null) ExportTarget.check(png, ".png", "--png");
+        if (svg != null) ExportTarget.check(svg, ".svg", "--svg");
+        ImageSize pixels = ImageSize.parse(size, "--size");
+        PrintWriter err = spec.commandLine().getErr();
+        Renderer renderer = null;
+        String name = input.getFileName() == null ? "" : input.getFileName().toString().toLowerCase(Locale.ROOT);
+        if (!name.endsWith(".json")) throw new BadInputException(input.toString(), "not a scenario (.json)");
+        ScenarioInputs inputs = ScenarioRunner.load(ScenarioReader.read(input));
+        if (png != null) {
+            try {
+                renderer = Renderer.open();
+            } catch (GlUnavailableException e) {
+                err.println("kitsuke export: no OpenGL for --png: " + e.getMessage());
+                return RenderCommand.EXIT_NO_GL;
+            }
+        }
+        PrintWriter out = spec.commandLine().getOut();
+        try (Renderer r = renderer) {
+            ExportScene scene = dress(inputs);
+            if (scene == null) {
+                err.println("kitsuke export: the wrap left vertices that are not finite; nothing written");
+                return WrapCommand.EXIT_SOLVER_FAULT;
+            }
+            if (obj != null) {
+                if (scene.garment() == null) throw new BadInputException("--obj", "there is no garment to export");
+                Path mtl = ObjExporter.write(scene.garment(), obj, scene.bodyUnit());
+                out.println(String.format(Locale.ROOT, "%s (+ %s): %d vertices, %d triangles", obj, mtl.getFileName(),
+                        scene.garment().vertexCount(), scene.garment().triangleCount()));
+            }
+            if (glb != null) {
+                GltfExporter.write(scene.body(), scene.garment(), glb);
+                out.println(glb + ": body" + (scene.garment() != null ? " and garment" : ""));
+            }
+            if (r != null) {
+                r.setBody(scene.body());
+                if (scene.garment() != null) r.setCloth(scene.garment().tri(), scene.garment().pos());
+                Camera camera = new Camera();
+                camera.frame(scene.body().bounds(new float[6]));
+                camera.preset(view);
+                PngCapture.write(r.renderImage(camera, pixels.width(), pixels.height()), png);
+                out.println(png + ": " + pixels + ", " + view.name().toLowerCase(Locale.ROOT));
+            }
+            if (svg != null) {
+                SvgPatternWriter.write(scene.pattern(), svg);
+                out.println(svg + ": " + scene.pattern().pieces().size() + " pieces");
+            }
+        } catch (IOException e) {
+            throw new BadInputException("export", "cannot write (" + e.getClass().getSimpleName() + ": " + e.getMessage() + ")");
+        }
+        return 0;
+    }
+
+    /** Dresses the scenario's body (its wrap, then its steps); null when that left positions that are not finite. */
+    private ExportScene dress(ScenarioInputs inputs) {
+        WrapResult result = ScenarioRunner.wrap(inputs, WrapListener.NONE);
+        StepRunner.run(inputs, result);
+        if (ScenarioOutputs.nonFinite(result.state().pos) > 0) return null;
+        for (String w : inputs.warnings()) spec.commandLine().getErr().println("warning: " + w);
+        GarmentSurface g = GarmentSurface.of(result.mesh(), result.model().tri, result.state().pos, inputs.request().pattern());
+        return new ExportScene(inputs.body().mesh(), inputs.bodyUnit(), g, inputs.request().pattern());
+    }
+}

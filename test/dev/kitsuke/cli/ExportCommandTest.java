@@ -1,0 +1,135 @@
+package dev.kitsuke.cli;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import de.javagl.jgltf.model.GltfModel;
+import de.javagl.jgltf.model.MeshModel;
+import de.javagl.jgltf.model.io.GltfModelReader;
+import dev.kitsuke.mesh.ObjFile;
+import dev.kitsuke.mesh.ObjReader;
+import dev.kitsuke.pattern.io.PatternFiles;
+import dev.kitsuke.render.Palette;
+import java.awt.image.BufferedImage;
+import java.io.IOException;
+import java.io.PrintWriter;
+import java.io.StringWriter;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.stream.Stream;
+import javax.imageio.ImageIO;
+import org.junit.jupiter.api.Assumptions;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.CsvSource;
+
+/**
+ * {@code kitsuke export}, run in-process on a small scenario (one panel down the default body's front):
+ * every format at once, read back; bad arguments refused with status 2, one line, nothing written.
+ */
+class ExportCommandTest {
+    private static final Path BODY = Path.of(System.getProperty("user.dir")).resolve("models/makehuman-default-apose.obj");
+
+    @TempDir
+    Path dir;
+    private final StringWriter out = new StringWriter();
+    private final StringWriter err = new StringWriter();
+
+    private int run(String... args) {
+        return Main.run(args, new PrintWriter(out, true), new PrintWriter(err, true));
+    }
+
+    private Path scenario() throws IOException {
+        Files.writeString(dir.resolve("panel.svg"), "<svg xmlns='http://www.w3.org/2000/svg' width='400mm' height='600mm' "
+                + "viewBox='0 0 400 600'><path id='panel' d='M 0 0 L 400 0 L 400 600 L 0 600 Z'/></svg>");
+        return Files.writeString(dir.resolve("s.json"), ("{ 'body': '" + BODY + "', 'pattern': 'panel.svg', 'edgeLength': 0.025, "
+                + "'relaxIterations': 30, 'strokes': [ { 'piece': 'panel', 'pattern': [[200, 100], [200, 500]], "
+                + "'body': [[0, 1.30, 0.08], [0, 1.16, 0.124], [0, 1.00, 0.116], [0, 0.92, 0.117]] } ] }").replace('\'', '"'));
+    }
+
+    private String[] listing() throws IOException {
+        try (Stream<Path> s = Files.list(dir)) {
+            return s.map(f -> f.getFileName().toString()).sorted().toArray(String[]::new);
+        }
+    }
+
+    @Test
+    void writesEveryFormatFromAScenario() throws IOException {
+        Path s = scenario();
+        Path outDir = dir.resolve("out");
+        int status = run("export", s.toString(), "--obj", outDir.resolve("g.obj").toString(), "--glb", outDir.resolve("g.glb").toString(),
+                "--svg", outDir.resolve("p.svg").toString(), "--png", outDir.resolve("v.png").toString(), "--size", "160x200");
+        Assumptions.assumeTrue(status != RenderCommand.EXIT_NO_GL, "no OpenGL");
+        assertThat(status).as(err.toString()).isZero();
+        assertThat(out.toString().lines()).hasSize(4);
+
+        ObjFile obj = ObjReader.read(outDir.resolve("g.obj"));
+        assertThat(obj.cornerUv()).isNotNull();
+        assertThat(Files.readString(outDir.resolve("g.obj"))).contains("mtllib g.mtl");
+        assertThat(Files.readString(outDir.resolve("g.mtl"))).contains("map_Kd fabric.png");
+        // the panel hangs on the chest, about 60 cm tall (metres: the body file is in metres)
+        float[] b = obj.mesh().bounds(new float[6]);
+        assertThat(b[4] - b[1]).isBetween(0.40f, 0.75f);
+
+        GltfModel glb = new GltfModelReader().read(outDir.resolve("g.glb"));
+        assertThat(glb.getMeshModels()).extracting(MeshModel::getName).containsExactly("body", "garment");
+        // a single piece has no seams: one glTF vertex per cloth vertex
+        assertThat(glb.getMeshModels().get(1).getMeshPrimitiveModels().get(0).getAttributes().get("POSITION").getCount())
+                .isEqualTo(obj.mesh().vertexCount());
+
+        assertThat(PatternFiles.read(outDir.resolve("p.svg")).pieces()).hasSize(1);
+
+        BufferedImage png = ImageIO.read(outDir.resolve("v.png").toFile());
+        assertThat(png.getWidth()).isEqualTo(160);
+        assertThat(png.getHeight()).isEqualTo(200);
+        int cloth = 0, other = 0;
+        for (int y = 0; y < png.getHeight(); y++) {
+            for (int x = 0; x < png.getWidth(); x++) {
+                int rgb = png.getRGB(x, y) & 0xFFFFFF;
+                if (rgb == Palette.BACKGROUND_3D) continue;
+                other++;
+                // blue-dominant pixels: the cloth's front
+                if ((rgb & 0xFF) > ((rgb >> 16) & 0xFF) + 30) cloth++;
+            }
+        }
+        assertThat(other).isGreaterThan(160 * 200 / 20);
+        assertThat(cloth).isGreaterThan(50);
+    }
+
+    @ParameterizedTest
+    @CsvSource(delimiter = ';', value = {
+        "; export: nothing to write",
+        "--obj|OUT/g.png; --obj: ",
+        "--glb|OUT/g.obj; --glb: ",
+        "--png|OUT/v.png|--size|10x10; --size: each side must be 16..8192 pixels",
+        "--png|OUT/v.png|--size|big; --size: expected WIDTHxHEIGHT",
+        "--svg|OUT; --svg: ",
+        "--png|OUT/v.png|--view|top; top",
+    })
+    void refusesBadArgumentsWithOneLineAndWritesNothing(String args, String message) throws IOException {
+        Path s = scenario();
+        Files.createDirectory(dir.resolve("OUT.svg"));
+        String[] extra = args == null ? new String[0] : args.replace("OUT", dir.resolve("OUT").toString()).split("\\|");
+        String[] all = new String[extra.length + 2];
+        all[0] = "export";
+        all[1] = s.toString();
+        System.arraycopy(extra, 0, all, 2, extra.length);
+        if (args != null && args.startsWith("--svg")) all[3] = dir.resolve("OUT.svg").toString();
+        String[] before = listing();
+        assertThat(run(all)).isEqualTo(Main.EXIT_BAD_INPUT);
+        assertThat(err.toString()).contains(message.strip()).hasLineCount(1);
+        assertThat(listing()).containsExactly(before);
+    }
+
+    @Test
+    void refusesInputsThatAreNotScenarios() throws IOException {
+        Path s = scenario();
+        assertThat(run("export", dir.resolve("missing.json").toString(), "--glb", dir.resolve("a.glb").toString())).isEqualTo(Main.EXIT_BAD_INPUT);
+        assertThat(err.toString()).hasLineCount(1).contains("missing.json");
+        err.getBuffer().setLength(0);
+        assertThat(run("export", dir.resolve("panel.svg").toString(), "--glb", dir.resolve("a.glb").toString())).isEqualTo(Main.EXIT_BAD_INPUT);
+        assertThat(err.toString()).hasLineCount(1).contains("panel.svg");
+        assertThat(Files.exists(dir.resolve("a.glb"))).isFalse();
+        assertThat(s).exists();
+    }
+}

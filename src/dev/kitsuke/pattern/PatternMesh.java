@@ -37,6 +37,40 @@ public final class PatternMesh {
         this.edgeLength = edgeLength;
     }
 
+    /**
+     * A meshed pattern from its arrays, as a project file stores them (not copied).
+     *
+     * @param tri         #F*3 vertex indices
+     * @param cornerUv    #F*6 rest (u, v) per corner, metres
+     * @param triPiece    #F piece index, grouped by piece in piece order
+     * @param vertexUv    #V*2 rest coordinates
+     * @param vertexPiece #V the first piece of each vertex
+     * @param layoutPos   #V*3 layout positions
+     * @param pieceCount  the number of pieces
+     * @param edgeLength  the target edge length it was made with, metres
+     * @return the mesh
+     * @throws IllegalArgumentException when the shapes disagree, an index is out of range or the
+     *                                  triangles are not grouped by piece
+     */
+    public static PatternMesh of(int[] tri, float[] cornerUv, int[] triPiece, float[] vertexUv, int[] vertexPiece, float[] layoutPos,
+                                 int pieceCount, double edgeLength) {
+        int nf = triPiece.length, nv = vertexPiece.length;
+        if (tri.length != 3 * nf || cornerUv.length != 6 * nf) throw new IllegalArgumentException("tri and cornerUv must hold 3 and 6 values per triangle");
+        if (vertexUv.length != 2 * nv || layoutPos.length != 3 * nv) throw new IllegalArgumentException("vertexUv and layoutPos must hold 2 and 3 values per vertex");
+        for (int v : tri) if (v < 0 || v >= nv) throw new IllegalArgumentException("vertex index " + v + " out of range 0.." + (nv - 1));
+        for (int p : vertexPiece) if (p < 0 || p >= pieceCount) throw new IllegalArgumentException("vertex piece " + p + " out of range");
+        int[] start = new int[pieceCount + 1];
+        for (int f = 0; f < nf; f++) {
+            int p = triPiece[f];
+            if (p < 0 || p >= pieceCount) throw new IllegalArgumentException("triangle piece " + p + " out of range");
+            if (f > 0 && p < triPiece[f - 1]) throw new IllegalArgumentException("triangles are not grouped by piece at triangle " + f);
+            start[p + 1]++;
+        }
+        for (int i = 0; i < pieceCount; i++) start[i + 1] += start[i];
+        if (!(edgeLength > 0)) throw new IllegalArgumentException("edge length must be positive");
+        return new PatternMesh(tri, cornerUv, triPiece, vertexUv, vertexPiece, layoutPos, start, edgeLength);
+    }
+
     /** @return #V, welded vertices */
     public int vertexCount() { return vertexPiece.length; }
     /** @return #F */

@@ -29,8 +29,8 @@ import java.util.Locale;
  * <li>Bones: {@code auto} takes the sidecar {@code <name>.bones.json} beside the body when there is one,
  *     else fits bones to the body (none, with a warning, when it does not look like a standing humanoid);
  *     a named file is read as a sidecar (metres, body file frame).</li>
- * <li>Pattern: {@code .svg} (FreeSewing included) or GarmentCode {@code *_specification.json}. Project
- *     files ({@code .kitsuke}) are refused for now.</li>
+ * <li>Pattern: {@code .svg} (FreeSewing included), GarmentCode {@code *_specification.json}, or a
+ *     project file ({@code .kitsuke}: its pattern, in editor layout coordinates, metres).</li>
  * <li>Stroke k (1-based, {@code strokes[k-1]}): its piece by {@link PieceResolver}; its pattern points
  *     from the file's coordinates into the piece frame ({@link ImportedPattern#toPiece}); its body points
  *     from the body file's units to metres.</li>
@@ -50,12 +50,9 @@ public final class ScenarioRunner {
     public static ScenarioInputs load(Scenario s) {
         String name = s.file().toString();
         String patternName = s.pattern().getFileName().toString().toLowerCase(Locale.ROOT);
-        if (patternName.endsWith(".kitsuke")) {
-            throw new BadInputException(name + ": pattern", "project files (.kitsuke) cannot be wrapped headless yet: "
-                    + "give an .svg or a GarmentCode *_specification.json");
-        }
-        if (!patternName.endsWith(".svg") && !patternName.endsWith(".json")) {
-            throw new BadInputException(name + ": pattern", "'" + s.pattern().getFileName() + "' is not an .svg or a GarmentCode *_specification.json");
+        if (!patternName.endsWith(".svg") && !patternName.endsWith(".json") && !patternName.endsWith(".kitsuke")) {
+            throw new BadInputException(name + ": pattern", "'" + s.pattern().getFileName()
+                    + "' is not an .svg, a GarmentCode *_specification.json or a project (.kitsuke)");
         }
         List<String> warnings = new ArrayList<>();
         LengthUnit unit = LengthUnit.parse(s.bodyUnits(), name + ": bodyUnits");

@@ -36,6 +36,16 @@ public final class StrokeSet {
         return new StrokeSet(s);
     }
 
+    /**
+     * A set of strokes as they were, numbers and gaps included (a saved project's).
+     *
+     * @param strokes the strokes in drawing order
+     * @return the set
+     */
+    public static StrokeSet of(List<SurfaceStroke> strokes) {
+        return new StrokeSet(strokes);
+    }
+
     /** @return the strokes in drawing order (unmodifiable) */
     public List<SurfaceStroke> strokes() {
         return strokes;

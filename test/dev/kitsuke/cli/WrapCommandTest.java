@@ -187,11 +187,14 @@ class WrapCommandTest {
     }
 
     @Test
-    void projectFilesAndOtherPatternKindsAreRefusedClearly() throws IOException {
+    void aMissingProjectAndOtherPatternKindsAreRefusedClearly() throws IOException {
         Path s = Files.writeString(dir.resolve("s.json"), "{ \"body\": \"" + BODY + "\", \"pattern\": \"shirt.kitsuke\" }");
         assertThat(run("wrap", s.toString(), "--out", dir.resolve("o").toString())).isEqualTo(2);
-        assertThat(err.toString().strip()).isEqualTo(s + ": pattern: project files (.kitsuke) cannot be wrapped headless yet: "
-                + "give an .svg or a GarmentCode *_specification.json");
+        assertThat(err.toString().strip()).isEqualTo(dir.resolve("shirt.kitsuke") + ": no such file");
+        Path t = Files.writeString(dir.resolve("t.json"), "{ \"body\": \"" + BODY + "\", \"pattern\": \"shirt.dxf\" }");
+        err.getBuffer().setLength(0);
+        assertThat(run("wrap", t.toString(), "--out", dir.resolve("o").toString())).isEqualTo(2);
+        assertThat(err.toString().strip()).isEqualTo(t + ": pattern: 'shirt.dxf' is not an .svg, a GarmentCode *_specification.json or a project (.kitsuke)");
         assertThat(dir.resolve("o")).doesNotExist();
     }
 

@@ -70,6 +70,7 @@ public final class MainFrame extends JFrame {
     private String bodyName;
     private boolean bonesShown;
     private final DressingPane dressing;
+    private final transient ExportActions exports;
     private final transient ToggleAction wireframe = new ToggleAction("Wireframe", "<html><b>Wireframe (Ctrl+W)</b><br>Draw the edges of the body and the cloth</html>",
             KeyStroke.getKeyStroke(KeyEvent.VK_W, InputEvent.CTRL_DOWN_MASK), this::setWireframe);
     private final transient ToggleAction bones = new ToggleAction("Bones", "<html><b>Bones (Ctrl+B)</b><br>Show the capsule bones that keep cloth out of thin body parts</html>",
@@ -93,6 +94,7 @@ public final class MainFrame extends JFrame {
         history.addReporter(status::show);
         dressing = new DressingPane(view3d, status, () -> editor.document().pattern(), () -> editor.meshOverlay().edgeLength(),
                 List.of(wireframe, bones), history);
+        exports = new ExportActions(this, dressing, () -> editor.document().pattern(), status);
         reset = action("Reset view", "Front view, whole body in view", KeyStroke.getKeyStroke(KeyEvent.VK_0, InputEvent.CTRL_DOWN_MASK),
                 view3d::resetView);
         setDefaultCloseOperation(JFrame.DISPOSE_ON_CLOSE);
@@ -175,6 +177,11 @@ public final class MainFrame extends JFrame {
         return history;
     }
 
+    /** @return File &gt; Export's actions */
+    ExportActions exports() {
+        return exports;
+    }
+
     /** @return the status bar */
     public StatusBar status() {
         return status;
@@ -191,6 +198,7 @@ public final class MainFrame extends JFrame {
         file.setMnemonic(KeyEvent.VK_F);
         file.add(openBody);
         file.add(saveView);
+        file.add(exports.menu());
         file.addSeparator();
         file.add(quit);
         JMenu view = new JMenu("View");

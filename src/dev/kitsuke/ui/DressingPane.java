@@ -1,7 +1,10 @@
 package dev.kitsuke.ui;
 
+import static dev.kitsuke.ui.PaneControls.bind;
+import static dev.kitsuke.ui.PaneControls.button;
+import static dev.kitsuke.ui.PaneControls.toggleButton;
+
 import dev.kitsuke.body.Body;
-import dev.kitsuke.body.BoneSet;
 import dev.kitsuke.cloth.ClothQuality;
 import dev.kitsuke.cloth.RelaxParams;
 import dev.kitsuke.io.BadInputException;
@@ -16,7 +19,6 @@ import dev.kitsuke.wrap.SurfaceStroke.Surface;
 import dev.kitsuke.wrap.WrapRequest;
 import dev.kitsuke.wrap.WrapResult;
 import java.awt.BorderLayout;
-import java.awt.event.ActionEvent;
 import java.awt.event.InputEvent;
 import java.awt.event.KeyEvent;
 import java.nio.file.Path;
@@ -25,13 +27,9 @@ import java.util.List;
 import java.util.Locale;
 import java.util.function.DoubleSupplier;
 import java.util.function.Supplier;
-import javax.swing.AbstractAction;
 import javax.swing.Action;
-import javax.swing.InputMap;
-import javax.swing.JComponent;
 import javax.swing.JOptionPane;
 import javax.swing.JPanel;
-import javax.swing.JToggleButton;
 import javax.swing.JToolBar;
 import javax.swing.KeyStroke;
 import javax.swing.SwingUtilities;
@@ -53,9 +51,7 @@ public final class DressingPane extends JPanel {
     private final transient GarmentView shown;
     private transient Body body;
     private transient Path bodyFile;
-    private transient BoneSet bones;
-    /** The body {@link #bones} belong to (guarded by this). */
-    private transient Body bonesBody;
+    private final transient BoneSource bones = new BoneSource();
     private final transient StrokeEditing editing;
     private final transient DressingHistory history;
     private transient Garment garment;
@@ -69,8 +65,7 @@ public final class DressingPane extends JPanel {
     private final transient Action number;
     private final transient Action clear;
     private final transient ToggleAction relax;
-    private final transient ToggleAction edgeStrainMap;
-    private final transient ToggleAction areaStrainMap;
+    private final transient StrainToggles strainMaps;
     private final transient ToggleAction fromCloth;
 
     /**
@@ -94,7 +89,7 @@ public final class DressingPane extends JPanel {
         undo.addGate(this::beforeUndo);
         editing = new StrokeEditing(view, status, this::clothNow, this::updateActions, history);
         int ctrl = InputEvent.CTRL_DOWN_MASK;
-        wrap = action("Wrap", "<html><b>Wrap (Ctrl+Enter, or W in the 3D view)</b><br>Put the garment on the body: pattern stroke <i>k</i> goes along body stroke <i>k</i>,"
+        wrap = PaneControls.action("Wrap", "<html><b>Wrap (Ctrl+Enter, or W in the 3D view)</b><br>Put the garment on the body: pattern stroke <i>k</i> goes along body stroke <i>k</i>,"
                 + "<br>the rest grows from there. With strokes on the cloth: wrap again with those (Fig. 3).</html>",
                 KeyStroke.getKeyStroke(KeyEvent.VK_ENTER, ctrl), this::wrap);
         draw = new ToggleAction("Draw strokes", "<html><b>Draw strokes (K)</b><br>Drag on the body to draw a stroke; strokes are numbered 1, 2, 3... in drawing order."
@@ -105,20 +100,17 @@ public final class DressingPane extends JPanel {
                     editing.setLaser(on);
                     if (on && !draw.isOn()) draw.setOn(true);
                 });
-        delete = action("Delete stroke", "<html><b>Delete stroke (Delete)</b><br>Remove the selected stroke (click a stroke to select it); the others keep their numbers.</html>",
+        delete = PaneControls.action("Delete stroke", "<html><b>Delete stroke (Delete)</b><br>Remove the selected stroke (click a stroke to select it); the others keep their numbers.</html>",
                 null, editing::deleteSelected);
-        renumber = action("Renumber", "<html><b>Renumber strokes (Ctrl+R)</b><br>Close the gaps: number the strokes on the body and on the cloth 1, 2, 3...</html>",
+        renumber = PaneControls.action("Renumber", "<html><b>Renumber strokes (Ctrl+R)</b><br>Close the gaps: number the strokes on the body and on the cloth 1, 2, 3...</html>",
                 null, () -> editing.edit("Renumber strokes", strokes().withRenumbered(), "Strokes renumbered"));
-        number = action("Set number\u2026", "<html><b>Set the stroke's number (N)</b><br>Give the selected stroke another number; the strokes between shift by one.</html>",
+        number = PaneControls.action("Set number\u2026", "<html><b>Set the stroke's number (N)</b><br>Give the selected stroke another number; the strokes between shift by one.</html>",
                 null, editing::askNumber);
-        clear = action("Clear strokes", "<html><b>Clear strokes (Shift+Delete)</b><br>Remove every stroke drawn in the 3D view, on the body and on the cloth.</html>",
+        clear = PaneControls.action("Clear strokes", "<html><b>Clear strokes (Shift+Delete)</b><br>Remove every stroke drawn in the 3D view, on the body and on the cloth.</html>",
                 null, () -> editing.edit("Clear strokes", StrokeSet.EMPTY, "Strokes cleared"));
         relax = new ToggleAction("Relax", "<html><b>Relax (Ctrl+Space)</b><br>Run the cloth relaxation continuously while on (gravity, stretch, bending, collision).</html>",
                 KeyStroke.getKeyStroke(KeyEvent.VK_SPACE, ctrl), this::setRelaxing);
-        edgeStrainMap = new ToggleAction("Strain map", "<html><b>Strain map (Ctrl+T)</b><br>Colour each cloth triangle by its largest edge strain |l / l\u2080 \u2212 1|;"
-                + "<br>the legend is at the lower left.</html>", KeyStroke.getKeyStroke(KeyEvent.VK_T, ctrl), on -> setStrainMap(on, false));
-        areaStrainMap = new ToggleAction("Area strain map", "<html><b>Area strain map (Ctrl+Shift+T)</b><br>Colour each cloth triangle by its area strain |A / A\u2080 \u2212 1|.</html>",
-                KeyStroke.getKeyStroke(KeyEvent.VK_T, ctrl | InputEvent.SHIFT_DOWN_MASK), on -> setStrainMap(on, true));
+        strainMaps = new StrainToggles(shown);
         fromCloth = new ToggleAction("Grow flat from the cloth", "<html><b>Grow flat from the cloth</b><br>Wrap by continuing the placed cloth flat, "
                 + "only pushed out of the body (Fig. 8 left), for comparison.<br>Off (the default): each piece grows along the body from its strokes, "
                 + "its seams sewn afterwards.</html>",
@@ -142,47 +134,29 @@ public final class DressingPane extends JPanel {
         bar.add(button(clear, "Clear"));
         bar.addSeparator();
         bar.add(toggleButton(relax, "Relax"));
-        bar.add(toggleButton(edgeStrainMap, "Strain"));
+        bar.add(toggleButton(strainMaps.edge, "Strain"));
         for (Action a : extra) bar.add(a.getValue(Action.SELECTED_KEY) != null ? toggleButton(a, null) : button(a, null));
         return bar;
     }
 
-    /** A tool bar toggle, with a shorter label than the menu's when given (the pane is narrow). */
-    private static JToggleButton toggleButton(Action a, String label) {
-        JToggleButton b = new JToggleButton(a);
-        b.setFocusable(false);
-        if (label != null) b.setText(label);
-        return b;
-    }
 
-    private static javax.swing.JButton button(Action a, String label) {
-        javax.swing.JButton b = new javax.swing.JButton(a);
-        b.setFocusable(false);
-        if (label != null) b.setText(label);
-        return b;
-    }
 
     private void bindKeys() {
-        InputMap in = getInputMap(JComponent.WHEN_ANCESTOR_OF_FOCUSED_COMPONENT);
-        bind(in, KeyStroke.getKeyStroke(KeyEvent.VK_W, 0), "wrap", wrap);
-        bind(in, KeyStroke.getKeyStroke(KeyEvent.VK_K, 0), "draw", draw);
-        bind(in, KeyStroke.getKeyStroke(KeyEvent.VK_L, 0), "laser", laser);
-        bind(in, KeyStroke.getKeyStroke(KeyEvent.VK_DELETE, 0), "delete", delete);
-        bind(in, KeyStroke.getKeyStroke(KeyEvent.VK_BACK_SPACE, 0), "delete", delete);
-        bind(in, KeyStroke.getKeyStroke(KeyEvent.VK_R, InputEvent.CTRL_DOWN_MASK), "renumber", renumber);
-        bind(in, KeyStroke.getKeyStroke(KeyEvent.VK_N, 0), "number", number);
-        bind(in, KeyStroke.getKeyStroke(KeyEvent.VK_DELETE, InputEvent.SHIFT_DOWN_MASK), "clear", clear);
-        bind(in, KeyStroke.getKeyStroke(KeyEvent.VK_ESCAPE, 0), "escape", action("escape", "escape", null, this::escape));
+        bind(this, KeyStroke.getKeyStroke(KeyEvent.VK_W, 0), "wrap", wrap);
+        bind(this, KeyStroke.getKeyStroke(KeyEvent.VK_K, 0), "draw", draw);
+        bind(this, KeyStroke.getKeyStroke(KeyEvent.VK_L, 0), "laser", laser);
+        bind(this, KeyStroke.getKeyStroke(KeyEvent.VK_DELETE, 0), "delete", delete);
+        bind(this, KeyStroke.getKeyStroke(KeyEvent.VK_BACK_SPACE, 0), "delete", delete);
+        bind(this, KeyStroke.getKeyStroke(KeyEvent.VK_R, InputEvent.CTRL_DOWN_MASK), "renumber", renumber);
+        bind(this, KeyStroke.getKeyStroke(KeyEvent.VK_N, 0), "number", number);
+        bind(this, KeyStroke.getKeyStroke(KeyEvent.VK_DELETE, InputEvent.SHIFT_DOWN_MASK), "clear", clear);
+        bind(this, KeyStroke.getKeyStroke(KeyEvent.VK_ESCAPE, 0), "escape", PaneControls.action("escape", "escape", null, this::escape));
     }
 
-    private void bind(InputMap in, KeyStroke key, String name, Action a) {
-        in.put(key, name);
-        getActionMap().put(name, a);
-    }
 
     /** @return the actions for the window's Garment menu, in order (null: a separator) */
     public List<Action> menuActions() {
-        List<Action> out = new ArrayList<>(List.of(wrap, fromCloth, relax, edgeStrainMap, areaStrainMap));
+        List<Action> out = new ArrayList<>(List.of(wrap, fromCloth, relax, strainMaps.edge, strainMaps.area));
         out.add(null);
         out.addAll(List.of(draw, laser, delete, number, renumber, clear));
         return out;
@@ -274,6 +248,11 @@ public final class DressingPane extends JPanel {
         if (garment != null && before.model() == garment.model()) history.garment(presentationName, garment, before);
     }
 
+    /** @return the garment on the body, or null */
+    Garment garment() {
+        return garment;
+    }
+
     /** @return the window's edit history */
     public EditHistory history() {
         return history.history();
@@ -333,7 +312,7 @@ public final class DressingPane extends JPanel {
         shown.stopRelaxing();
         boolean flat = fromCloth.isOn();
         WrapTask t = new WrapTask(() -> {
-            WrapRequest r = WrapRequest.of(b, bonesFor(b, file), p, onBody, edge);
+            WrapRequest r = WrapRequest.of(b, bones.bonesFor(b, file), p, onBody, edge);
             return flat ? r.withGrowth(GrowthMode.FROM_CLOTH) : r;
         }, new WrapTask.View() {
             @Override
@@ -348,32 +327,23 @@ public final class DressingPane extends JPanel {
                 // another body was opened meanwhile: this garment belongs to the old one
                 if (body != b) return;
                 Scene from = scene();
-                dressed(new Garment(r, p, b, bonesFor(b, file), RelaxParams.defaults()), again);
+                dressed(new Garment(r, p, b, bones.bonesFor(b, file), RelaxParams.defaults()), again);
                 history.scene(again ? "Wrap again" : "Wrap", from, scene(), DressingPane.this::show);
             }
 
             @Override
             public void refused(String message) {
-                ended();
-                if (body != b) return;
-                restore(before);
-                DressingPane.this.refused(message);
+                unwrapped(b, before, () -> DressingPane.this.refused(message));
             }
 
             @Override
             public void cancelled() {
-                ended();
-                if (body != b) return;
-                restore(before);
-                status.show("Wrap cancelled: the scene is as it was before");
+                unwrapped(b, before, () -> status.show("Wrap cancelled: the scene is as it was before"));
             }
 
             @Override
             public void failed(Throwable e) {
-                ended();
-                if (body != b) return;
-                restore(before);
-                status.error("Wrap failed: " + e);
+                unwrapped(b, before, () -> status.error("Wrap failed: " + e));
             }
         });
         task = t;
@@ -388,20 +358,6 @@ public final class DressingPane extends JPanel {
         return String.format(Locale.ROOT, "%s %.0f%%", phase, 100 * fraction);
     }
 
-    /** The bones the relaxation keeps cloth edges out of: the sidecar beside the OBJ, else fitted, else none (worker thread). */
-    private synchronized BoneSet bonesFor(Body b, Path file) {
-        if (bones != null && bonesBody == b) return bones;
-        BoneSet fitted;
-        try {
-            fitted = file == null ? BoneSet.fit(b) : BoneSet.loadOrFit(file, b, new ArrayList<>());
-        } catch (BadInputException e) {
-            fitted = BoneSet.none();
-        }
-        bones = fitted;
-        bonesBody = b;
-        return fitted;
-    }
-
     private void ended() {
         task = null;
         status.endProgress();
@@ -413,11 +369,15 @@ public final class DressingPane extends JPanel {
         JOptionPane.showMessageDialog(SwingUtilities.getWindowAncestor(this), message, "Cannot wrap", JOptionPane.WARNING_MESSAGE);
     }
 
-    /** Shows a garment again as it was (after a cancelled or refused wrap). */
-    private void restore(Garment g) {
-        garment = g;
-        shown.show(g);
-        if (relax.isOn() && g != null) setRelaxing(true);
+    /** A wrap on body b ended without a garment: shows the garment before it again, and says why (no edit). */
+    private void unwrapped(Body b, Garment before, Runnable say) {
+        ended();
+        // another body was opened meanwhile: its scene stays
+        if (body != b) return;
+        garment = before;
+        shown.show(before);
+        if (relax.isOn() && before != null) setRelaxing(true);
+        say.run();
     }
 
     private void dressed(Garment g, boolean again) {
@@ -468,12 +428,6 @@ public final class DressingPane extends JPanel {
         status.show("Relaxing the garment (Ctrl+Space stops)");
     }
 
-    private void setStrainMap(boolean on, boolean area) {
-        // the two maps exclude each other
-        if (on) (area ? edgeStrainMap : areaStrainMap).putValue(Action.SELECTED_KEY, false);
-        shown.setStrain(edgeStrainMap.isOn() ? GarmentView.Strain.EDGE : areaStrainMap.isOn() ? GarmentView.Strain.AREA : GarmentView.Strain.NONE);
-    }
-
     /** Stops the relaxation and a running wrap (the window closes). */
     public void shutDown() {
         if (task != null) task.requestCancel();
@@ -491,17 +445,4 @@ public final class DressingPane extends JPanel {
         relax.setEnabled(idle && garment != null);
     }
 
-    private static Action action(String name, String tip, KeyStroke key, Runnable run) {
-        Action a = new AbstractAction(name) {
-            private static final long serialVersionUID = 1L;
-
-            @Override
-            public void actionPerformed(ActionEvent e) {
-                if (isEnabled()) run.run();
-            }
-        };
-        a.putValue(Action.SHORT_DESCRIPTION, tip);
-        if (key != null) a.putValue(Action.ACCELERATOR_KEY, key);
-        return a;
-    }
 }

@@ -1,5 +1,6 @@
 package dev.kitsuke.cli;
 
+import dev.kitsuke.body.Body;
 import dev.kitsuke.export.ExportScene;
 import dev.kitsuke.export.ExportTarget;
 import dev.kitsuke.export.GarmentSurface;
@@ -7,7 +8,15 @@ import dev.kitsuke.export.GltfExporter;
 import dev.kitsuke.export.ImageSize;
 import dev.kitsuke.export.ObjExporter;
 import dev.kitsuke.io.BadInputException;
+import dev.kitsuke.mesh.LengthUnit;
+import dev.kitsuke.mesh.ObjFile;
+import dev.kitsuke.mesh.ObjReader;
 import dev.kitsuke.pattern.io.SvgPatternWriter;
+import dev.kitsuke.project.BodyRef;
+import dev.kitsuke.project.GarmentState;
+import dev.kitsuke.project.Project;
+import dev.kitsuke.project.ProjectBodyLoader;
+import dev.kitsuke.project.ProjectReader;
 import dev.kitsuke.render.Camera;
 import dev.kitsuke.render.GlUnavailableException;
 import dev.kitsuke.render.PngCapture;
@@ -22,7 +31,10 @@ import dev.kitsuke.wrap.WrapListener;
 import dev.kitsuke.wrap.WrapResult;
 import java.io.IOException;
 import java.io.PrintWriter;
+import java.nio.charset.StandardCharsets;
 import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
 import java.util.Locale;
 import java.util.concurrent.Callable;
 import picocli.CommandLine.Command;
@@ -34,14 +46,15 @@ import picocli.CommandLine.Spec;
 /**
  * {@code kitsuke export INPUT --obj F | --glb F | --png F [--size WxH] | --svg F}: writes the garment as
  * OBJ + MTL, body and garment as glTF binary, a picture of body and garment, or the pattern as SVG; any
- * of them together. INPUT is a scenario ({@code .json}), wrapped first with its steps as {@code kitsuke
- * wrap} does. Every argument is checked, and the wrap done, before anything is written; each file is
- * written atomically.
+ * of them together. INPUT is a project ({@code .kitsuke}: its body, its garment as saved, its pattern) or a
+ * scenario ({@code .json}, wrapped first with its steps as {@code kitsuke wrap} does). Every argument is
+ * checked, and the wrap done, before anything is written; each file is written atomically. The garment
+ * OBJ is in the body file's unit, so it lies on that file's body; glTF is in metres.
  */
 @Command(name = "export", mixinStandardHelpOptions = true,
         description = "Export a dressed scene: garment OBJ + MTL, body and garment glTF (.glb), a PNG, the pattern SVG.")
 public final class ExportCommand implements Callable<Integer> {
-    @Parameters(paramLabel = "INPUT", description = "a scenario (.json, format version 1), wrapped first")
+    @Parameters(paramLabel = "INPUT", description = "a project (.kitsuke), or a scenario (.json, format version 1) wrapped first")
     Path input;
 
     @Option(names = "--obj", paramLabel = "FILE.obj", description = "the garment, with FILE.mtl beside it (vt: pattern coordinates, metres)")
@@ -79,8 +92,10 @@ public final class ExportCommand implements Callable<Integer> {
         PrintWriter err = spec.commandLine().getErr();
         Renderer renderer = null;
         String name = input.getFileName() == null ? "" : input.getFileName().toString().toLowerCase(Locale.ROOT);
-        if (!name.endsWith(".json")) throw new BadInputException(input.toString(), "not a scenario (.json)");
-        ScenarioInputs inputs = ScenarioRunner.load(ScenarioReader.read(input));
+        boolean project = name.endsWith(Project.EXTENSION);
+        if (!project && !name.endsWith(".json")) throw new BadInputException(input.toString(), "not a project (.kitsuke) or a scenario (.json)");
+        ExportScene opened = project ? open() : null;
+        ScenarioInputs inputs = project ? null : ScenarioRunner.load(ScenarioReader.read(input));
         if (png != null) {
             try {
                 renderer = Renderer.open();
@@ -91,7 +106,7 @@ public final class ExportCommand implements Callable<Integer> {
         }
         PrintWriter out = spec.commandLine().getOut();
         try (Renderer r = renderer) {
-            ExportScene scene = dress(inputs);
+            ExportScene scene = project ? opened : dress(inputs);
             if (scene == null) {
                 err.println("kitsuke export: the wrap left vertices that are not finite; nothing written");
                 return WrapCommand.EXIT_SOLVER_FAULT;
@@ -123,6 +138,25 @@ public final class ExportCommand implements Callable<Integer> {
             throw new BadInputException("export", "cannot write (" + e.getClass().getSimpleName() + ": " + e.getMessage() + ")");
         }
         return 0;
+    }
+
+    /** Reads the project and loads its body; its garment as saved. */
+    private ExportScene open() {
+        Project p = ProjectReader.read(input);
+        List<String> warnings = new ArrayList<>();
+        Body body = ProjectBodyLoader.load(p.body(), input, warnings);
+        for (String w : warnings) spec.commandLine().getErr().println("warning: " + w);
+        GarmentState g = p.garment();
+        GarmentSurface garment = g == null ? null : GarmentSurface.of(g.mesh(), g.model().tri, g.positions(), g.pattern());
+        return new ExportScene(body.mesh(), fileUnit(p.body()), garment, p.pattern());
+    }
+
+    /** The unit of the project's body file, read again to detect it when the project says auto. */
+    private LengthUnit fileUnit(BodyRef ref) {
+        if (ref.units() != LengthUnit.AUTO || ref.kind() == BodyRef.Kind.DEFAULT) return ref.units() == LengthUnit.AUTO ? LengthUnit.M : ref.units();
+        ObjFile raw = ref.kind() == BodyRef.Kind.EMBEDDED ? ObjReader.read(ref.obj().getBytes(StandardCharsets.UTF_8), input + " (embedded body)")
+                : ObjReader.read(ref.resolve(input));
+        return LengthUnit.detect(raw.mesh());
     }
 
     /** Dresses the scenario's body (its wrap, then its steps); null when that left positions that are not finite. */

@@ -40,12 +40,17 @@ public record GarmentSurface(float[] pos, int[] tri, float[] cornerUv, int[] tri
      * @param pos      #V*3 the cloth's positions now, metres
      * @param pattern  the pattern it was meshed from (piece names)
      * @return the garment
-     * @throws BadInputException when a position is not finite (nothing should be written then)
+     * @throws BadInputException when a position is not finite (nothing should be written then), or the cloth
+     *                           was refined (its triangles are no longer the meshed pattern's)
      */
     public static GarmentSurface of(PatternMesh mesh, int[] clothTri, float[] pos, Pattern pattern) {
         int bad = 0;
         for (float f : pos) if (!Float.isFinite(f)) bad++;
-        if (bad > 0) throw new BadInputException("garment", (bad + 2) / 3 + " vertices are not finite; nothing exported");
+        if (bad > 0) throw new BadInputException("garment", "positions are not finite; nothing exported");
+        if (clothTri.length != mesh.tri().length) {
+            throw new BadInputException("garment", "the cloth was refined (" + clothTri.length / 3 + " triangles from the pattern's "
+                    + mesh.triangleCount() + "); refined cloth cannot be exported yet");
+        }
         List<String> names = new ArrayList<>();
         for (Piece p : pattern.pieces()) names.add(p.name());
         return new GarmentSurface(pos, clothTri, mesh.cornerUv(), mesh.triPiece(), names);

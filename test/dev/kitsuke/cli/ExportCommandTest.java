@@ -5,7 +5,21 @@ import static org.assertj.core.api.Assertions.assertThat;
 import de.javagl.jgltf.model.GltfModel;
 import de.javagl.jgltf.model.MeshModel;
 import de.javagl.jgltf.model.io.GltfModelReader;
+import de.javagl.jgltf.model.AccessorModel;
+import dev.kitsuke.mesh.LengthUnit;
 import dev.kitsuke.mesh.ObjFile;
+import dev.kitsuke.mesh.ObjWriter;
+import dev.kitsuke.project.BodyRef;
+import dev.kitsuke.project.GarmentState;
+import dev.kitsuke.project.Project;
+import dev.kitsuke.project.ProjectWriter;
+import dev.kitsuke.project.Settings;
+import dev.kitsuke.scenario.ScenarioInputs;
+import dev.kitsuke.scenario.ScenarioReader;
+import dev.kitsuke.scenario.ScenarioRunner;
+import dev.kitsuke.wrap.StrokeSet;
+import dev.kitsuke.wrap.WrapListener;
+import dev.kitsuke.wrap.WrapResult;
 import dev.kitsuke.mesh.ObjReader;
 import dev.kitsuke.pattern.io.PatternFiles;
 import dev.kitsuke.render.Palette;
@@ -25,7 +39,7 @@ import org.junit.jupiter.params.provider.CsvSource;
 
 /**
  * {@code kitsuke export}, run in-process on a small scenario (one panel down the default body's front):
- * every format at once, read back; bad arguments refused with status 2, one line, nothing written.
+ * every format at once, read back; a project on a body in centimetres; bad arguments and inputs refused with status 2, one line, nothing written.
  */
 class ExportCommandTest {
     private static final Path BODY = Path.of(System.getProperty("user.dir")).resolve("models/makehuman-default-apose.obj");
@@ -96,6 +110,37 @@ class ExportCommandTest {
         assertThat(cloth).isGreaterThan(50);
     }
 
+    @Test
+    void exportsAProjectWithItsGarmentInTheBodyFilesUnits() throws IOException {
+        // a project on a body saved in centimetres, with the garment of a wrap (metres inside)
+        Path cm = dir.resolve("body-cm.obj");
+        ObjWriter.write(ObjReader.read(BODY).mesh().scaled(100), cm, new String[0], null);
+        ScenarioInputs inputs = ScenarioRunner.load(ScenarioReader.read(scenario()));
+        WrapResult r = ScenarioRunner.wrap(inputs, WrapListener.NONE);
+        Path file = dir.resolve("shirt.kitsuke");
+        GarmentState g = GarmentState.of(inputs.request().pattern(), r.mesh(), r.model(), r.state(), r.millis());
+        ProjectWriter.write(new Project(BodyRef.ofFile(file, cm, LengthUnit.AUTO), inputs.request().pattern(), StrokeSet.EMPTY, null, g,
+                null, Settings.defaults()), file);
+
+        assertThat(run("export", file.toString(), "--obj", dir.resolve("g.obj").toString(), "--glb", dir.resolve("g.glb").toString()))
+                .as(err.toString()).isZero();
+        ObjFile obj = ObjReader.read(dir.resolve("g.obj"));
+        assertThat(obj.mesh().vertexCount()).isEqualTo(r.model().vertexCount);
+        assertThat(obj.cornerUv()).containsExactly(r.mesh().cornerUv());
+        for (int i = 0; i < obj.mesh().pos.length; i++) assertThat(obj.mesh().pos[i]).isEqualTo(r.state().pos[i] * 100f);
+        GltfModel glb = new GltfModelReader().read(dir.resolve("g.glb"));
+        // glTF in metres: the body 1.6 m tall
+        AccessorModel body = glb.getMeshModels().get(0).getMeshPrimitiveModels().get(0).getAttributes().get("POSITION");
+        assertThat(body.getMax()[1].floatValue() - body.getMin()[1].floatValue()).isBetween(1.5f, 1.7f);
+
+        // the body file gone: one line naming it, nothing written
+        Files.delete(cm);
+        err.getBuffer().setLength(0);
+        assertThat(run("export", file.toString(), "--svg", dir.resolve("p.svg").toString())).isEqualTo(Main.EXIT_BAD_INPUT);
+        assertThat(err.toString()).hasLineCount(1).contains("body-cm.obj");
+        assertThat(dir.resolve("p.svg")).doesNotExist();
+    }
+
     @ParameterizedTest
     @CsvSource(delimiter = ';', value = {
         "; export: nothing to write",
@@ -128,7 +173,11 @@ class ExportCommandTest {
         assertThat(err.toString()).hasLineCount(1).contains("missing.json");
         err.getBuffer().setLength(0);
         assertThat(run("export", dir.resolve("panel.svg").toString(), "--glb", dir.resolve("a.glb").toString())).isEqualTo(Main.EXIT_BAD_INPUT);
-        assertThat(err.toString()).hasLineCount(1).contains("panel.svg");
+        assertThat(err.toString()).hasLineCount(1).contains("panel.svg").contains("not a project (.kitsuke) or a scenario");
+        err.getBuffer().setLength(0);
+        Path damaged = Files.writeString(dir.resolve("d.kitsuke"), "{\"format\": \"kitsuke\", \"version\": 1, \"bo");
+        assertThat(run("export", damaged.toString(), "--glb", dir.resolve("a.glb").toString())).isEqualTo(Main.EXIT_BAD_INPUT);
+        assertThat(err.toString()).hasLineCount(1).contains("d.kitsuke");
         assertThat(Files.exists(dir.resolve("a.glb"))).isFalse();
         assertThat(s).exists();
     }

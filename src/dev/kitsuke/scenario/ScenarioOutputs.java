@@ -61,8 +61,7 @@ public final class ScenarioOutputs {
             "v: body file coordinates in " + inputs.bodyUnit().symbol() + "; vt: pattern rest coordinates in metres (piece frames)",
             "groups: pattern pieces"};
         // the pattern's own rest coordinates (the cloth's are mirrored for flipped pieces)
-        int[] triPiece = result.mesh().triPiece();
-        ObjWriter.writeCornerUv(pos, result.model().tri, result.mesh().cornerUv(), triPiece, groups,
+        ObjWriter.writeCornerUv(pos, result.model().tri, result.cornerUv(), result.triPiece(), groups,
                 folder.resolve(GARMENT), header);
         AtomicFiles.write(folder.resolve(METRICS), m.toJson().getBytes(StandardCharsets.UTF_8));
         return m;

@@ -67,6 +67,7 @@ public final class DressingPane extends JPanel {
     private final transient ToggleAction relax;
     private final transient StrainToggles strainMaps;
     private final transient ToggleAction fromCloth;
+    private final transient ToggleAction refine;
 
     /**
      * @param view       the 3D view
@@ -115,6 +116,9 @@ public final class DressingPane extends JPanel {
                 + "only pushed out of the body (Fig. 8 left), for comparison.<br>Off (the default): each piece grows along the body from its strokes, "
                 + "its seams sewn afterwards.</html>",
                 null, on -> status.show(on ? "Wrap grows flat from the cloth (for comparison)" : "Wrap grows each piece along the body"));
+        refine = new ToggleAction("Refine", "<html><b>Refine (adaptive \u221a3)</b><br>Wrap subdivides the cloth where its edges may cut into a strongly curved body"
+                + "<br>(\u221a3 subdivision, Fig. 14): finer triangles there, more of them to relax. Takes effect at the next Wrap.</html>",
+                null, on -> status.show(on ? "Wrap refines the cloth where it may cut into the body" : "Wrap keeps the meshed triangles"));
         add(toolbar(extra), BorderLayout.NORTH);
         add(view, BorderLayout.CENTER);
         bindKeys();
@@ -134,6 +138,7 @@ public final class DressingPane extends JPanel {
         bar.add(button(clear, "Clear"));
         bar.addSeparator();
         bar.add(toggleButton(relax, "Relax"));
+        bar.add(toggleButton(refine, "Refine"));
         bar.add(toggleButton(strainMaps.edge, "Strain"));
         for (Action a : extra) bar.add(a.getValue(Action.SELECTED_KEY) != null ? toggleButton(a, null) : button(a, null));
         return bar;
@@ -156,7 +161,7 @@ public final class DressingPane extends JPanel {
 
     /** @return the actions for the window's Garment menu, in order (null: a separator) */
     public List<Action> menuActions() {
-        List<Action> out = new ArrayList<>(List.of(wrap, fromCloth, relax, strainMaps.edge, strainMaps.area));
+        List<Action> out = new ArrayList<>(List.of(wrap, fromCloth, refine, relax, strainMaps.edge, strainMaps.area));
         out.add(null);
         out.addAll(List.of(draw, laser, delete, number, renumber, clear));
         return out;
@@ -299,7 +304,7 @@ public final class DressingPane extends JPanel {
         boolean again = garment != null && set.count(Surface.CLOTH) > 0;
         Pattern p;
         try {
-            p = again ? ClothStrokeConverter.toPattern(garment.pattern(), garment.mesh(), set) : pattern.get();
+            p = again ? ClothStrokeConverter.toPattern(garment.pattern(), garment.result(), set) : pattern.get();
         } catch (BadInputException e) {
             refused(e.getMessage());
             return null;
@@ -311,8 +316,9 @@ public final class DressingPane extends JPanel {
         Garment before = garment;
         shown.stopRelaxing();
         boolean flat = fromCloth.isOn();
+        boolean fine = refine.isOn();
         WrapTask t = new WrapTask(() -> {
-            WrapRequest r = WrapRequest.of(b, bones.bonesFor(b, file), p, onBody, edge);
+            WrapRequest r = WrapRequest.of(b, bones.bonesFor(b, file), p, onBody, edge).withRefine(fine);
             return flat ? r.withGrowth(GrowthMode.FROM_CLOTH) : r;
         }, new WrapTask.View() {
             @Override

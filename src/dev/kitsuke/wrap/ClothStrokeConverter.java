@@ -72,12 +72,29 @@ public final class ClothStrokeConverter {
      * @throws BadInputException when there is no cloth stroke, or one cannot be converted
      */
     public static Pattern toPattern(Pattern pattern, PatternMesh mesh, StrokeSet strokes) {
+        return toPattern(pattern, mesh.triPiece(), mesh.cornerUv(), strokes);
+    }
+
+    /**
+     * The same for a garment whose triangles may be refined.
+     *
+     * @param pattern the pattern the garment was made from
+     * @param garment the dressed garment ({@link WrapResult#triPiece()}, {@link WrapResult#cornerUv()})
+     * @param strokes the strokes drawn in the 3D view
+     * @return the pattern with the converted strokes
+     * @throws BadInputException when there is no cloth stroke, or one cannot be converted
+     */
+    public static Pattern toPattern(Pattern pattern, WrapResult garment, StrokeSet strokes) {
+        return toPattern(pattern, garment.triPiece(), garment.cornerUv(), strokes);
+    }
+
+    private static Pattern toPattern(Pattern pattern, int[] triPiece, float[] cornerUv, StrokeSet strokes) {
         List<Stroke2D> out = new ArrayList<>();
         for (SurfaceStroke s : strokes.sorted(Surface.CLOTH)) {
             for (int f : s.clothTri()) {
-                if (f < 0 || f >= mesh.triangleCount()) throw new BadInputException("cloth stroke " + s.order(), "it lies on another garment: draw it again");
+                if (f < 0 || f >= triPiece.length) throw new BadInputException("cloth stroke " + s.order(), "it lies on another garment: draw it again");
             }
-            out.add(toPattern(mesh.triPiece(), mesh.cornerUv(), s.clothTri(), s.clothBary(), s.order()));
+            out.add(toPattern(triPiece, cornerUv, s.clothTri(), s.clothBary(), s.order()));
         }
         if (out.isEmpty()) throw new BadInputException("strokes", "there is no stroke on the cloth to wrap again with");
         return pattern.withStrokes(out);

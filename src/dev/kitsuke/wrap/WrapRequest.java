@@ -19,9 +19,12 @@ import java.util.List;
  *                        least the cloth offset); relaxation then lets it settle
  * @param params          relaxation weights
  * @param relaxIterations relaxation iterations after growth
+ * @param refine          whether the garment is refined by adaptive √3 subdivision where its edges may cut
+ *                        into the body, half way through the relaxation after growth (the Refine control;
+ *                        default off)
  */
 public record WrapRequest(Body body, BoneSet bones, Pattern pattern, List<float[]> bodyStrokes, double edgeLength,
-                          GrowthMode growth, double clearance, RelaxParams params, int relaxIterations) {
+                          GrowthMode growth, double clearance, RelaxParams params, int relaxIterations, boolean refine) {
     /** Relaxation iterations after growth unless a request says otherwise. */
     public static final int DEFAULT_RELAX_ITERATIONS = 200;
     /**
@@ -59,7 +62,7 @@ public record WrapRequest(Body body, BoneSet bones, Pattern pattern, List<float[
      */
     public static WrapRequest of(Body body, BoneSet bones, Pattern pattern, List<float[]> bodyStrokes, double edgeLength) {
         return new WrapRequest(body, bones, pattern, bodyStrokes, edgeLength, GrowthMode.ALONG_BODY, DEFAULT_CLEARANCE,
-                RelaxParams.defaults().withStiffness(1f).withGravityStep(DEFAULT_GRAVITY_STEP), DEFAULT_RELAX_ITERATIONS);
+                RelaxParams.defaults().withStiffness(1f).withGravityStep(DEFAULT_GRAVITY_STEP), DEFAULT_RELAX_ITERATIONS, false);
     }
 
     /**
@@ -67,7 +70,7 @@ public record WrapRequest(Body body, BoneSet bones, Pattern pattern, List<float[
      * @return a copy growing that way
      */
     public WrapRequest withGrowth(GrowthMode mode) {
-        return new WrapRequest(body, bones, pattern, bodyStrokes, edgeLength, mode, clearance, params, relaxIterations);
+        return new WrapRequest(body, bones, pattern, bodyStrokes, edgeLength, mode, clearance, params, relaxIterations, refine);
     }
 
     /**
@@ -75,7 +78,7 @@ public record WrapRequest(Body body, BoneSet bones, Pattern pattern, List<float[
      * @return a copy relaxing with them
      */
     public WrapRequest withParams(RelaxParams params) {
-        return new WrapRequest(body, bones, pattern, bodyStrokes, edgeLength, growth, clearance, params, relaxIterations);
+        return new WrapRequest(body, bones, pattern, bodyStrokes, edgeLength, growth, clearance, params, relaxIterations, refine);
     }
 
     /**
@@ -83,7 +86,7 @@ public record WrapRequest(Body body, BoneSet bones, Pattern pattern, List<float[
      * @return a copy with that clearance
      */
     public WrapRequest withClearance(double metres) {
-        return new WrapRequest(body, bones, pattern, bodyStrokes, edgeLength, growth, metres, params, relaxIterations);
+        return new WrapRequest(body, bones, pattern, bodyStrokes, edgeLength, growth, metres, params, relaxIterations, refine);
     }
 
     /**
@@ -91,6 +94,14 @@ public record WrapRequest(Body body, BoneSet bones, Pattern pattern, List<float[
      * @return a copy with that many
      */
     public WrapRequest withRelaxIterations(int iterations) {
-        return new WrapRequest(body, bones, pattern, bodyStrokes, edgeLength, growth, clearance, params, iterations);
+        return new WrapRequest(body, bones, pattern, bodyStrokes, edgeLength, growth, clearance, params, iterations, refine);
+    }
+
+    /**
+     * @param on whether to refine (adaptive √3) where the garment's edges may cut into the body
+     * @return a copy that refines or not
+     */
+    public WrapRequest withRefine(boolean on) {
+        return new WrapRequest(body, bones, pattern, bodyStrokes, edgeLength, growth, clearance, params, relaxIterations, on);
     }
 }

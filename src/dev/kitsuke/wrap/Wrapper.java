@@ -27,8 +27,14 @@ public final class Wrapper {
     public static final double BAND_EDGES = 1.5;
     /** Rest distance the growth front advances between two relaxations, in edge lengths. */
     public static final double RING_EDGES = 3;
+    /** Refinement rounds at most when a request refines ({@link WrapRequest#refine()}). */
+    public static final int REFINE_ROUNDS = 2;
     /** Relaxation iterations after each ring of growth. */
     public static final int RING_ITERATIONS = 4;
+    /** Steps in which the seams of the pieces grown apart are closed ({@link SeamSewer}). */
+    public static final int SEW_STEPS = 8;
+    /** Relaxation iterations after each sewing step. */
+    public static final int SEW_ITERATIONS = 4;
 
     private Wrapper() {
     }
@@ -83,22 +89,50 @@ public final class Wrapper {
         Relaxer relaxer = new Relaxer(model, body, request.bones(), request.params());
         grow(request, mesh, model, state, relaxer, placedVertex, placedTri, listener);
 
-        // everything placed: relax the whole garment under gravity
+        // everything placed: relax the whole garment under gravity (refined half way when asked)
         int iterations = request.relaxIterations();
-        for (int done = 0; done < iterations; ) {
-            int step = Math.min(10, iterations - done);
-            relaxer.relax(state, step);
-            done += step;
-            if (!listener.progress("relaxing", 0.5 + 0.5 * done / iterations, state.pos, null)) throw new CancellationException();
+        int before = request.refine() ? iterations / 2 : iterations;
+        relax(relaxer, state, 0, before, iterations, listener);
+        int[] triPiece = mesh.triPiece();
+        float[] cornerUv = mesh.cornerUv();
+        if (request.refine()) {
+            GarmentRefiner.Refined r = GarmentRefiner.refine(model, state, triPiece, mirroredPieces(mesh), body,
+                    request.params().clothOffset(), REFINE_ROUNDS);
+            model = r.model();
+            state = r.state();
+            triPiece = r.triPiece();
+            cornerUv = r.cornerUv();
+            relaxer = new Relaxer(model, body, request.bones(), request.params());
+            relax(relaxer, state, before, iterations, iterations, listener);
         }
         ClothQuality quality = ClothQuality.measure(model, state.pos, body, request.bones());
-        return new WrapResult(mesh, model, state, quality, (System.nanoTime() - start) / 1_000_000);
+        return new WrapResult(mesh, model, state, quality, (System.nanoTime() - start) / 1_000_000, triPiece, cornerUv);
+    }
+
+    /** Relaxation iterations from..to of total, telling the listener every 10. */
+    private static void relax(Relaxer relaxer, ClothState state, int from, int to, int total, WrapListener listener) {
+        for (int done = from; done < to; ) {
+            int step = Math.min(10, to - done);
+            relaxer.relax(state, step);
+            done += step;
+            if (!listener.progress("relaxing", 0.5 + 0.5 * done / total, state.pos, null)) throw new CancellationException();
+        }
+    }
+
+    /** Per piece, whether the cloth's rest corners mirror the pattern's ({@link #counterClockwise}). */
+    private static boolean[] mirroredPieces(PatternMesh mesh) {
+        boolean[] m = new boolean[mesh.pieceCount()];
+        for (int i = 0; i < m.length; i++) {
+            int f = mesh.pieceTriangleStart(i);
+            m[i] = f < mesh.pieceTriangleStart(i + 1) && mesh.restSignedArea(f) < 0;
+        }
+        return m;
     }
 
     /**
      * Grows the garment in two phases: first every stroked piece on its own from its strokes (the
-     * seams cut open), then, with the seams welded at the mean of their sides, the pieces without
-     * strokes out through their seams.
+     * seams cut open), then, with the seams sewn in steps and welded, the pieces without strokes out
+     * through their seams.
      */
     private static void grow(WrapRequest request, PatternMesh mesh, ClothModel model, ClothState state, Relaxer relaxer,
                              boolean[] placedVertex, boolean[] placedTri, WrapListener listener) {
@@ -116,8 +150,11 @@ public final class Wrapper {
         }
         Relaxer splitRelaxer = new Relaxer(splitModel, request.body(), request.bones(), request.params());
         growPhase(request, splitModel, splitState, splitRelaxer, placedCopy, placedTri, listener, 0.05, 0.3);
+        // close the seams gradually, so a gap or overlap between pieces spreads over them
+        float offset = (float) Math.max(request.params().clothOffset(), request.clearance());
+        SeamSewer.sew(split, splitState, placedCopy, placedTri, splitRelaxer, request.body(), offset, SEW_STEPS, SEW_ITERATIONS);
 
-        // sew: each welded vertex at the mean of its placed copies
+        // weld: each welded vertex at the (now common) place of its copies
         int[] count = new int[nv];
         Arrays.fill(state.pos, 0);
         for (int c = 0; c < nc; c++) {

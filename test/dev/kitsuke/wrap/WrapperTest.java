@@ -2,6 +2,7 @@ package dev.kitsuke.wrap;
 
 import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.api.Assertions.assertThatThrownBy;
+import static org.assertj.core.api.Assertions.within;
 
 import dev.kitsuke.body.Body;
 import dev.kitsuke.body.BodyLoader;
@@ -9,6 +10,7 @@ import dev.kitsuke.body.BoneSet;
 import dev.kitsuke.io.BadInputException;
 import dev.kitsuke.pattern.DefaultScene;
 import dev.kitsuke.pattern.Pattern;
+import dev.kitsuke.pattern.PatternMesh;
 import dev.kitsuke.pattern.Stroke2D;
 import java.util.ArrayList;
 import java.util.List;
@@ -60,6 +62,28 @@ class WrapperTest {
         int f = r.mesh().pieceTriangleStart(1);
         assertThat(r.mesh().restSignedArea(f)).isNegative();
         assertThat(r.model().restArea[f]).isPositive();
+    }
+
+    @Test
+    void aRefinedWrapKeepsEachTrianglesPieceAndPatternCoordinates() {
+        WrapResult r = Wrapper.wrap(request(scene.pattern(), scene.bodyStrokes()).withRefine(true), WrapListener.NONE);
+        PatternMesh mesh = r.mesh();
+        int nf = r.model().triangleCount();
+        assertThat(nf).isGreaterThan(mesh.triangleCount());
+        assertThat(r.triPiece()).hasSize(nf);
+        assertThat(r.cornerUv()).hasSize(6 * nf);
+        assertThat(r.quality().nanVertices()).isZero();
+        assertThat(r.quality().penetratingVertices()).isZero();
+        // per piece, the refined triangles cover the piece's area, wound as the pattern's triangles are
+        double[] area = new double[mesh.pieceCount()];
+        float[] uv = r.cornerUv();
+        for (int f = 0; f < nf; f++) {
+            double a = 0.5 * ((uv[6 * f + 2] - uv[6 * f]) * (uv[6 * f + 5] - uv[6 * f + 1]) - (uv[6 * f + 4] - uv[6 * f]) * (uv[6 * f + 3] - uv[6 * f + 1]));
+            int piece = r.triPiece()[f];
+            assertThat(Math.signum(a)).as("triangle %d", f).isEqualTo(Math.signum(mesh.restSignedArea(mesh.pieceTriangleStart(piece))));
+            area[piece] += Math.abs(a);
+        }
+        for (int i = 0; i < area.length; i++) assertThat(area[i]).as("piece %d", i).isCloseTo(mesh.restArea(i), within(1e-6));
     }
 
     @Test

@@ -18,6 +18,7 @@ final class DressingHistory {
     private final EditHistory history;
     private final GarmentView shown;
     private final Consumer<Garment> restored;
+    private Garment.Snapshot lastAfter;
 
     /**
      * @param history  the window's history
@@ -74,6 +75,9 @@ final class DressingHistory {
 
     private void post(String name, Garment g, Garment.Snapshot before, Garment.Snapshot after) {
         if (before.sameCloth(after)) return;
+        // one edit usually starts where the last ended: share that snapshot rather than keep two copies
+        if (lastAfter != null && before != lastAfter && before.sameCloth(lastAfter)) before = lastAfter;
+        lastAfter = after;
         history.addEdit(new StateEdit<>(name, before, after, s -> {
             g.restore(s);
             restored.accept(g);

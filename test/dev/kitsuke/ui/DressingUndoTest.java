@@ -6,6 +6,7 @@ import dev.kitsuke.body.Body;
 import dev.kitsuke.body.BodyLoader;
 import dev.kitsuke.pattern.DefaultScene;
 import dev.kitsuke.ui.undo.EditHistory;
+import dev.kitsuke.ui.undo.StateEdit;
 import dev.kitsuke.ui.view3d.View3DPanel;
 import dev.kitsuke.wrap.StrokeSet;
 import java.util.ArrayList;
@@ -148,6 +149,7 @@ class DressingUndoTest {
             return g.snapshot();
         });
         roundTrip(h, "Pin", () -> assertSame(g.snapshot(), relaxed), () -> assertSame(g.snapshot(), pinned));
+        StateEdit<?> pin = (StateEdit<?>) Edt.call(h::lastEdit);
         Garment.Snapshot dragged = Edt.call(() -> {
             Garment.Snapshot before = g.snapshot();
             float[] pos = before.pos().clone();
@@ -157,6 +159,8 @@ class DressingUndoTest {
             return g.snapshot();
         });
         roundTrip(h, "Drag", () -> assertSame(g.snapshot(), pinned), () -> assertSame(g.snapshot(), dragged));
+        // the drag starts where the pin ended: the two steps share that snapshot
+        assertThat(((StateEdit<?>) Edt.call(h::lastEdit)).before()).isSameAs(pin.after());
 
         // undo all the way back and redo all the way forward
         while (Edt.call(h::canUndo)) Edt.call(h::undoStep);
@@ -190,6 +194,7 @@ class DressingUndoTest {
         DressingPane p = pane(h);
         assertThat(Edt.call(() -> {
             Object t = p.wrap();
+            assertThat(h.undoStep()).startsWith("Wait for the wrap");
             p.cancelWrap();
             return t;
         })).as("a wrap started").isNotNull();

@@ -23,11 +23,9 @@ import javax.swing.BorderFactory;
 import javax.swing.ButtonGroup;
 import javax.swing.InputMap;
 import javax.swing.JButton;
-import javax.swing.JComponent;
 import javax.swing.JLabel;
 import javax.swing.JMenu;
 import javax.swing.JMenuItem;
-import javax.swing.JPopupMenu;
 import javax.swing.JOptionPane;
 import javax.swing.JPanel;
 import javax.swing.JSpinner;
@@ -109,12 +107,12 @@ public final class PatternEditor extends JPanel implements EditorContext {
         canvas.addMouseListener(new MouseAdapter() {
             @Override
             public void mousePressed(MouseEvent e) {
-                if (e.isPopupTrigger()) popup(e);
+                if (e.isPopupTrigger()) EditorPopup.show(PatternEditor.this, e);
             }
 
             @Override
             public void mouseReleased(MouseEvent e) {
-                if (e.isPopupTrigger()) popup(e);
+                if (e.isPopupTrigger()) EditorPopup.show(PatternEditor.this, e);
             }
         });
         canvas.addMouseMotionListener(new MouseAdapter() {
@@ -201,32 +199,6 @@ public final class PatternEditor extends JPanel implements EditorContext {
     /** @return the commands on the selection by name, in menu order */
     public Map<String, Action> commands() {
         return commands;
-    }
-
-    private void popup(MouseEvent e) {
-        Point2D p = canvas.view().toPattern(e.getX(), e.getY(), new Point2D.Double());
-        Pattern pat = document.pattern();
-        double tol = metres(PatternTool.HIT_PX);
-        int stroke = HitTester.strokeAt(pat, p.getX(), p.getY(), tol);
-        int seam = stroke < 0 ? HitTester.seamAt(pat, p.getX(), p.getY(), tol) : -1;
-        int piece = HitTester.pieceAt(pat, p.getX(), p.getY());
-        if (stroke >= 0) select(Selection.ofStroke(stroke));
-        else if (seam >= 0) select(Selection.ofSeam(seam));
-        else if (piece >= 0 && !selection.hasPiece(piece)) select(Selection.ofPiece(piece));
-        JPopupMenu menu = new JPopupMenu();
-        boolean pieces = !selection.pieces().isEmpty();
-        for (String name : List.of("Duplicate", "Mirror left-right", "Mirror top-bottom", "Flip", "Rename\u2026")) {
-            if (pieces) menu.add(commands.get(name));
-        }
-        if (selection.seam() >= 0) menu.add(commands.get("Reverse seam"));
-        if (!selection.isEmpty()) {
-            if (menu.getComponentCount() > 0) menu.addSeparator();
-            menu.add(commands.get("Delete"));
-        } else {
-            menu.add(commands.get("Select all"));
-            menu.add(commands.get("Renumber strokes"));
-        }
-        menu.show(canvas, e.getX(), e.getY());
     }
 
     private static JButton button(ToolIcons.Glyph glyph, Action a) {

@@ -4,12 +4,13 @@ import dev.kitsuke.ui.undo.EditHistory;
 import dev.kitsuke.ui.undo.StateEdit;
 import dev.kitsuke.wrap.StrokeSet;
 import java.util.function.Consumer;
+import javax.swing.Action;
 
 /**
  * Posts the 3D side's edits to the window's {@link EditHistory}: strokes (old and new sets), garment
  * edits (snapshots before and after: drags, pins, a relaxation run) and scene changes (a wrap, another
- * body: references to the garments, bodies and stroke sets before and after, no copies). An edit that
- * changes nothing posts nothing.
+ * body: references to the garments, bodies and stroke sets before and after, no copies) and the
+ * switch of a wrap setting (Refine). An edit that changes nothing posts nothing.
  */
 final class DressingHistory {
     /** The name of a relaxation run's edit. */
@@ -82,6 +83,17 @@ final class DressingHistory {
             g.restore(s);
             restored.accept(g);
         }));
+    }
+
+    /**
+     * Posts the switch of a setting that the next wrap uses (Refine).
+     *
+     * @param name   the setting
+     * @param toggle its toggle
+     * @param on     its new state
+     */
+    void toggled(String name, ToggleAction toggle, boolean on) {
+        history.addEdit(new StateEdit<>(name + (on ? " on" : " off"), !on, on, v -> toggle.putValue(Action.SELECTED_KEY, v)));
     }
 
     /**

@@ -118,7 +118,10 @@ public final class DressingPane extends JPanel {
                 null, on -> status.show(on ? "Wrap grows flat from the cloth (for comparison)" : "Wrap grows each piece along the body"));
         refine = new ToggleAction("Refine", "<html><b>Refine (adaptive \u221a3)</b><br>Wrap subdivides the cloth where its edges may cut into a strongly curved body"
                 + "<br>(\u221a3 subdivision, Fig. 14): finer triangles there, more of them to relax. Takes effect at the next Wrap.</html>",
-                null, on -> status.show(on ? "Wrap refines the cloth where it may cut into the body" : "Wrap keeps the meshed triangles"));
+                null, on -> {
+                    status.show(on ? "Wrap refines the cloth where it may cut into the body" : "Wrap keeps the meshed triangles");
+                    history.toggled("Refine", DressingPane.this.refine, on);
+                });
         add(toolbar(extra), BorderLayout.NORTH);
         add(view, BorderLayout.CENTER);
         bindKeys();

@@ -189,6 +189,25 @@ class DressingUndoTest {
     }
 
     @Test
+    void refineIsAStepAndARefinedWrapRoundTrips() throws Exception {
+        EditHistory h = new EditHistory();
+        DressingPane p = pane(h);
+        ToggleAction refine = (ToggleAction) action(p, "Refine");
+        Edt.call(() -> {
+            refine.setOn(true);
+            return null;
+        });
+        roundTrip(h, "Refine on", () -> assertThat(refine.isOn()).isFalse(), () -> assertThat(refine.isOn()).isTrue());
+        Garment.Snapshot dressed = wrapped(p);
+        Garment g = Edt.call(p::garment);
+        assertThat(g.model().vertexCount).as("refined").isGreaterThan(g.mesh().vertexCount());
+        roundTrip(h, "Wrap", () -> assertThat(p.garment()).isNull(), () -> {
+            assertThat(p.garment()).isSameAs(g);
+            assertSame(g.snapshot(), dressed);
+        });
+    }
+
+    @Test
     void aCancelledWrapLeavesNoStep() throws Exception {
         EditHistory h = new EditHistory();
         DressingPane p = pane(h);

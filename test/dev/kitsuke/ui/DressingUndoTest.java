@@ -189,6 +189,39 @@ class DressingUndoTest {
     }
 
     @Test
+    void aDragWhileRelaxingSplitsTheRunIntoStepsAroundIt() throws Exception {
+        EditHistory h = new EditHistory();
+        DressingPane p = pane(h);
+        Garment.Snapshot dressed = wrapped(p);
+        Garment g = Edt.call(p::garment);
+        ToggleAction relax = (ToggleAction) action(p, "Relax");
+        Edt.call(() -> {
+            relax.setOn(true);
+            return null;
+        });
+        awaitMoved(g, dressed);
+        Garment.Snapshot[] drag = Edt.call(() -> {
+            Garment.Snapshot before = g.snapshot();
+            float[] pos = before.pos().clone();
+            pos[3 * 7 + 1] += 0.02f;
+            g.restore(new Garment.Snapshot(before.model(), pos, before.pinned(), before.contact(), before.quality()));
+            p.recordGarmentChange("Drag", before);
+            return new Garment.Snapshot[] {before, ((Garment.Snapshot) ((StateEdit<?>) h.lastEdit()).after())};
+        });
+        awaitMoved(g, drag[1]);
+        Edt.call(() -> {
+            relax.setOn(false);
+            return null;
+        });
+        Garment.Snapshot end = Edt.call(g::snapshot);
+        roundTrip(h, DressingHistory.RELAX, () -> assertSame(g.snapshot(), drag[1]), () -> assertSame(g.snapshot(), end));
+        Edt.call(h::undoStep);
+        roundTrip(h, "Drag", () -> assertSame(g.snapshot(), drag[0]), () -> assertSame(g.snapshot(), drag[1]));
+        Edt.call(h::undoStep);
+        roundTrip(h, DressingHistory.RELAX, () -> assertSame(g.snapshot(), dressed), () -> assertSame(g.snapshot(), drag[0]));
+    }
+
+    @Test
     void refineIsAStepAndARefinedWrapRoundTrips() throws Exception {
         EditHistory h = new EditHistory();
         DressingPane p = pane(h);

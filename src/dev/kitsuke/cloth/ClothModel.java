@@ -18,6 +18,8 @@ import java.util.Arrays;
  * <li>{@code restInv}: #F*4 inverse of the rest edge matrix [u1-u0, u2-u0] (row-major 2x2), so the
  *     deformation gradient of a triangle is [p1-p0, p2-p0] times it</li>
  * <li>{@code restArea}: #F rest area (positive: rest triangles are counter-clockwise)</li>
+ * <li>{@code restShape}: #F*5 what shape matching reads per triangle, in one stream: corners 1 and 2 of
+ *     {@code restLocal} (u1, v1, u2, v2; corner 0 is minus their sum) and the rest area</li>
  * <li>{@code edges}: #E*2 vertex pairs (smaller first, sorted); {@code edgeTris}: #E*2 (-1 where none)</li>
  * <li>{@code restLength}: #E rest length (mean over the edge's triangles)</li>
  * <li>{@code seamEdge}: #E whether the two triangles of an interior edge disagree on its rest corners
@@ -46,6 +48,8 @@ public final class ClothModel {
     public final float[] restInv;
     /** #F rest areas. */
     public final float[] restArea;
+    /** #F*5 rest corners 1 and 2 relative to the rest centroid, then the rest area. */
+    public final float[] restShape;
     /** #E*2 vertex pairs. */
     public final int[] edges;
     /** #E*2 triangles on each edge, -1 where none. */
@@ -85,6 +89,7 @@ public final class ClothModel {
         restLocal = new float[nf * 6];
         restInv = new float[nf * 4];
         restArea = new float[nf];
+        restShape = new float[nf * 5];
         for (int f = 0; f < nf; f++) restFrame(f);
         topology = new MeshTopology(new TriMesh(new float[vertexCount * 3], tri));
         edges = topology.edges;
@@ -163,6 +168,8 @@ public final class ClothModel {
             throw new IllegalArgumentException("rest triangle " + f + " is degenerate or clockwise (2*area " + det + ")");
         }
         restArea[f] = (float) (0.5 * det);
+        System.arraycopy(restLocal, o + 2, restShape, 5 * f, 4);
+        restShape[5 * f + 4] = restArea[f];
         restInv[4 * f] = (float) (d / det);
         restInv[4 * f + 1] = (float) (-b / det);
         restInv[4 * f + 2] = (float) (-c / det);

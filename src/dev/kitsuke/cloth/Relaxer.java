@@ -7,10 +7,11 @@ import dev.kitsuke.body.SurfaceTracker;
 /**
  * The velocity-free cloth solver of PAPER.md A3: each iteration moves the vertices directly, phase by
  * phase, in a fixed order (gravity damped by friction where the cloth touches the body, shape matching
- * with un-flipping, bending, strain limit, Skin-style collision, bones, pins; the kernels are in
- * {@link RelaxKernels}). The stretch and bending phases are Jacobi steps: every triangle (edge) adds
- * its correction into a per-vertex accumulator in index order, then each vertex moves by the weighted
- * mean, so the result does not depend on a sweep order and is bit-identical from run to run.
+ * with un-flipping, bending, strain limit, Skin-style collision, bones, pins; the kernels are
+ * {@link VertexMover}, {@link ShapeMatcher}, {@link HingeFlattener} and {@link StrainLimiter}). The
+ * stretch and bending phases are Jacobi steps: every triangle (edge) adds its correction into a
+ * per-vertex accumulator in index order, then each vertex moves by the weighted mean, so the result
+ * does not depend on a sweep order and is bit-identical from run to run.
  * <p>
  * An instance holds the scratch arrays for one {@link ClothModel}; {@link #iterate} allocates nothing.
  * Not thread-safe: use one per thread.
@@ -20,8 +21,8 @@ public final class Relaxer {
     private final SurfaceTracker tracker;
     private final BoneSet bones;
     private final RelaxParams params;
-    /** #V*3 positions at the start of the iteration. */
-    private final float[] prev;
+    /** #V*3 positions of the pinned vertices at the start of the iteration. */
+    private final float[] held;
     /** #V*3 accumulated stretch corrections. */
     private final float[] acc;
     /** #V*3 accumulated bending corrections. */
@@ -40,6 +41,10 @@ public final class Relaxer {
     private final int[] boneEdges;
     /** Edges longer than this always go to the bone test: 2 x the longest rest edge. */
     private final float boneCull;
+    /** The longest rest edge. */
+    private final float longestRest;
+    /** The most edges on one vertex. */
+    private final int maxValence;
     /** #V clearance (distance beyond radius + margin) to the nearest capsule when last measured. */
     private final float[] boneClear;
     /** #V*3 where each vertex was when its clearance was measured. */
@@ -62,7 +67,7 @@ public final class Relaxer {
         this.tracker = body == null ? null : new SurfaceTracker(body);
         this.bones = bones;
         this.params = params;
-        prev = new float[model.vertexCount * 3];
+        held = new float[model.vertexCount * 3];
         acc = new float[model.vertexCount * 3];
         accBend = new float[model.vertexCount * 3];
         triNormal = new float[model.triangleCount() * 3];
@@ -82,7 +87,12 @@ public final class Relaxer {
         boneAt = new float[list.isEmpty() ? 0 : model.vertexCount * 3];
         float longest = 0;
         for (float l : model.restLength) longest = Math.max(longest, l);
+        longestRest = longest;
         boneCull = 2 * longest;
+        int[] valence = new int[model.vertexCount];
+        int most = 0;
+        for (int v : model.edges) most = Math.max(most, ++valence[v]);
+        maxValence = most;
     }
 
     /** @return how many edges the last iteration handed to the bone test (the others cannot reach a bone) */
@@ -140,60 +150,71 @@ public final class Relaxer {
         float[] p = s.pos;
         boolean onBody = tracker != null;
         if (onBody && !s.tracked()) track(s);
-        // remember the start: pins return here
-        System.arraycopy(p, 0, prev, 0, 3 * n);
-        // gravity: every free vertex steps toward the ground; friction keeps touching ones from sliding
-        RelaxKernels.gravity(p, s.pinned, onBody ? s.contact : null, s.normal, n, params.gravityStep(), params.friction());
+        // gravity: every free vertex steps toward the ground; friction keeps touching ones from sliding; pins are noted
+        VertexMover.gravity(p, s.pinned, onBody ? s.contact : null, s.normal, n, params.gravityStep(), params.friction(), held);
         // stretch: each triangle pulls toward its best-fit rest shape, turned front-out where flipped
-        RelaxKernels.shapeMatch(model, activeTri, p, onBody ? s.closest : null, s.normal, params.unflipDistance(), acc, triNormal, frame);
+        ShapeMatcher.match(model, activeTri, p, onBody ? s.closest : null, s.normal, params.unflipDistance(), acc, triNormal, frame);
         // bending: the two wings of each interior edge turn toward a flat (180°) hinge
-        RelaxKernels.bend(model.bendPairs, model.bendTris, activeVertex, triNormal, p, accBend, turn);
+        HingeFlattener.flatten(model.bendPairs, model.bendTris, activeVertex, triNormal, p, accBend, turn);
         // both corrections from the same positions, applied together (Jacobi)
-        RelaxKernels.apply(p, acc, model.invTriWeight, params.stiffness(), accBend, model.invBendCount, params.bending(), s.pinned, n);
+        VertexMover.apply(p, acc, model.invTriWeight, params.stiffness(), accBend, model.invBendCount, params.bending(), s.pinned, n);
         // strain limit: no edge stays stretched or squeezed beyond the limit
-        RelaxKernels.limitStrain(model.edges, model.restLength, params.strainLimit(), activeVertex, p, s.pinned);
+        float moved = StrainLimiter.limit(model.edges, model.restLength, params.strainLimit(), activeVertex, p, s.pinned);
+        // no vertex moves more than this after the check of one of its edges (one correction per edge)
+        moved *= maxValence;
         if (onBody) {
-            // Skin-style tracking: walk each vertex's nearest body point along the body (not for far ones)
-            track(tracker, s, params.clothOffset() + params.contactSlack(), far, n);
-            // collision: a vertex closer than the offset goes back to the offset along the normal
-            RelaxKernels.collide(p, s.closest, s.normal, s.pinned, far, s.contact, params.clothOffset(), params.contactSlack(), n);
+            // Skin-style tracking of each vertex's nearest body point (not for far ones), then collision:
+            // a vertex closer than the offset goes back to the offset along the normal
+            moved += trackAndCollide(tracker, s, params, far, n);
         }
         if (boneSeg.length > 0) {
             // bones: points and edges out of the capsules where the surface test cannot see (thin parts);
             // only the vertices and edges that can reach a capsule are handed over
-            int ne = nearBones(p, n, params.boneMargin());
+            int ne = nearBones(p, n, params.boneMargin(), (1 + params.strainLimit()) * longestRest + 2 * moved);
             if (ne < 0) bones.pushPointsOut(p, n, params.boneMargin(), s.pinned);
             if (ne != 0) bones.pushEdgesOut(p, boneEdges, Math.abs(ne) - 1, params.boneMargin(), s.pinned);
         }
         // pins: exactly where they were
-        RelaxKernels.holdPins(p, prev, s.pinned, n);
+        VertexMover.holdPins(p, held, s.pinned, n);
     }
 
     /**
-     * Tracks the vertices that may be within {@code reach} of the body. A vertex that was outside, at
-     * distance D from the body, when last tracked and has moved m since is at least D - m away (distance
-     * to a surface is 1-Lipschitz), so while D - m > reach its collision test cannot fire and its tracked
-     * point may wait: the answer is the same as tracking every vertex, for less work on loose cloth.
-     * (D is the tracked distance, so this trusts the tracker as the collision step itself does.)
+     * Tracks the vertices that may be within reach (clothOffset + contactSlack) of the body and projects
+     * them out of it ({@link VertexMover#collide}). A vertex that was outside, at distance D from the
+     * body, when last tracked and has moved m since is at least D - m away (distance to a surface is
+     * 1-Lipschitz), so while D - m > reach its collision test cannot fire and its tracked point may wait:
+     * the answer is the same as tracking every vertex, for less work on loose cloth. (D is the tracked
+     * distance, so this trusts the tracker as the collision step itself does.)
      *
      * @param far #V receives whether the vertex is known to be farther than reach (and was not tracked)
+     * @return the farthest the collision moved a vertex
      */
-    static void track(SurfaceTracker tracker, ClothState s, float reach, boolean[] far, int n) {
-        float[] p = s.pos, at = s.trackedAt, cl = s.closest;
+    static float trackAndCollide(SurfaceTracker tracker, ClothState s, RelaxParams params, boolean[] far, int n) {
+        float[] p = s.pos, at = s.trackedAt, cl = s.closest, nr = s.normal;
+        float offset = params.clothOffset(), slack = params.contactSlack();
+        // 1 mm spare covers rounding
+        float wait = offset + slack + 0.001f, pushed = 0;
         for (int v = 0; v < n; v++) {
             int i = 3 * v;
             float ax = at[i] - cl[i], ay = at[i + 1] - cl[i + 1], az = at[i + 2] - cl[i + 2];
-            float mx = p[i] - at[i], my = p[i + 1] - at[i + 1], mz = p[i + 2] - at[i + 2];
-            float was = (float) Math.sqrt(ax * ax + ay * ay + az * az), moved = (float) Math.sqrt(mx * mx + my * my + mz * mz);
-            boolean outside = ax * s.normal[i] + ay * s.normal[i + 1] + az * s.normal[i + 2] > 0;
-            // only a vertex that was outside may wait (one inside must come out); 1 mm spare covers rounding
-            far[v] = outside && was - moved > reach + 0.001f;
-            if (far[v]) continue;
-            tracker.updateOne(p, v, s.bodyTri, cl, s.normal);
+            // only a vertex that was outside may wait (one inside must come out)
+            if (ax * nr[i] + ay * nr[i + 1] + az * nr[i + 2] > 0) {
+                float margin = (float) Math.sqrt(ax * ax + ay * ay + az * az) - wait;
+                float mx = p[i] - at[i], my = p[i + 1] - at[i + 1], mz = p[i + 2] - at[i + 2];
+                if (margin > 0 && mx * mx + my * my + mz * mz < margin * margin) {
+                    far[v] = true;
+                    s.contact[v] = false;
+                    continue;
+                }
+            }
+            far[v] = false;
+            tracker.updateOne(p, v, s.bodyTri, cl, nr);
             at[i] = p[i];
             at[i + 1] = p[i + 1];
             at[i + 2] = p[i + 2];
+            pushed = Math.max(pushed, VertexMover.collide(p, cl, nr, s.pinned, s.contact, offset, slack, v));
         }
+        return (float) Math.sqrt(pushed);
     }
 
     /**
@@ -202,18 +223,23 @@ public final class Relaxer {
      * or longer than boneCull; the others cannot come within radius + margin of any axis (a point of an
      * edge that did would put both ends within that distance plus the edge's length). A vertex's
      * clearance is measured again only once it has moved more than its last clearance less boneCull
-     * (distance is 1-Lipschitz), so settled cloth costs one distance per vertex.
+     * (distance is 1-Lipschitz), so settled cloth costs one distance per vertex. When no vertex is
+     * marked, only an edge longer than 2 boneCull could reach a capsule (both ends are more than
+     * boneCull from the point that does), so when no edge can be that long the edges are not looked at.
      *
+     * @param longest an upper bound on the length of every edge the bone test may push (one with an
+     *                active, free end)
      * @return 0 when nothing can reach a bone; else (edge count + 1), negated when some vertex is inside a capsule
      */
-    private int nearBones(float[] p, int n, float margin) {
+    private int nearBones(float[] p, int n, float margin, float longest) {
         boolean inside = false, any = false;
         float[] seg = boneSeg;
         for (int v = 0; v < n; v++) {
             int i = 3 * v;
             float px = p[i], py = p[i + 1], pz = p[i + 2];
             float mx = px - boneAt[i], my = py - boneAt[i + 1], mz = pz - boneAt[i + 2];
-            if (boneClear[v] - (float) Math.sqrt(mx * mx + my * my + mz * mz) > boneCull) {
+            float spare = boneClear[v] - boneCull;
+            if (spare > 0 && mx * mx + my * my + mz * mz < spare * spare) {
                 far[v] = false;
                 continue;
             }
@@ -232,6 +258,11 @@ public final class Relaxer {
             far[v] = clear < boneCull;
             any |= far[v];
             inside |= clear < 0;
+        }
+        // a little spare for the rounding of the bound
+        if (!any && longest * 1.001f < 2 * boneCull) {
+            lastBoneEdges = 0;
+            return 0;
         }
         int[] edges = model.edges;
         int count = 0;

@@ -1,0 +1,46 @@
+package dev.kitsuke.cloth;
+
+/**
+ * The strain-limit phase of a {@link Relaxer} iteration (Provot 1995): edges stretched or squeezed past
+ * a bound go back to it. No allocation.
+ */
+final class StrainLimiter {
+    private StrainLimiter() {
+    }
+
+    /**
+     * Brings every edge whose length is off its rest length by more than the factor {@code limit} (above
+     * 1 + limit or below 1 - limit times rest) back to that bound, moving both ends equally (only the free
+     * one when the other is pinned), in edge order (Gauss-Seidel).
+     *
+     * @param active #V vertices taking part (an edge with any other is skipped), or null for all
+     * @return the farthest any one correction moved a vertex (0 when none was needed)
+     */
+    static float limit(int[] edges, float[] rest, float limit, boolean[] active, float[] p, boolean[] pinned) {
+        int ne = rest.length;
+        float hi = 1 + limit, lo = Math.max(0, 1 - limit), most = 0;
+        for (int e = 0; e < ne; e++) {
+            int a = edges[2 * e], b = edges[2 * e + 1];
+            if (active != null && !(active[a] && active[b])) continue;
+            int ia = 3 * a, ib = 3 * b;
+            float dx = p[ib] - p[ia], dy = p[ib + 1] - p[ia + 1], dz = p[ib + 2] - p[ia + 2];
+            float l2 = dx * dx + dy * dy + dz * dz, max = hi * rest[e], min = lo * rest[e];
+            // most edges pass here without a square root; a zero-length edge has no direction to grow in
+            if (!(l2 > max * max) && !(l2 < min * min && l2 > 0)) continue;
+            boolean pa = pinned[a], pb = pinned[b];
+            if (pa && pb) continue;
+            float l = (float) Math.sqrt(l2), excess = l - (l2 > max * max ? max : min);
+            float k = excess / l;
+            // a vertex moves |k| l = |excess| when its end is the only free one, half that otherwise
+            most = Math.max(most, Math.abs(excess));
+            float ka = pa ? 0 : pb ? k : 0.5f * k, kb = pb ? 0 : pa ? k : 0.5f * k;
+            p[ia] += ka * dx;
+            p[ia + 1] += ka * dy;
+            p[ia + 2] += ka * dz;
+            p[ib] -= kb * dx;
+            p[ib + 1] -= kb * dy;
+            p[ib + 2] -= kb * dz;
+        }
+        return most;
+    }
+}

@@ -1,0 +1,92 @@
+package dev.kitsuke.cloth;
+
+/**
+ * The per-vertex phases of a {@link Relaxer} iteration (PAPER.md A3): the gravity step with friction,
+ * applying the accumulated corrections, the collision projection onto the tracked body points and
+ * holding the pins. Loops over packed arrays; no allocation.
+ */
+final class VertexMover {
+    private VertexMover() {
+    }
+
+    /**
+     * Moves each free vertex {@code step} toward -Y; a vertex touching the body keeps only (1 - friction)
+     * of the step's part along the body (tangential), all of its part into the body (which the collision
+     * step then takes back). A pinned vertex stays, and its position goes into {@code held} for
+     * {@link #holdPins}.
+     *
+     * @param contact #V touching flags, or null without a body
+     * @param normal  #V*3 body normals at the tracked points (read where contact is true)
+     * @param held    #V*3 receives the positions of the pinned vertices (the others are left alone)
+     */
+    static void gravity(float[] p, boolean[] pinned, boolean[] contact, float[] normal, int n, float step, float friction, float[] held) {
+        for (int v = 0; v < n; v++) {
+            int i = 3 * v;
+            if (pinned[v]) {
+                held[i] = p[i];
+                held[i + 1] = p[i + 1];
+                held[i + 2] = p[i + 2];
+                continue;
+            }
+            if (contact != null && contact[v]) {
+                // g = -step*Y; keep g_n + (1 - friction) g_t, i.e. add friction*step*(Y - ny*n)
+                float ny = normal[i + 1], k = friction * step;
+                p[i] -= k * ny * normal[i];
+                p[i + 1] += -step + k * (1 - ny * ny);
+                p[i + 2] -= k * ny * normal[i + 2];
+            } else {
+                p[i + 1] -= step;
+            }
+        }
+    }
+
+    /** p += ws * accS * scaleS + wb * accB * scaleB per free vertex; clears both accumulators. */
+    static void apply(float[] p, float[] accS, float[] scaleS, float ws, float[] accB, float[] scaleB, float wb, boolean[] pinned, int n) {
+        for (int v = 0; v < n; v++) {
+            int i = 3 * v;
+            if (!pinned[v]) {
+                float ks = ws * scaleS[v], kb = wb * scaleB[v];
+                p[i] += ks * accS[i] + kb * accB[i];
+                p[i + 1] += ks * accS[i + 1] + kb * accB[i + 1];
+                p[i + 2] += ks * accS[i + 2] + kb * accB[i + 2];
+            }
+            accS[i] = 0;
+            accS[i + 1] = 0;
+            accS[i + 2] = 0;
+            accB[i] = 0;
+            accB[i + 1] = 0;
+            accB[i + 2] = 0;
+        }
+    }
+
+    /**
+     * Collision of vertex v: closer than offset to its tracked point (or inside), it goes to offset along
+     * the point's normal unless pinned; it touches when closer than offset + slack.
+     *
+     * @return the squared distance the vertex moved (0 when it stayed)
+     */
+    static float collide(float[] p, float[] closest, float[] normal, boolean[] pinned, boolean[] contact, float offset, float slack, int v) {
+        int i = 3 * v;
+        float nx = normal[i], ny = normal[i + 1], nz = normal[i + 2];
+        float cx = closest[i], cy = closest[i + 1], cz = closest[i + 2];
+        float px = p[i], py = p[i + 1], pz = p[i + 2];
+        float s = (px - cx) * nx + (py - cy) * ny + (pz - cz) * nz;
+        if (s < offset && !pinned[v]) {
+            float qx = cx + offset * nx, qy = cy + offset * ny, qz = cz + offset * nz;
+            p[i] = qx;
+            p[i + 1] = qy;
+            p[i + 2] = qz;
+            contact[v] = true;
+            return (qx - px) * (qx - px) + (qy - py) * (qy - py) + (qz - pz) * (qz - pz);
+        }
+        contact[v] = s < offset + slack;
+        return 0;
+    }
+
+    /** Puts the pinned vertices back where {@link #gravity} found them. */
+    static void holdPins(float[] p, float[] held, boolean[] pinned, int n) {
+        for (int v = 0; v < n; v++) {
+            if (pinned[v]) System.arraycopy(held, 3 * v, p, 3 * v, 3);
+        }
+    }
+}

@@ -84,6 +84,7 @@ public final class Main implements Callable<Integer> {
         Body body = BodyLoader.loadDefault(warnings);
         DefaultScene scene = DefaultScene.create();
         MainFrame frame = MainFrame.launch(body, "default character", scene.pattern(), scene.bodyStrokes(), warnings);
+        SwingUtilities.invokeLater(frame::offerRecovery);
         SwingUtilities.invokeLater(() -> frame.addWindowListener(new WindowAdapter() {
             @Override
             public void windowClosed(WindowEvent e) {

@@ -60,6 +60,19 @@ public record BodyRef(Kind kind, String file, String sha256, String obj, LengthU
      * @throws IOException when the body file cannot be read
      */
     public static BodyRef ofFile(Path projectFile, Path bodyFile, LengthUnit units) throws IOException {
+        return ofFile(projectFile, bodyFile, sha256(Files.readAllBytes(bodyFile)), units);
+    }
+
+    /**
+     * A body file whose hash is known already (a window keeps it rather than read the file at every save).
+     *
+     * @param projectFile the project file (it need not exist yet)
+     * @param bodyFile    the OBJ file
+     * @param sha256      its content's SHA-256, lower-case hex
+     * @param units       its coordinates' unit, or AUTO
+     * @return the reference
+     */
+    public static BodyRef ofFile(Path projectFile, Path bodyFile, String sha256, LengthUnit units) {
         Path dir = projectFile.toAbsolutePath().normalize().getParent();
         Path body = bodyFile.toAbsolutePath().normalize();
         String rel;
@@ -69,7 +82,7 @@ public record BodyRef(Kind kind, String file, String sha256, String obj, LengthU
             // another root (a Windows drive): no relative path exists
             rel = body.toString();
         }
-        return new BodyRef(Kind.FILE, rel.replace(bodyFile.getFileSystem().getSeparator(), "/"), sha256(Files.readAllBytes(body)), null, units);
+        return new BodyRef(Kind.FILE, rel.replace(bodyFile.getFileSystem().getSeparator(), "/"), sha256, null, units);
     }
 
     /**

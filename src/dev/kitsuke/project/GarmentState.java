@@ -52,17 +52,18 @@ public record GarmentState(Pattern pattern, PatternMesh mesh, ClothModel model, 
      * @param pattern    the pattern it was wrapped from
      * @param mesh       its mesh
      * @param model      the cloth
-     * @param state      the cloth's state now (positions and pins are copied)
+     * @param pos        #V*3 positions now (copied)
+     * @param pinned     #V pins now
      * @param wrapMillis how long the wrap took
      * @return the garment's state
      */
-    public static GarmentState of(Pattern pattern, PatternMesh mesh, ClothModel model, ClothState state, long wrapMillis) {
+    public static GarmentState of(Pattern pattern, PatternMesh mesh, ClothModel model, float[] pos, boolean[] pinned, long wrapMillis) {
         int n = 0;
-        for (boolean p : state.pinned) if (p) n++;
+        for (boolean p : pinned) if (p) n++;
         int[] pins = new int[n];
         n = 0;
-        for (int v = 0; v < state.pinned.length; v++) if (state.pinned[v]) pins[n++] = v;
-        return new GarmentState(pattern, mesh, model, state.pos.clone(), pins, wrapMillis);
+        for (int v = 0; v < pinned.length; v++) if (pinned[v]) pins[n++] = v;
+        return new GarmentState(pattern, mesh, model, pos.clone(), pins, wrapMillis);
     }
 
     /** @return a new cloth state at these positions with these pins, not yet tracked on the body */

@@ -197,6 +197,38 @@ public final class Camera {
         return this;
     }
 
+    /**
+     * Where the camera looks from, to save with a project.
+     *
+     * @param dest 9 floats, receives target xyz, orientation quaternion xyzw, distance, fitted (1 or 0)
+     * @return dest
+     */
+    public float[] pose(float[] dest) {
+        dest[0] = target.x;
+        dest[1] = target.y;
+        dest[2] = target.z;
+        dest[3] = orientation.x;
+        dest[4] = orientation.y;
+        dest[5] = orientation.z;
+        dest[6] = orientation.w;
+        dest[7] = distance;
+        dest[8] = fitted ? 1 : 0;
+        return dest;
+    }
+
+    /**
+     * Looks from a saved pose (the scene's bounds stay as framed); call {@link #update} after.
+     *
+     * @param pose 9 floats as {@link #pose(float[])} gives
+     */
+    public void setPose(float[] pose) {
+        target.set(pose[0], pose[1], pose[2]);
+        // a saved pose is a unit quaternion already: normalizing again could change its last bits
+        orientation.set(pose[3], pose[4], pose[5], pose[6]);
+        distance = Math.max(0.02f * radius, Math.min(40f * radius, pose[7]));
+        fitted = pose[8] != 0;
+    }
+
     /** The distance at which every corner of the scene's box is inside the view, with a margin. */
     private float fitDistance() {
         float tx = MARGIN * (float) Math.tan(FOV_Y / 2) * width / height, ty = MARGIN * (float) Math.tan(FOV_Y / 2);

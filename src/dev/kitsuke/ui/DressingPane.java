@@ -225,6 +225,33 @@ public final class DressingPane extends JPanel {
         updateActions();
     }
 
+    /**
+     * Shows a saved scene (a project opened): stops a wrap and the relaxation and shows it with its
+     * bones, posting no edit.
+     *
+     * @param s     the scene
+     * @param saved its bones, or null for the body's own (sidecar, else fitted) when needed
+     */
+    void open(Scene s, BoneSet saved) {
+        cancelWrap();
+        relax.setOn(false);
+        synchronized (this) {
+            bones = saved;
+            bonesBody = saved == null ? null : s.body();
+        }
+        show(s);
+    }
+
+    /** @return the bones found for the body shown, or null when none were needed yet */
+    synchronized BoneSet bonesNow() {
+        return bonesBody == body ? bones : null;
+    }
+
+    /** @return the toggles a project saves: the strain maps by name, and the growth mode's ({@code growFlat}) */
+    java.util.Map<String, ToggleAction> projectToggles() {
+        return java.util.Map.of("strainMap", edgeStrainMap, "areaStrainMap", areaStrainMap, "growFlat", fromCloth);
+    }
+
     private StrokeTool3D.Cloth clothNow() {
         return garment == null ? null : new StrokeTool3D.Cloth(garment.positions(), garment.tri());
     }

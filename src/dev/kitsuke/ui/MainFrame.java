@@ -9,6 +9,7 @@ import dev.kitsuke.io.BadInputException;
 import dev.kitsuke.mesh.LengthUnit;
 import dev.kitsuke.mesh.TriMesh;
 import dev.kitsuke.pattern.Pattern;
+import dev.kitsuke.project.RecoveryFiles;
 import dev.kitsuke.render.PngCapture;
 import dev.kitsuke.render.ViewPreset;
 import dev.kitsuke.ui.editor.PatternEditor;
@@ -29,6 +30,7 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import java.util.concurrent.ExecutionException;
+import java.util.prefs.Preferences;
 import javax.swing.AbstractAction;
 import javax.swing.Action;
 import javax.swing.JCheckBoxMenuItem;
@@ -60,7 +62,7 @@ public final class MainFrame extends JFrame {
     private final transient Action saveView = action("Save 3D view as PNG\u2026", "Write the 3D view, as shown, to a PNG file",
             KeyStroke.getKeyStroke(KeyEvent.VK_P, InputEvent.CTRL_DOWN_MASK | InputEvent.SHIFT_DOWN_MASK), this::chooseViewPng);
     private final transient Action quit = action("Quit", "Close Kitsuke",
-            KeyStroke.getKeyStroke(KeyEvent.VK_Q, InputEvent.CTRL_DOWN_MASK), this::dispose);
+            KeyStroke.getKeyStroke(KeyEvent.VK_Q, InputEvent.CTRL_DOWN_MASK), () -> projects().closeWindow());
     private final transient Action front = viewAction("Front", ViewPreset.FRONT, KeyEvent.VK_1);
     private final transient Action back = viewAction("Back", ViewPreset.BACK, KeyEvent.VK_2);
     private final transient Action side = viewAction("Side", ViewPreset.SIDE, KeyEvent.VK_3);
@@ -71,6 +73,7 @@ public final class MainFrame extends JFrame {
     private boolean bonesShown;
     private final DressingPane dressing;
     private final transient ExportActions exports;
+    private final transient ProjectActions projects;
     private final transient ToggleAction wireframe = new ToggleAction("Wireframe", "<html><b>Wireframe (Ctrl+W)</b><br>Draw the edges of the body and the cloth</html>",
             KeyStroke.getKeyStroke(KeyEvent.VK_W, InputEvent.CTRL_DOWN_MASK), this::setWireframe);
     private final transient ToggleAction bones = new ToggleAction("Bones", "<html><b>Bones (Ctrl+B)</b><br>Show the capsule bones that keep cloth out of thin body parts</html>",
@@ -97,10 +100,18 @@ public final class MainFrame extends JFrame {
         exports = new ExportActions(this, dressing, () -> editor.document().pattern(), status);
         reset = action("Reset view", "Front view, whole body in view", KeyStroke.getKeyStroke(KeyEvent.VK_0, InputEvent.CTRL_DOWN_MASK),
                 view3d::resetView);
-        setDefaultCloseOperation(JFrame.DISPOSE_ON_CLOSE);
+        projects = new ProjectActions(this, Preferences.userNodeForPackage(MainFrame.class), RecoveryFiles.userDirectory());
+        // closing asks "Save changes?" first
+        setDefaultCloseOperation(JFrame.DO_NOTHING_ON_CLOSE);
         addWindowListener(new WindowAdapter() {
             @Override
+            public void windowClosing(WindowEvent e) {
+                projects.closeWindow();
+            }
+
+            @Override
             public void windowClosed(WindowEvent e) {
+                projects.autosave().stop();
                 dressing.shutDown();
                 view3d.dispose();
             }
@@ -121,6 +132,7 @@ public final class MainFrame extends JFrame {
         editor.fitToPattern();
         showBody(body, bodyName, warnings);
         dressing.setBody(body, null, strokes);
+        projects.updateTitle();
         if (view3d.unavailableReason() != null) status.error("3D view unavailable: " + view3d.unavailableReason());
     }
 
@@ -182,6 +194,16 @@ public final class MainFrame extends JFrame {
         return exports;
     }
 
+    /** @return the File menu's project commands (New, Open, Save, recent files, autosave) */
+    public ProjectActions projects() {
+        return projects;
+    }
+
+    /** At the start of the application: offers back work an earlier run left unsaved. */
+    public void offerRecovery() {
+        projects.offerRecovery();
+    }
+
     /** @return the status bar */
     public StatusBar status() {
         return status;
@@ -196,6 +218,10 @@ public final class MainFrame extends JFrame {
         JMenuBar bar = new JMenuBar();
         JMenu file = new JMenu("File");
         file.setMnemonic(KeyEvent.VK_F);
+        for (javax.swing.JMenuItem item : projects.menuItems()) {
+            if (item == null) file.addSeparator();
+            else file.add(item);
+        }
         file.add(openBody);
         file.add(saveView);
         file.add(exports.menu());
@@ -338,6 +364,27 @@ public final class MainFrame extends JFrame {
         };
         worker.execute();
         return worker;
+    }
+
+    /**
+     * Shows a body with its scene and bones, as opening a project does (no edit is posted).
+     *
+     * @param loaded   the body
+     * @param name     what to call it
+     * @param warnings lines about it, for the status bar
+     * @param scene    the scene on it
+     * @param saved    its bones, or null for its own (sidecar, else fitted)
+     */
+    void showScene(Body loaded, String name, List<String> warnings, DressingPane.Scene scene, BoneSet saved) {
+        bodyFile = scene.bodyFile();
+        showBody(loaded, name, warnings);
+        setBonesShown(bonesShown);
+        dressing.open(scene, saved);
+    }
+
+    /** @return the window's own toggles a project saves, by name */
+    java.util.Map<String, ToggleAction> projectToggles() {
+        return java.util.Map.of("wireframe", wireframe, "bones", bones);
     }
 
     /** A body shown with its name, and the scene on it. */

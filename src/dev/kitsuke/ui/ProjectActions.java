@@ -1,0 +1,400 @@
+package dev.kitsuke.ui;
+
+import dev.kitsuke.io.BadInputException;
+import dev.kitsuke.pattern.DefaultScene;
+import dev.kitsuke.project.BodyRef;
+import dev.kitsuke.project.Project;
+import dev.kitsuke.project.ProjectBodyLoader;
+import dev.kitsuke.project.ProjectReader;
+import dev.kitsuke.project.ProjectWriter;
+import dev.kitsuke.project.RecoveryFiles;
+import dev.kitsuke.project.Settings;
+import dev.kitsuke.wrap.StrokeSet;
+import java.awt.event.ActionEvent;
+import java.awt.event.InputEvent;
+import java.awt.event.KeyEvent;
+import java.io.IOException;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.concurrent.ExecutionException;
+import java.util.prefs.Preferences;
+import javax.swing.AbstractAction;
+import javax.swing.Action;
+import javax.swing.JMenu;
+import javax.swing.JMenuItem;
+import javax.swing.KeyStroke;
+import javax.swing.SwingWorker;
+import javax.swing.undo.UndoableEdit;
+
+/**
+ * The File menu's project commands: New, Open, Open Recent, Save, Save As; the dirty flag in the
+ * title ("Kitsuke — shirt.kitsuke •"), "Save changes?" before New, Open and closing, and autosave to a
+ * recovery file, offered back at the next start. The window is clean while the edit history's last
+ * edit is the one it was saved after.
+ */
+public final class ProjectActions {
+    /** How many recent projects the menu lists. */
+    static final int RECENT = 8;
+    /** The mark the title gets while there are unsaved changes. */
+    static final String DIRTY_MARK = " \u2022";
+
+    private final MainFrame frame;
+    private Preferences prefs;
+    private Path userDirectory;
+    private final ProjectState state = new ProjectState();
+    private final Autosaver autosave;
+    private ProjectDialogs dialogs;
+    private Path file;
+    private UndoableEdit savedAt;
+    /** Unsaved changes that are not in the history (a recovered project, a body file found elsewhere). */
+    private boolean forcedDirty;
+    /** The recovery file this window took over from a recovered unsaved project, or null. */
+    private Path adoptedRecovery;
+    private final JMenu recent = new JMenu("Open Recent");
+    final Action newProject = action("New", "Start over on the default character and T-shirt",
+            KeyStroke.getKeyStroke(KeyEvent.VK_N, InputEvent.CTRL_DOWN_MASK), this::newProject);
+    final Action open = action("Open\u2026", "Open a project (.kitsuke)",
+            KeyStroke.getKeyStroke(KeyEvent.VK_O, InputEvent.CTRL_DOWN_MASK | InputEvent.SHIFT_DOWN_MASK), this::chooseOpen);
+    final Action save = action("Save", "Save the project", KeyStroke.getKeyStroke(KeyEvent.VK_S, InputEvent.CTRL_DOWN_MASK), this::save);
+    final Action saveAs = action("Save As\u2026", "Save the project to another file",
+            KeyStroke.getKeyStroke(KeyEvent.VK_S, InputEvent.CTRL_DOWN_MASK | InputEvent.SHIFT_DOWN_MASK), this::saveAs);
+
+    /**
+     * @param frame         the window
+     * @param prefs         where recent files are remembered
+     * @param userDirectory where recovery files of unsaved projects go
+     */
+    ProjectActions(MainFrame frame, Preferences prefs, Path userDirectory) {
+        this.frame = frame;
+        this.prefs = prefs;
+        this.userDirectory = userDirectory;
+        dialogs = ProjectDialogs.swing(frame, prefs);
+        autosave = new Autosaver(new Autosaver.Source() {
+            @Override
+            public Object version() {
+                return frame.history().lastEdit();
+            }
+
+            @Override
+            public boolean dirty() {
+                return isDirty();
+            }
+
+            @Override
+            public Project gather(Path target) throws IOException {
+                return state.gather(frame, target);
+            }
+        }, this::recoveryFile, frame.status()::error);
+        frame.history().addChangeListener(e -> updateTitle());
+        rebuildRecent();
+        autosave.start();
+    }
+
+    /**
+     * Asks and remembers elsewhere (tests answer in place of the user, and keep the user's recent files and
+     * recovery folder out of it).
+     *
+     * @param d             the dialogs to ask through
+     * @param p             where recent files are remembered
+     * @param userDirectory where recovery files of unsaved projects go
+     */
+    void useSurroundings(ProjectDialogs d, Preferences p, Path userDirectory) {
+        dialogs = d;
+        prefs = p;
+        this.userDirectory = userDirectory;
+        rebuildRecent();
+    }
+
+    /** @return the menu items, in order (null: a separator) */
+    List<JMenuItem> menuItems() {
+        List<JMenuItem> out = new ArrayList<>(List.of(new JMenuItem(newProject), new JMenuItem(open), recent, new JMenuItem(save), new JMenuItem(saveAs)));
+        out.add(null);
+        return out;
+    }
+
+    /** @return the project file, or null while it was never saved */
+    public Path file() {
+        return file;
+    }
+
+    /** @return whether there are unsaved changes */
+    public boolean isDirty() {
+        return forcedDirty || frame.history().lastEdit() != savedAt;
+    }
+
+    /** @return this window's recovery file: beside the project, or in the per-user folder */
+    Path recoveryFile() {
+        if (file != null) return RecoveryFiles.beside(file);
+        return adoptedRecovery != null ? adoptedRecovery : RecoveryFiles.untitled(userDirectory, ProcessHandle.current().pid());
+    }
+
+    /** @return the autosave, for tests to run at once */
+    Autosaver autosave() {
+        return autosave;
+    }
+
+    /** Sets the title: the project's name, with {@link #DIRTY_MARK} while there are unsaved changes. */
+    void updateTitle() {
+        frame.setTitle("Kitsuke \u2014 " + name() + (isDirty() ? DIRTY_MARK : ""));
+    }
+
+    private String name() {
+        return file == null ? "untitled" : file.getFileName().toString();
+    }
+
+    /**
+     * Saves to the project file, or asks for one when there is none.
+     *
+     * @return whether it was saved
+     */
+    public boolean save() {
+        return file == null ? saveAs() : saveTo(file);
+    }
+
+    /**
+     * Asks for a file and saves there.
+     *
+     * @return whether it was saved
+     */
+    public boolean saveAs() {
+        Path f = dialogs.chooseSave(file != null ? file : Path.of(System.getProperty("user.home"), "untitled.kitsuke"));
+        return f != null && saveTo(ProjectDialogs.withExtension(f));
+    }
+
+    /**
+     * Saves the window's state to a file, atomically; a failure is one line in the status bar and a
+     * dialog, and the file is then as it was.
+     *
+     * @param target the project file
+     * @return whether it was saved
+     */
+    public boolean saveTo(Path target) {
+        Path f = target.toAbsolutePath().normalize();
+        try {
+            ProjectWriter.write(state.gather(frame, f), f);
+        } catch (IOException | RuntimeException e) {
+            String line = f + ": cannot save (" + e.getClass().getSimpleName() + ": " + e.getMessage() + ")";
+            frame.status().error(line);
+            dialogs.error("Cannot save", line);
+            return false;
+        }
+        dropRecovery();
+        file = f;
+        RecoveryFiles.delete(recoveryFile());
+        markClean();
+        remember(f);
+        frame.status().show("Saved " + f);
+        return true;
+    }
+
+    private void markClean() {
+        savedAt = frame.history().lastEdit();
+        forcedDirty = false;
+        autosave.reset();
+        updateTitle();
+    }
+
+    /** Deletes this window's recovery file: its work is saved or dropped. */
+    private void dropRecovery() {
+        RecoveryFiles.delete(recoveryFile());
+        adoptedRecovery = null;
+    }
+
+    /**
+     * Asks "Save changes?" when there are unsaved changes.
+     *
+     * @return whether to go on (saved, or the changes dropped)
+     */
+    boolean confirmDiscard() {
+        if (!isDirty()) return true;
+        return switch (dialogs.askSave(name())) {
+            case SAVE -> save();
+            case DISCARD -> true;
+            case CANCEL -> false;
+        };
+    }
+
+    /** Closes the window after "Save changes?" (File > Quit, the window's close button). */
+    void closeWindow() {
+        if (!confirmDiscard()) return;
+        autosave.stop();
+        dropRecovery();
+        frame.dispose();
+    }
+
+    private void newProject() {
+        if (!confirmDiscard()) return;
+        DefaultScene scene = DefaultScene.create();
+        Project p = new Project(BodyRef.defaultBody(), scene.pattern(), StrokeSet.ofBody(scene.bodyStrokes()), null, null, null, Settings.defaults());
+        show(p, null, null, null, false);
+    }
+
+    private void chooseOpen() {
+        if (!confirmDiscard()) return;
+        Path f = dialogs.chooseOpen();
+        if (f != null) open(f);
+    }
+
+    /**
+     * Opens a project in the background (no "Save changes?": ask first). A bad file is one line in the
+     * status bar and a dialog, and changes nothing; a missing body file is asked for.
+     *
+     * @param f the project file
+     * @return the loading task, done when the project is shown or the error reported
+     */
+    public SwingWorker<?, ?> open(Path f) {
+        frame.status().show("Opening " + f.getFileName() + "\u2026");
+        Path abs = f.toAbsolutePath().normalize();
+        return load(abs, abs, null, false);
+    }
+
+    /**
+     * Reads a project and shows it, with {@code file} as its project file.
+     *
+     * @param readFrom the file to read (a project, or a recovery file)
+     * @param asFile   the project file it becomes, or null for an unsaved project
+     * @param bodyFile where its body is instead of where it says, or null
+     * @param dirty    whether it starts with unsaved changes
+     */
+    private SwingWorker<?, ?> load(Path readFrom, Path asFile, Path bodyFile, boolean dirty) {
+        SwingWorker<ProjectState.Loaded, Void> w = new SwingWorker<>() {
+            @Override
+            protected ProjectState.Loaded doInBackground() {
+                return ProjectState.load(ProjectReader.read(readFrom), readFrom, bodyFile);
+            }
+
+            @Override
+            protected void done() {
+                try {
+                    ProjectState.Loaded l = get();
+                    shown(l, asFile, readFrom, dirty || bodyFile != null);
+                } catch (ExecutionException e) {
+                    failed(readFrom, asFile, dirty, e.getCause());
+                } catch (InterruptedException e) {
+                    Thread.currentThread().interrupt();
+                }
+            }
+        };
+        w.execute();
+        return w;
+    }
+
+    private void failed(Path readFrom, Path asFile, boolean dirty, Throwable cause) {
+        if (cause instanceof ProjectBodyLoader.MissingBodyException m) {
+            frame.status().error(m.getMessage());
+            Path found = dialogs.locateBody(m.expected());
+            if (found != null) load(readFrom, asFile, found, dirty);
+            return;
+        }
+        String line = cause instanceof BadInputException ? cause.getMessage()
+                : readFrom + ": cannot open (" + cause.getClass().getSimpleName() + ": " + cause.getMessage() + ")";
+        frame.status().error(line);
+        dialogs.error("Cannot open project", line);
+    }
+
+    private void show(Project p, Path asFile, Path readFrom, Path bodyFile, boolean dirty) {
+        new SwingWorker<ProjectState.Loaded, Void>() {
+            @Override
+            protected ProjectState.Loaded doInBackground() {
+                return ProjectState.load(p, readFrom == null ? Path.of("untitled.kitsuke") : readFrom, bodyFile);
+            }
+
+            @Override
+            protected void done() {
+                try {
+                    shown(get(), asFile, readFrom, dirty);
+                } catch (ExecutionException e) {
+                    failed(readFrom, asFile, dirty, e.getCause());
+                } catch (InterruptedException e) {
+                    Thread.currentThread().interrupt();
+                }
+            }
+        }.execute();
+    }
+
+    /** A project loaded: show it, forget the old history, and take its file as this window's. */
+    private void shown(ProjectState.Loaded l, Path asFile, Path readFrom, boolean dirty) {
+        dropRecovery();
+        ProjectState.apply(frame, l);
+        frame.history().discardAllEdits();
+        file = asFile;
+        boolean recovered = readFrom != null && readFrom.getFileName().toString().endsWith(RecoveryFiles.SUFFIX);
+        if (recovered && asFile == null) adoptedRecovery = readFrom;
+        markClean();
+        forcedDirty = dirty;
+        updateTitle();
+        if (asFile != null && !recovered) remember(asFile);
+        frame.status().show((recovered ? "Recovered " : asFile == null ? "New project" : "Opened ") + (asFile != null ? asFile : "")
+                + (l.warnings().isEmpty() ? "" : " (" + l.warnings().get(0) + ")"));
+    }
+
+    /** At the start: offers back the newest work an earlier run left in a recovery file. */
+    void offerRecovery() {
+        List<Path> found = RecoveryFiles.find(userDirectory, recentFiles(), recoveryFile());
+        if (found.isEmpty()) return;
+        Path r = found.get(0);
+        Path project = RecoveryFiles.projectOf(r);
+        String when;
+        try {
+            when = java.nio.file.Files.getLastModifiedTime(r).toInstant().truncatedTo(java.time.temporal.ChronoUnit.SECONDS).toString();
+        } catch (IOException e) {
+            when = "earlier";
+        }
+        String what = (project != null ? project.getFileName().toString() : "an unsaved project") + ", autosaved " + when;
+        if (!dialogs.offerRecovery(what)) {
+            RecoveryFiles.delete(r);
+            return;
+        }
+        load(r, project, null, true);
+    }
+
+    /** @return the recent projects, newest first */
+    List<Path> recentFiles() {
+        List<Path> out = new ArrayList<>();
+        for (int i = 0; i < RECENT; i++) {
+            String s = prefs.get("recent" + i, null);
+            if (s != null) out.add(Path.of(s));
+        }
+        return out;
+    }
+
+    private void remember(Path f) {
+        List<Path> list = new ArrayList<>(recentFiles());
+        list.remove(f);
+        list.add(0, f);
+        for (int i = 0; i < RECENT; i++) {
+            if (i < list.size()) prefs.put("recent" + i, list.get(i).toString());
+            else prefs.remove("recent" + i);
+        }
+        rebuildRecent();
+    }
+
+    private void rebuildRecent() {
+        recent.removeAll();
+        List<Path> list = recentFiles();
+        for (int i = 0; i < list.size(); i++) {
+            Path f = list.get(i);
+            JMenuItem item = new JMenuItem((i + 1) + "  " + f.getFileName() + "  \u2014  " + f.getParent());
+            item.addActionListener(e -> {
+                if (confirmDiscard()) open(f);
+            });
+            recent.add(item);
+        }
+        recent.setEnabled(!list.isEmpty());
+    }
+
+    private static Action action(String name, String tip, KeyStroke key, Runnable run) {
+        Action a = new AbstractAction(name) {
+            private static final long serialVersionUID = 1L;
+
+            @Override
+            public void actionPerformed(ActionEvent e) {
+                run.run();
+            }
+        };
+        a.putValue(Action.SHORT_DESCRIPTION, tip);
+        a.putValue(Action.ACCELERATOR_KEY, key);
+        return a;
+    }
+}

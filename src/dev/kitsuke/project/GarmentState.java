@@ -66,6 +66,18 @@ public record GarmentState(Pattern pattern, PatternMesh mesh, ClothModel model, 
         return new GarmentState(pattern, mesh, model, pos.clone(), pins, wrapMillis);
     }
 
+    /**
+     * @param pattern    the pattern it was wrapped from
+     * @param mesh       its mesh
+     * @param model      the cloth
+     * @param state      the cloth's state now (positions and pins are copied)
+     * @param wrapMillis how long the wrap took
+     * @return the garment's state
+     */
+    public static GarmentState of(Pattern pattern, PatternMesh mesh, ClothModel model, ClothState state, long wrapMillis) {
+        return of(pattern, mesh, model, state.pos, state.pinned, wrapMillis);
+    }
+
     /** @return a new cloth state at these positions with these pins, not yet tracked on the body */
     public ClothState state() {
         ClothState s = ClothState.of(model, positions);

@@ -31,4 +31,23 @@ final class BoneSource {
         of = b;
         return fitted;
     }
+
+    /**
+     * @param b the body
+     * @return its bones when they were found already, else null
+     */
+    synchronized BoneSet known(Body b) {
+        return of == b ? bones : null;
+    }
+
+    /**
+     * Takes saved bones for a body (a project opened), or forgets the bones kept.
+     *
+     * @param b     the body
+     * @param saved its bones, or null to find them again when asked
+     */
+    synchronized void use(Body b, BoneSet saved) {
+        bones = saved;
+        of = saved == null ? null : b;
+    }
 }

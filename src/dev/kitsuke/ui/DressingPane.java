@@ -5,6 +5,7 @@ import static dev.kitsuke.ui.PaneControls.button;
 import static dev.kitsuke.ui.PaneControls.toggleButton;
 
 import dev.kitsuke.body.Body;
+import dev.kitsuke.body.BoneSet;
 import dev.kitsuke.cloth.ClothQuality;
 import dev.kitsuke.cloth.RelaxParams;
 import dev.kitsuke.io.BadInputException;
@@ -235,21 +236,18 @@ public final class DressingPane extends JPanel {
     void open(Scene s, BoneSet saved) {
         cancelWrap();
         relax.setOn(false);
-        synchronized (this) {
-            bones = saved;
-            bonesBody = saved == null ? null : s.body();
-        }
+        bones.use(s.body(), saved);
         show(s);
     }
 
     /** @return the bones found for the body shown, or null when none were needed yet */
-    synchronized BoneSet bonesNow() {
-        return bonesBody == body ? bones : null;
+    BoneSet bonesNow() {
+        return bones.known(body);
     }
 
-    /** @return the toggles a project saves: the strain maps by name, and the growth mode's ({@code growFlat}) */
+    /** @return the toggles a project saves: the strain maps and refinement by name, and the growth mode's ({@code growFlat}) */
     java.util.Map<String, ToggleAction> projectToggles() {
-        return java.util.Map.of("strainMap", edgeStrainMap, "areaStrainMap", areaStrainMap, "growFlat", fromCloth);
+        return java.util.Map.of("strainMap", strainMaps.edge, "areaStrainMap", strainMaps.area, "refine", refine, "growFlat", fromCloth);
     }
 
     private StrokeTool3D.Cloth clothNow() {

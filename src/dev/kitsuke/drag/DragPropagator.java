@@ -2,61 +2,92 @@ package dev.kitsuke.drag;
 
 import dev.kitsuke.cloth.ClothModel;
 import java.util.Arrays;
-import org.joml.Quaternionf;
-import org.joml.Vector3f;
 
 /**
  * The kernels of a drag event (PAPER.md A2.2): propagation of the drag vector down a
- * {@link DependencyTree}, turned at each step by the smallest rotation between the normals at parent and
- * child, and its application to the positions with the attenuation. Static and allocation-free; the
- * caller passes the scratch.
+ * {@link DependencyTree}, turned at each step to follow the surface, and its application to the
+ * positions with the attenuation. Static and allocation-free; the caller passes the scratch.
+ * <p>
+ * The turn is a rotation about the up axis (+Y) only: each vertex carries its parent's vector turned by
+ * the angle between the horizontal parts of their normals, then lays it onto its own tangent plane
+ * (keeping its length where the plane holds enough of it). Around the torso this is the smallest
+ * rotation between the normals (the vector goes round with the surface, so a sideways drag turns the
+ * garment about the body, Fig. 6); over the shoulders it keeps "down" down, where the smallest rotation
+ * would turn a downward drag on the front into an upward one on the back (parallel transport over a
+ * cap), tearing the garment where those paths meet the ones around the sides.
  */
 public final class DragPropagator {
-    /**
-     * Normals turning by more than this (cosine) between neighbours are not a surface direction but a jump
-     * (the tracked points lie on different parts of the body, or a fold): the vector goes on unturned.
-     */
-    static final float JUMP_COS = -0.5f;
+    /** A normal whose horizontal part is shorter than this gives no heading; the vertex keeps its parent's. */
+    static final float MIN_HEADING = 0.3f;
+    /** A vector whose tangent part is at least this fraction of its length is laid on the plane at full length. */
+    static final float FULL_TANGENT = 0.5f;
 
     private DragPropagator() {
     }
 
     /**
      * Fills the drag vector of every reached vertex: the root gets (dx, dy, dz); every other vertex its
-     * parent's vector turned by the rotation taking the parent's normal to its own (so a vector tangent
-     * to the surface at the parent stays tangent at the child, Fig. 10).
+     * parent's carried vector turned about +Y from the parent's heading to its own (the horizontal
+     * direction of its normal, or the parent's where the normal is near vertical), then laid onto the
+     * tangent plane of its normal: scaled back to full length when the tangent part keeps at least
+     * {@value #FULL_TANGENT} of it, else to twice the tangent part (so a drag along the normal fades out
+     * smoothly instead of pointing anywhere).
      *
-     * @param tree   the tree (its order puts parents first)
-     * @param normal #V*3 unit normals to follow (the body's at the tracked points, or the cloth's); where a
-     *               normal is missing (zero, e.g. a cloth with no body) the vector goes on unturned
-     * @param vec    #V*3 receives the drag vectors of the reached vertices
-     * @param q      scratch rotation
-     * @param t      scratch vector
+     * @param tree    the tree (its order puts parents first)
+     * @param normal  #V*3 unit normals to follow (the body's at the tracked points, or the cloth's); where
+     *                a normal is missing (zero, e.g. a cloth with no body) the vector goes on unturned
+     * @param carried #V*3 scratch: the turned vectors before they are laid onto the tangent planes
+     * @param heading #V*2 scratch: each vertex's heading (x, z), unit
+     * @param vec     #V*3 receives the drag vectors of the reached vertices
      */
-    public static void propagate(DependencyTree tree, float[] normal, float dx, float dy, float dz, float[] vec, Quaternionf q, Vector3f t) {
+    public static void propagate(DependencyTree tree, float[] normal, float dx, float dy, float dz, float[] carried,
+                                 float[] heading, float[] vec) {
         int[] order = tree.order, parent = tree.parent;
         if (tree.count == 0) return;
-        int r = 3 * tree.root;
-        vec[r] = dx;
-        vec[r + 1] = dy;
-        vec[r + 2] = dz;
+        int r = tree.root;
+        carried[3 * r] = vec[3 * r] = dx;
+        carried[3 * r + 1] = vec[3 * r + 1] = dy;
+        carried[3 * r + 2] = vec[3 * r + 2] = dz;
+        // the root's heading: its normal's horizontal part, or the front (+Z) under a near-vertical normal
+        float hx = normal[3 * r], hz = normal[3 * r + 2];
+        float hl = (float) Math.sqrt(hx * hx + hz * hz);
+        heading[2 * r] = hl > 1e-3f ? hx / hl : 0;
+        heading[2 * r + 1] = hl > 1e-3f ? hz / hl : 1;
         for (int i = 1; i < tree.count; i++) {
-            int v = 3 * order[i], p = 3 * parent[order[i]];
-            float ax = normal[p], ay = normal[p + 1], az = normal[p + 2];
-            float bx = normal[v], by = normal[v + 1], bz = normal[v + 2];
-            float c = ax * bx + ay * by + az * bz;
-            boolean unit = ax * ax + ay * ay + az * az > 0.5f && bx * bx + by * by + bz * bz > 0.5f;
-            if (!unit || !(c > JUMP_COS) || c >= 1f) {
-                // the same normal (nothing to turn), a jump (no surface direction to follow), or no normal at all
-                vec[v] = vec[p];
-                vec[v + 1] = vec[p + 1];
-                vec[v + 2] = vec[p + 2];
+            int v = order[i], p = parent[v];
+            int k = 3 * v, pk = 3 * p;
+            float nx = normal[k], ny = normal[k + 1], nz = normal[k + 2];
+            // heading: own where the normal leans enough to the side, else the parent's
+            float ax = heading[2 * p], az = heading[2 * p + 1];
+            float bx = ax, bz = az;
+            float l = (float) Math.sqrt(nx * nx + nz * nz);
+            if (l >= MIN_HEADING) {
+                bx = nx / l;
+                bz = nz / l;
+            }
+            heading[2 * v] = bx;
+            heading[2 * v + 1] = bz;
+            // carry: the parent's vector turned about +Y from heading a to heading b
+            float c = ax * bx + az * bz, sn = az * bx - ax * bz;
+            float x = carried[pk], y = carried[pk + 1], z = carried[pk + 2];
+            float cx = c * x + sn * z, cz = -sn * x + c * z;
+            carried[k] = cx;
+            carried[k + 1] = y;
+            carried[k + 2] = cz;
+            // lay onto the tangent plane (no normal: as carried)
+            if (nx * nx + ny * ny + nz * nz < 0.5f) {
+                vec[k] = cx;
+                vec[k + 1] = y;
+                vec[k + 2] = cz;
                 continue;
             }
-            q.rotationTo(ax, ay, az, bx, by, bz).transform(vec[p], vec[p + 1], vec[p + 2], t);
-            vec[v] = t.x;
-            vec[v + 1] = t.y;
-            vec[v + 2] = t.z;
+            float d = cx * nx + y * ny + cz * nz;
+            float tx = cx - d * nx, ty = y - d * ny, tz = cz - d * nz;
+            float full2 = cx * cx + y * y + cz * cz, t2 = tx * tx + ty * ty + tz * tz;
+            float s = t2 >= FULL_TANGENT * FULL_TANGENT * full2 ? (t2 > 0 ? (float) Math.sqrt(full2 / t2) : 0) : 1 / FULL_TANGENT;
+            vec[k] = s * tx;
+            vec[k + 1] = s * ty;
+            vec[k + 2] = s * tz;
         }
     }
 

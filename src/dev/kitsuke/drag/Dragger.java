@@ -3,8 +3,6 @@ package dev.kitsuke.drag;
 import dev.kitsuke.cloth.ClothModel;
 import dev.kitsuke.cloth.ClothState;
 import dev.kitsuke.cloth.Relaxer;
-import org.joml.Quaternionf;
-import org.joml.Vector3f;
 
 /**
  * Drags a dressed garment (PAPER.md A2): {@link #grab} builds the {@link DependencyTree} from the grabbed
@@ -30,8 +28,10 @@ public final class Dragger {
     private final float[] vec;
     /** #V*3 cloth vertex normals, for {@link DragMode#CLOTH_SURFACE}. */
     private final float[] clothNormal;
-    private final Quaternionf q = new Quaternionf();
-    private final Vector3f t = new Vector3f();
+    /** #V*3 the turned vectors before they are laid onto the tangent planes. */
+    private final float[] carried;
+    /** #V*2 headings of the propagation. */
+    private final float[] heading;
     private DependencyTree tree;
     private DragMode mode;
 
@@ -48,6 +48,8 @@ public final class Dragger {
         search = new PathSearch(EdgeGraph.of(model));
         vec = new float[model.vertexCount * 3];
         clothNormal = new float[model.vertexCount * 3];
+        carried = new float[model.vertexCount * 3];
+        heading = new float[model.vertexCount * 2];
     }
 
     /**
@@ -164,13 +166,13 @@ public final class Dragger {
             }
             case SURFACE -> {
                 // turned by the body normals at the tracked points (Fig. 10 left)
-                DragPropagator.propagate(tree, s.normal, dx, dy, dz, vec, q, t);
+                DragPropagator.propagate(tree, s.normal, dx, dy, dz, carried, heading, vec);
                 DragPropagator.apply(tree, vec, s.pinned, p);
             }
             case CLOTH_SURFACE -> {
                 // turned by the cloth's own normals (Fig. 10 right)
                 DragPropagator.clothNormals(model, p, clothNormal);
-                DragPropagator.propagate(tree, clothNormal, dx, dy, dz, vec, q, t);
+                DragPropagator.propagate(tree, clothNormal, dx, dy, dz, carried, heading, vec);
                 DragPropagator.apply(tree, vec, s.pinned, p);
             }
         }

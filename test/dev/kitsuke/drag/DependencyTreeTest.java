@@ -4,8 +4,6 @@ import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.api.Assertions.within;
 
 import dev.kitsuke.cloth.GridCloth;
-import org.joml.Quaternionf;
-import org.joml.Vector3f;
 import org.junit.jupiter.api.Test;
 
 class DependencyTreeTest {
@@ -98,7 +96,7 @@ class DependencyTreeTest {
         DependencyTree t = DependencyTree.build(ring, pos, new boolean[n], 0, PinMode.ATTENUATED);
         float[] vec = new float[3 * n];
         // at vertex 0 (normal +Z) the drag goes along +X, around the ring
-        DragPropagator.propagate(t, normal, 0.01f, 0, 0, vec, new Quaternionf(), new Vector3f());
+        DragPropagator.propagate(t, normal, 0.01f, 0, 0, new float[3 * n], new float[2 * n], vec);
         for (int k = 0; k < n; k++) {
             float d = vec[3 * k] * normal[3 * k] + vec[3 * k + 1] * normal[3 * k + 1] + vec[3 * k + 2] * normal[3 * k + 2];
             assertThat(d).as("vector at %d is tangent", k).isCloseTo(0f, within(1e-5f));
@@ -109,5 +107,35 @@ class DependencyTreeTest {
         assertThat(vec[3 * 6 + 2]).isCloseTo(-0.01f, within(1e-5f));
         // half way round, both branches meet going the way each came from
         assertThat(vec[3 * 12]).isCloseTo(-0.01f, within(1e-5f));
+    }
+
+    @Test
+    void aDownwardDragOverACapStaysDownwardOnTheFarSide() {
+        // a ring in the y-z plane, as over a shoulder from the front (normal +Z) to the back (-Z)
+        int n = 24;
+        float[] pos = new float[3 * n], normal = new float[3 * n];
+        int[] edges = new int[2 * n];
+        for (int k = 0; k < n; k++) {
+            double a = 2 * Math.PI * k / n;
+            normal[3 * k + 1] = (float) Math.sin(a);
+            normal[3 * k + 2] = (float) Math.cos(a);
+            pos[3 * k + 1] = 0.1f * normal[3 * k + 1];
+            pos[3 * k + 2] = 0.1f * normal[3 * k + 2];
+            edges[2 * k] = Math.min(k, (k + 1) % n);
+            edges[2 * k + 1] = Math.max(k, (k + 1) % n);
+        }
+        PathSearch ring = new PathSearch(new EdgeGraph(n, edges));
+        DependencyTree t = DependencyTree.build(ring, pos, new boolean[n], 0, PinMode.ATTENUATED);
+        float[] vec = new float[3 * n];
+        DragPropagator.propagate(t, normal, 0, -0.01f, 0, new float[3 * n], new float[2 * n], vec);
+        for (int k = 0; k < n; k++) {
+            float d = vec[3 * k] * normal[3 * k] + vec[3 * k + 1] * normal[3 * k + 1] + vec[3 * k + 2] * normal[3 * k + 2];
+            assertThat(d).as("vector at %d is tangent", k).isCloseTo(0f, within(1e-5f));
+            assertThat(vec[3 * k + 1]).as("vector at %d does not point up", k).isLessThanOrEqualTo(1e-6f);
+        }
+        // the back (normal -Z) goes down in full, as the front does; the top (normal +Y) stays
+        assertThat(vec[3 * 12 + 1]).isCloseTo(-0.01f, within(1e-5f));
+        assertThat(vec[3 * 6 + 1]).isCloseTo(0f, within(1e-5f));
+        assertThat(vec[3 * 6 + 2]).isCloseTo(0f, within(1e-5f));
     }
 }

@@ -55,6 +55,7 @@ public final class DressingPane extends JPanel {
     private final transient BoneSource bones = new BoneSource();
     private final transient StrokeEditing editing;
     private final transient DressingHistory history;
+    private final transient DragControls controls;
     private transient Garment garment;
     private transient WrapTask task;
 
@@ -123,9 +124,31 @@ public final class DressingPane extends JPanel {
                     status.show(on ? "Wrap refines the cloth where it may cut into the body" : "Wrap keeps the meshed triangles");
                     history.toggled("Refine", DressingPane.this.refine, on);
                 });
+        controls = new DragControls(view, status, shown, draw, new DragControls.Host() {
+            @Override
+            public void record(String name, Garment.Snapshot before) {
+                recordGarmentChange(name, before);
+            }
+
+            @Override
+            public void measured(ClothQuality q) {
+                showQuality(q);
+            }
+
+            @Override
+            public void clicked(int x, int y) {
+                editing.select(x, y);
+            }
+
+            @Override
+            public void moved() {
+                if (strokes().count(Surface.CLOTH) > 0) editing.show(strokes(), null);
+            }
+        });
         add(toolbar(extra), BorderLayout.NORTH);
         add(view, BorderLayout.CENTER);
         bindKeys();
+        controls.bindKeys(this);
         view.addClickListener(e -> editing.select(e.getX(), e.getY()));
         updateActions();
     }
@@ -140,6 +163,8 @@ public final class DressingPane extends JPanel {
         bar.add(button(delete, "Delete"));
         bar.add(button(renumber, "Renumber"));
         bar.add(button(clear, "Clear"));
+        bar.addSeparator();
+        controls.addTo(bar);
         bar.addSeparator();
         bar.add(toggleButton(relax, "Relax"));
         bar.add(toggleButton(refine, "Refine"));
@@ -168,6 +193,8 @@ public final class DressingPane extends JPanel {
         List<Action> out = new ArrayList<>(List.of(wrap, fromCloth, refine, relax, strainMaps.edge, strainMaps.area));
         out.add(null);
         out.addAll(List.of(draw, laser, delete, number, renumber, clear));
+        out.add(null);
+        out.addAll(controls.menuActions());
         return out;
     }
 
@@ -217,10 +244,12 @@ public final class DressingPane extends JPanel {
             body = s.body();
             bodyFile = s.bodyFile();
             editing.setBody(body, s.strokes(), laser.isOn(), draw.isOn());
+            controls.setBody(body);
         } else {
             editing.show(s.strokes(), null);
         }
         shown.show(garment);
+        controls.setGarment(garment);
         status.garment("");
         if (garment != null) showQuality(garment.quality());
         updateActions();
@@ -302,6 +331,7 @@ public final class DressingPane extends JPanel {
     private void restored(Garment g) {
         if (g != garment) return;
         shown.show(g);
+        controls.setGarment(g);
         editing.show(strokes(), null);
         showQuality(g.quality());
     }
@@ -317,6 +347,7 @@ public final class DressingPane extends JPanel {
     private void setDrawing(boolean on) {
         editing.setDrawing(on, laser.isOn());
         if (!on && laser.isOn()) laser.setOn(false);
+        controls.drawing(on);
     }
 
     /**
@@ -343,6 +374,8 @@ public final class DressingPane extends JPanel {
         double edge = edgeLength.getAsDouble();
         Garment before = garment;
         shown.stopRelaxing();
+        // the growing cloth replaces the garment in the view: no drag on it meanwhile
+        controls.setGarment(null);
         boolean flat = fromCloth.isOn();
         boolean fine = refine.isOn();
         WrapTask t = new WrapTask(() -> {
@@ -410,6 +443,7 @@ public final class DressingPane extends JPanel {
         if (body != b) return;
         garment = before;
         shown.show(before);
+        controls.setGarment(before);
         if (relax.isOn() && before != null) setRelaxing(true);
         say.run();
     }
@@ -418,6 +452,7 @@ public final class DressingPane extends JPanel {
         garment = g;
         ClothQuality q = g.quality();
         shown.show(g);
+        controls.setGarment(g);
         // cloth strokes name triangles of the garment they were drawn on: a new garment drops them
         editing.show(strokes().without(Surface.CLOTH), null);
         status.show(String.format(Locale.ROOT, "%s in %.2f s: %,d cloth triangles%s", again ? "Wrapped again" : "Wrapped",
@@ -436,6 +471,11 @@ public final class DressingPane extends JPanel {
 
     private void showQuality(ClothQuality q) {
         if (garment != null) status.garment(qualityText(q, garment.result().millis()));
+    }
+
+    /** @return the drag and pin tools */
+    DragControls dragControls() {
+        return controls;
     }
 
     /** @return the garment's quality figures as last measured, or null without a garment */
@@ -466,6 +506,7 @@ public final class DressingPane extends JPanel {
     public void shutDown() {
         if (task != null) task.requestCancel();
         shown.stopRelaxing();
+        controls.shutDown();
     }
 
     private void updateActions() {

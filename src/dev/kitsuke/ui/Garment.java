@@ -87,6 +87,30 @@ final class Garment {
         return dest;
     }
 
+    /** @return the body it is on */
+    Body body() {
+        return body;
+    }
+
+    /**
+     * Edits the state under the lock (a drag event, a pin click), the only way besides {@link #relax}
+     * that changes it, so one thread owns it at a time.
+     *
+     * @param edit what to do, given the state and the garment's relaxer (valid only during the call)
+     * @param dest #V*3, receives the positions after, or null
+     * @return dest
+     */
+    synchronized float[] edit(java.util.function.BiConsumer<ClothState, Relaxer> edit, float[] dest) {
+        edit.accept(state, relaxer);
+        if (dest != null) System.arraycopy(state.pos, 0, dest, 0, dest.length);
+        return dest;
+    }
+
+    /** @return a copy of its pins now, #V */
+    synchronized boolean[] pins() {
+        return state.pinned.clone();
+    }
+
     /**
      * Measures its quality now (exact checks; tens of milliseconds) and keeps the figures.
      *

@@ -86,17 +86,7 @@ final class GarmentView {
         loop.start(g, new RelaxLoop.Sink() {
             @Override
             public void positions(float[] pos) {
-                if (view.renderer() == null) return;
-                view.renderer().setClothPositions(pos);
-                colour(g, pos);
-                if (framePending.compareAndSet(false, true)) {
-                    SwingUtilities.invokeLater(() -> {
-                        framePending.set(false);
-                        if (shown != g) return;
-                        moved.run();
-                        view.requestFrame();
-                    });
-                }
+                moved(g, pos, moved);
             }
 
             @Override
@@ -106,6 +96,28 @@ final class GarmentView {
                 });
             }
         });
+    }
+
+    /**
+     * Shows the garment's new positions (any thread: the relaxation and the drag move it off the event
+     * thread) and asks for a frame, at most one pending at a time.
+     *
+     * @param g     the garment that moved
+     * @param pos   #V*3 its positions (copied by the renderer before this returns)
+     * @param moved run on the event thread before the frame, when g is still the garment shown
+     */
+    void moved(Garment g, float[] pos, Runnable moved) {
+        if (view.renderer() == null) return;
+        view.renderer().setClothPositions(pos);
+        colour(g, pos);
+        if (framePending.compareAndSet(false, true)) {
+            SwingUtilities.invokeLater(() -> {
+                framePending.set(false);
+                if (shown != g) return;
+                moved.run();
+                view.requestFrame();
+            });
+        }
     }
 
     /** Stops relaxing and waits for the burst under way; the run goes to the recorder. */

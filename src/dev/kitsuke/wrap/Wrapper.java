@@ -27,6 +27,10 @@ public final class Wrapper {
     public static final double BAND_EDGES = 1.5;
     /** Rest distance the growth front advances between two relaxations, in edge lengths. */
     public static final double RING_EDGES = 3;
+    /** Rounds of mending the folds and cuts left in creases after the relaxation ({@link CreaseMender}), at most. */
+    public static final int MEND_ROUNDS = 10;
+    /** Relaxation iterations after each of those rounds. */
+    public static final int MEND_ITERATIONS = 3;
     /** Refinement rounds at most when a request refines ({@link WrapRequest#refine()}). */
     public static final int REFINE_ROUNDS = 2;
     /** Relaxation iterations after each ring of growth. */
@@ -105,6 +109,8 @@ public final class Wrapper {
             relaxer = new Relaxer(model, body, request.bones(), request.params());
             relax(relaxer, state, before, iterations, iterations, listener);
         }
+        // folds facing the body and edges through it, left in creases: mended, relaxing after each round
+        CreaseMender.mend(model, state, body, relaxer, request.params().clothOffset(), MEND_ROUNDS, MEND_ITERATIONS);
         ClothQuality quality = ClothQuality.measure(model, state.pos, body, request.bones());
         return new WrapResult(mesh, model, state, quality, (System.nanoTime() - start) / 1_000_000, triPiece, cornerUv);
     }

@@ -42,8 +42,9 @@ import org.junit.jupiter.params.provider.ValueSource;
  * <p>
  * Asserted: exit 0, both files, every metrics field, no NaN, no cloth vertex inside the body, a garment.obj
  * that matches the metrics. The other quality bars (0 crossing edges, 0 flipped triangles, strain max 10 %
- * and mean 2 %) are asserted where they hold now ({@link #HOLDING}); the others do not hold yet while the
- * wrap is being tuned, and are printed.
+ * and mean 2 %) are asserted where they hold now ({@link #HOLDING}: every bar for the FreeSewing T-shirt on
+ * both bodies); the others do not hold yet (the GarmentCode shirt's armpits) and are printed. The fixtures
+ * use 2 cm edges and 300 relaxation iterations, to keep the test a few seconds per scenario.
  */
 class SharedScenariosTest {
     static final Path REPO = Path.of(System.getProperty("user.dir"));
@@ -52,8 +53,10 @@ class SharedScenariosTest {
             "crossingEdges", "flippedTriangles", "nanCount", "maxStrain", "meanStrain", "maxAreaStrain", "meanAreaStrain",
             "boneCrossingEdges", "meetsQualityBars", "bodyUnits", "bones", "pieces", "strokes", "edgeLength", "relaxIterations", "steps");
     /** The quality bars beyond NaN and penetration that hold now, by scenario: these are asserted. */
-    static final Set<String> HOLDING = Set.of("default-scene:crossingEdges", "default-scene:meanStrain",
-            "apose-teagan:crossingEdges", "apose-teagan:meanStrain", "hm08-teagan:crossingEdges", "hm08-teagan:meanStrain");
+    static final Set<String> HOLDING = Set.of("default-scene:crossingEdges", "default-scene:flippedTriangles", "default-scene:meanStrain",
+            "apose-teagan:crossingEdges", "apose-teagan:flippedTriangles", "apose-teagan:maxStrain", "apose-teagan:meanStrain",
+            "hm08-teagan:crossingEdges", "hm08-teagan:flippedTriangles", "hm08-teagan:maxStrain", "hm08-teagan:meanStrain",
+            "hm08-garmentcode:crossingEdges");
     private static final ObjectMapper JSON = new ObjectMapper();
 
     @TempDir

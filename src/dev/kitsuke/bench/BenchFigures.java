@@ -18,7 +18,7 @@ public final class BenchFigures {
             new BenchFigure("trackerSpeedup", "x", PKG + "TrackerBenchmark.exactQuery", PKG + "TrackerBenchmark.trackerUpdate", 1,
                     "exact BVH query time over Skin-style tracker update time, moving 10k-vertex cloth (target >= 10)"),
             new BenchFigure("wrapMs", "ms", PKG + "WrapBenchmark.wrap", null, 1e6,
-                    "Wrap of the default T-shirt on the default body, strokes to relaxed garment (target <= 150 ms)"),
+                    "Wrap of the default T-shirt (1.3 cm edges, about 8k triangles) on the default body, strokes to relaxed garment (target <= 150 ms)"),
             new BenchFigure("dragEventMs", "ms", PKG + "DragBenchmark.event", null, 1e6,
                     "one surface-drag event: propagation plus the default relaxation, ~10k-vertex T-shirt (target <= 8 ms)"),
             new BenchFigure("dragGrabMs", "ms", PKG + "DragBenchmark.grab", null, 1e6,

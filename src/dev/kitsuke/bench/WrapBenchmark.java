@@ -22,8 +22,9 @@ import org.openjdk.jmh.annotations.State;
 import org.openjdk.jmh.annotations.Warmup;
 
 /**
- * The whole Wrap of the default scene: the default T-shirt (meshed at 1 cm) on the default body with
- * its bones, from the four stroke pairs to the relaxed garment, with the request's defaults.
+ * The whole Wrap of the default scene: the default T-shirt meshed at {@value #EDGE_LENGTH} m (about 8k
+ * cloth triangles, the size the target is set for) on the default body with its bones, from the four
+ * stroke pairs to the relaxed garment, with the request's defaults. Figure {@code wrapMs}.
  */
 @State(Scope.Benchmark)
 @BenchmarkMode(Mode.AverageTime)
@@ -32,6 +33,8 @@ import org.openjdk.jmh.annotations.Warmup;
 @Measurement(iterations = 5, time = 2)
 @Fork(1)
 public class WrapBenchmark {
+    /** Cloth edge length, metres: 1.3 cm gives the default T-shirt 7970 triangles (1 cm: 13.5k). */
+    public static final double EDGE_LENGTH = 0.013;
     private WrapRequest request;
 
     /** Loads the body, its bones and the default scene once. */
@@ -39,7 +42,7 @@ public class WrapBenchmark {
     public void setup() {
         Body body = BodyLoader.loadDefault(new ArrayList<>());
         DefaultScene scene = DefaultScene.create();
-        request = WrapRequest.of(body, BoneSet.fit(body), scene.pattern(), scene.bodyStrokes(), 0.01);
+        request = WrapRequest.of(body, BoneSet.fit(body), scene.pattern(), scene.bodyStrokes(), EDGE_LENGTH);
     }
 
     /** @return the dressed garment */

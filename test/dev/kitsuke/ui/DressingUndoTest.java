@@ -12,6 +12,7 @@ import dev.kitsuke.wrap.StrokeSet;
 import java.util.ArrayList;
 import java.util.List;
 import javax.swing.Action;
+import org.junit.jupiter.api.AfterEach;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 
@@ -29,12 +30,28 @@ class DressingUndoTest {
         scene = DefaultScene.create();
     }
 
-    private static DressingPane pane(EditHistory history) throws Exception {
-        return Edt.call(() -> {
+    private final List<DressingPane> opened = new ArrayList<>();
+
+    /** Closes the panes' relaxation and GL views (a GL context left open keeps later tests from theirs). */
+    @AfterEach
+    void close() throws Exception {
+        Edt.call(() -> {
+            for (DressingPane p : opened) {
+                p.shutDown();
+                p.view().dispose();
+            }
+            return null;
+        });
+    }
+
+    private DressingPane pane(EditHistory history) throws Exception {
+        DressingPane pane = Edt.call(() -> {
             DressingPane p = new DressingPane(View3DPanel.open(), new StatusBar(), scene::pattern, () -> 0.03, List.of(), history);
             p.setBody(body, null, scene.bodyStrokes());
             return p;
         });
+        opened.add(pane);
+        return pane;
     }
 
     private static Action action(DressingPane p, String name) {

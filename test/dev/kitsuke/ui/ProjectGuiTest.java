@@ -18,15 +18,20 @@ import org.junit.jupiter.api.AfterAll;
 import org.junit.jupiter.api.Assumptions;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Tag;
+import org.junit.jupiter.api.MethodOrderer;
+import org.junit.jupiter.api.Order;
 import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.TestMethodOrder;
 import org.junit.jupiter.api.io.TempDir;
 
 /** Save, open, the dirty flag in the title, autosave and "Save changes?" in the real window. */
 @Tag("gui")
+@TestMethodOrder(MethodOrderer.OrderAnnotation.class)
 class ProjectGuiTest {
     private static MainFrame frame;
     private static Preferences prefs;
     private static final Deque<ProjectDialogs.Answer> ANSWERS = new ArrayDeque<>();
+    private static volatile Path movedBody;
 
     @TempDir
     static Path dir;
@@ -50,7 +55,7 @@ class ProjectGuiTest {
 
         @Override
         public Path locateBody(Path expected) {
-            return null;
+            return movedBody;
         }
 
         @Override
@@ -88,6 +93,7 @@ class ProjectGuiTest {
     }
 
     @Test
+    @Order(1)
     void saveOpenAndTheDirtyFlag() throws Exception {
         ProjectActions projects = frame.projects();
         assertThat(Edt.call(frame::getTitle)).isEqualTo("Kitsuke \u2014 untitled");
@@ -135,5 +141,51 @@ class ProjectGuiTest {
         ANSWERS.push(ProjectDialogs.Answer.CANCEL);
         SwingUtilities.invokeAndWait(projects::closeWindow);
         assertThat(Edt.call(frame::isDisplayable)).isTrue();
+    }
+
+    private static void awaitTitle(String title) throws Exception {
+        for (int i = 0; i < 200 && !Edt.call(frame::getTitle).equals(title); i++) Thread.sleep(100);
+        assertThat(Edt.call(frame::getTitle)).isEqualTo(title);
+    }
+
+    @Test
+    @Order(2)
+    void aWrappedGarmentOnABodyFileComesBackAndAMovedBodyIsAskedFor() throws Exception {
+        ProjectActions projects = frame.projects();
+        Path body = Files.copy(Path.of("models/makehuman-default-apose.obj"), Files.createDirectories(dir.resolve("bodies")).resolve("me.obj"));
+        // its bones sidecar: found, not fitted
+        Files.copy(Path.of("models/makehuman-default-apose.bones.json"), dir.resolve("bodies/me.bones.json"));
+        ANSWERS.push(ProjectDialogs.Answer.DISCARD);
+        assertThat(Edt.call(projects::confirmDiscard)).isTrue();
+        Edt.call(() -> frame.openBody(body)).get();
+        for (int i = 0; i < 100 && Edt.call(() -> frame.dressing().scene().bodyFile()) == null; i++) Thread.sleep(100);
+        SwingUtilities.invokeAndWait(() -> frame.dressing().setStrokes(dev.kitsuke.wrap.StrokeSet.ofBody(DefaultScene.create().bodyStrokes()), null));
+        // coarse cloth: a quick wrap
+        SwingUtilities.invokeAndWait(() -> frame.editor().meshOverlay().setEdgeLength(0.04, frame.editor().document().pattern()));
+        Edt.call(() -> frame.dressing().wrap()).get();
+        for (int i = 0; i < 100 && Edt.call(() -> frame.dressing().quality()) == null; i++) Thread.sleep(100);
+        assertThat(Edt.call(() -> frame.dressing().quality())).as("a garment").isNotNull();
+
+        Path c = Files.createDirectories(dir.resolve("work")).resolve("c.kitsuke");
+        assertThat(Edt.call(() -> projects.saveTo(c))).isTrue();
+        float[] saved = ProjectReader.read(c).garment().positions();
+        assertThat(ProjectReader.read(c).body().file()).isEqualTo("../bodies/me.obj");
+
+        // the body file moves: opening asks where it went, and the project then has unsaved changes
+        movedBody = Files.move(body, Files.createDirectories(dir.resolve("elsewhere")).resolve("me.obj"));
+        try {
+            Edt.call(() -> projects.open(c)).get();
+        } catch (java.util.concurrent.ExecutionException e) {
+            assertThat(e.getCause()).isInstanceOf(dev.kitsuke.project.ProjectBodyLoader.MissingBodyException.class);
+        }
+        awaitTitle("Kitsuke \u2014 c.kitsuke \u2022");
+        for (int i = 0; i < 100 && Edt.call(() -> frame.dressing().quality()) == null; i++) Thread.sleep(100);
+        assertThat(Edt.call(() -> frame.dressing().scene().garment().positions())).containsExactly(saved);
+        assertThat(Edt.call(() -> frame.dressing().scene().bodyFile())).isEqualTo(movedBody);
+        Path d = dir.resolve("work/d.kitsuke");
+        assertThat(Edt.call(() -> projects.saveTo(d))).isTrue();
+        assertThat(ProjectReader.read(d).body().file()).isEqualTo("../elsewhere/me.obj");
+        assertThat(ProjectReader.read(d).garment()).isEqualTo(ProjectReader.read(c).garment());
+        assertThat(ProjectReader.read(d).withBody(ProjectReader.read(c).body())).isEqualTo(ProjectReader.read(c));
     }
 }

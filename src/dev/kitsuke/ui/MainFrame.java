@@ -333,10 +333,17 @@ public final class MainFrame extends JFrame {
     public SwingWorker<Body, Void> openBody(Path file) {
         status.show("Loading " + file.getFileName() + "\u2026");
         List<String> warnings = new ArrayList<>();
+        DressingPane.Scene before = dressing.scene();
+        Garment[] moved = new Garment[1];
         SwingWorker<Body, Void> worker = new SwingWorker<>() {
             @Override
             protected Body doInBackground() {
-                return BodyLoader.load(file, LengthUnit.AUTO, warnings);
+                Body b = BodyLoader.load(file, LengthUnit.AUTO, warnings);
+                if (before.garment() != null) {
+                    javax.swing.SwingUtilities.invokeLater(() -> status.show("Moving the garment onto " + file.getFileName() + "\u2026"));
+                    moved[0] = GarmentMove.onto(before.garment(), before.body(), b, bonesOf(file, b));
+                }
+                return b;
             }
 
             @Override
@@ -350,6 +357,10 @@ public final class MainFrame extends JFrame {
                     setBonesShown(bonesShown);
                     // strokes drawn on the old body do not lie on the new one
                     dressing.setBody(loaded, file, List.of());
+                    if (moved[0] != null) {
+                        dressing.show(new DressingPane.Scene(loaded, file, moved[0], dressing.strokes()));
+                        status.show("Opened " + file + "; the garment moved onto it");
+                    }
                     history.addEdit(new StateEdit<>("Open body " + file.getFileName(), from, new Opened(bodyName, dressing.scene()), MainFrame.this::show));
                 } catch (ExecutionException e) {
                     Throwable cause = e.getCause();
@@ -385,6 +396,15 @@ public final class MainFrame extends JFrame {
     /** @return the window's own toggles a project saves, by name */
     java.util.Map<String, ToggleAction> projectToggles() {
         return java.util.Map.of("wireframe", wireframe, "bones", bones);
+    }
+
+    /** A body file's bones: its sidecar, else fitted, else none (worker thread). */
+    private static BoneSet bonesOf(Path file, Body b) {
+        try {
+            return BoneSet.loadOrFit(file, b, new ArrayList<>());
+        } catch (BadInputException e) {
+            return BoneSet.none();
+        }
     }
 
     /** A body shown with its name, and the scene on it. */

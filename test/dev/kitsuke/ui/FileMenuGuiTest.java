@@ -9,6 +9,7 @@ import de.javagl.jgltf.model.io.GltfModelReader;
 import dev.kitsuke.body.BodyLoader;
 import dev.kitsuke.export.ImageSize;
 import dev.kitsuke.mesh.ObjFile;
+import dev.kitsuke.mesh.ObjWriter;
 import dev.kitsuke.mesh.ObjReader;
 import dev.kitsuke.pattern.DefaultScene;
 import dev.kitsuke.pattern.io.PatternFiles;
@@ -23,13 +24,20 @@ import javax.swing.SwingWorker;
 import org.junit.jupiter.api.AfterAll;
 import org.junit.jupiter.api.Assumptions;
 import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.MethodOrderer;
+import org.junit.jupiter.api.Order;
 import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.TestMethodOrder;
 import org.junit.jupiter.api.io.TempDir;
 
-/** File &gt; Export in the window: the default T-shirt wrapped, then written in every format and read back (needs a display). */
+/**
+ * The File menu in the window (needs a display): the default T-shirt wrapped, then exported in every format
+ * and read back; then another body opened, onto which the garment moves.
+ */
 @Tag("gui")
-class ExportGuiTest {
+@TestMethodOrder(MethodOrderer.OrderAnnotation.class)
+class FileMenuGuiTest {
     private static MainFrame frame;
 
     @TempDir
@@ -51,18 +59,20 @@ class ExportGuiTest {
 
     private static String done(SwingWorker<String, Void> w) throws Exception {
         assertThat(w).isNotNull();
-        String line = w.get();
-        // done() has run on the event thread once this returns
-        SwingUtilities.invokeAndWait(() -> { });
-        return line;
+        return w.get();
     }
 
     @Test
+    @Order(1)
     void exportsTheWrappedGarmentInEveryFormat() throws Exception {
         assertThat(Edt.call(() -> frame.exports().exportObj(dir.resolve("early.obj")))).as("no garment before a wrap").isNull();
         assertThat(Files.exists(dir.resolve("early.obj"))).isFalse();
 
-        Edt.call(() -> frame.dressing().wrap());
+        // 3 cm cloth edges: a quick wrap
+        Edt.call(() -> {
+            frame.editor().meshOverlay().setEdgeLength(0.03, frame.editor().document().pattern());
+            return frame.dressing().wrap();
+        });
         for (int i = 0; i < 1800 && Edt.call(() -> frame.dressing().wrapping()); i++) Thread.sleep(100);
         assertThat(Edt.call(() -> frame.dressing().scene().garment())).as("wrapped").isNotNull();
         Garment g = Edt.call(() -> frame.dressing().scene().garment());
@@ -90,5 +100,36 @@ class ExportGuiTest {
         int shown = 0;
         for (int y = 0; y < png.getHeight(); y++) for (int x = 0; x < png.getWidth(); x++) if ((png.getRGB(x, y) & 0xFFFFFF) != Palette.BACKGROUND_3D) shown++;
         assertThat(shown).isGreaterThan(320 * 480 / 20);
+    }
+
+    @Test
+    @Order(2)
+    void openingAnotherBodyMovesTheGarmentOntoIt() throws Exception {
+        Garment before = Edt.call(() -> frame.dressing().scene().garment());
+        assertThat(before).as("the garment of the first test").isNotNull();
+        Path tall = dir.resolve("tall.obj");
+        ObjWriter.write(frame.body().mesh().scaled(1.1f), tall, new String[0], null);
+        dev.kitsuke.body.Body first = frame.body();
+        Edt.call(() -> frame.openBody(tall)).get();
+        // done() runs on the event thread after get() returns
+        for (int i = 0; i < 100 && Edt.call(() -> frame.dressing().scene().body()) == first; i++) Thread.sleep(100);
+        DressingPane.Scene now = Edt.call(() -> frame.dressing().scene());
+        assertThat(now.body()).isSameAs(frame.body());
+        assertThat(now.garment()).isNotNull().isNotSameAs(before);
+        float top0 = maxY(before.positions()), top1 = maxY(now.garment().positions());
+        assertThat(top1 / top0).isBetween(1.07f, 1.13f);
+        assertThat(now.garment().quality().nanVertices()).isZero();
+        // one step undoes the open: the old body and its garment again
+        Edt.call(() -> {
+            frame.history().undoStep();
+            return null;
+        });
+        assertThat(Edt.call(() -> frame.dressing().scene().garment())).isSameAs(before);
+    }
+
+    private static float maxY(float[] pos) {
+        float m = -Float.MAX_VALUE;
+        for (int i = 1; i < pos.length; i += 3) m = Math.max(m, pos[i]);
+        return m;
     }
 }

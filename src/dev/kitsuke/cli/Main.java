@@ -24,7 +24,7 @@ import picocli.CommandLine.Command;
 @Command(name = "kitsuke", mixinStandardHelpOptions = true, version = "Kitsuke 0.1.0",
         description = "Dress 3D characters with 2D garment patterns. With no command, opens the window.",
         subcommands = {CommandLine.HelpCommand.class, RenderCommand.class, PatternInfoCommand.class, BenchCommand.class,
-            WrapCommand.class, ExportCommand.class})
+            WrapCommand.class, ExportCommand.class, ReproduceCommand.class})
 public final class Main implements Callable<Integer> {
     /** Exit status for bad input. */
     public static final int EXIT_BAD_INPUT = 2;

@@ -77,6 +77,47 @@ public final class DefaultPatterns {
         return new Pattern(pieces, seams, strokes);
     }
 
+    /** Skirt: waist and hem half-widths and length, metres (waist at body height {@link #SKIRT_WAIST_Y}). */
+    static final double SKIRT_WAIST = 0.205, SKIRT_HEM = 0.30, SKIRT_LENGTH = 0.32;
+    /** Body height of the skirt's waist, metres. */
+    public static final double SKIRT_WAIST_Y = 1.01;
+
+    /**
+     * A sleeveless top: the T-shirt's front and back ({@link #tshirt()}, same frames and edges), sewn at
+     * the sides and the shoulders, the armholes left open; strokes 1 down the centre front and 2 down the
+     * centre back, as the T-shirt's.
+     *
+     * @return the pattern (pieces {@link #FRONT} and {@link #BACK})
+     */
+    public static Pattern sleevelessTop() {
+        Pattern t = tshirt();
+        List<Piece> pieces = t.pieces().subList(0, 2);
+        List<Seam> seams = List.of(Seam.of(FRONT, 1, BACK, 7, true), Seam.of(FRONT, 7, BACK, 1, true),
+                Seam.of(FRONT, 3, BACK, 5, true), Seam.of(FRONT, 5, BACK, 3, true));
+        return new Pattern(pieces, seams, t.strokes().subList(0, 2));
+    }
+
+    /**
+     * An A-line skirt for the default body: front and back, each a trapezoid {@value #SKIRT_LENGTH} m long,
+     * 2 x {@value #SKIRT_WAIST} m wide at the waist (0.82 m round, the hips' girth with ease) and 2 x
+     * {@value #SKIRT_HEM} m at the hem, sewn at both sides; strokes 1 down the centre front and 2 down the
+     * centre back from the waist over the hips. Frames: y = 0 at the hem, x = 0 on the centre line; edges 0
+     * hem, 1 +x side, 2 waist, 3 -x side.
+     *
+     * @return the pattern (front 0, back 1)
+     */
+    public static Pattern skirt() {
+        double h = SKIRT_HEM, w = SKIRT_WAIST, l = SKIRT_LENGTH;
+        Outline o = new Outline(List.of(Edge.line(-h, 0, h, 0), Edge.line(h, 0, w, l), Edge.line(w, l, -w, l), Edge.line(-w, l, -h, 0)));
+        List<Piece> pieces = List.of(new Piece("skirt front", o).withLayout(-0.32, 0, 0),
+                new Piece("skirt back", o).withLayout(0.32, 0, 0));
+        List<Seam> seams = List.of(Seam.of(0, 1, 1, 3, true), Seam.of(0, 3, 1, 1, true));
+        float top = (float) (l - 0.02), low = (float) (l - 0.16);
+        List<Stroke2D> strokes = List.of(new Stroke2D(0, new float[] {0, top, 0, low}, 1),
+                new Stroke2D(1, new float[] {0, top, 0, low}, 2));
+        return new Pattern(pieces, seams, strokes);
+    }
+
     /** Front or back: symmetric about x = 0, counter-clockwise from the hem's -x end. */
     private static Outline body(double neckDrop) {
         double w = HALF_WIDTH;

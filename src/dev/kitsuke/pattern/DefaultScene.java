@@ -35,4 +35,28 @@ public record DefaultScene(String bodyResource, Pattern pattern, List<float[]> b
         for (int i = 0; i < right.length; i += 3) right[i] = -right[i];
         return new DefaultScene(BODY, DefaultPatterns.tshirt(), List.of(front, back, left, right));
     }
+
+    /**
+     * The default body with the sleeveless top ({@link DefaultPatterns#sleevelessTop()}): the default
+     * scene's centre front and centre back strokes.
+     *
+     * @return the scene
+     */
+    public static DefaultScene sleevelessTop() {
+        DefaultScene t = create();
+        return new DefaultScene(BODY, DefaultPatterns.sleevelessTop(), t.bodyStrokes().subList(0, 2));
+    }
+
+    /**
+     * The default body with the skirt ({@link DefaultPatterns#skirt()}): strokes down the centre front
+     * (over the belly) and the centre back (over the buttocks) from just below the waist, measured on the
+     * default body like the T-shirt's.
+     *
+     * @return the scene
+     */
+    public static DefaultScene skirt() {
+        float[] front = {0, 0.99f, 0.117f, 0, 0.95f, 0.120f, 0, 0.90f, 0.114f, 0, 0.85f, 0.100f};
+        float[] back = {0, 0.99f, -0.049f, 0, 0.95f, -0.060f, 0, 0.90f, -0.080f, 0, 0.85f, -0.090f};
+        return new DefaultScene(BODY, DefaultPatterns.skirt(), List.of(front, back));
+    }
 }

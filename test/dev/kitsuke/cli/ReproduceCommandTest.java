@@ -1,0 +1,48 @@
+package dev.kitsuke.cli;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import com.fasterxml.jackson.databind.JsonNode;
+import com.fasterxml.jackson.databind.ObjectMapper;
+import java.io.PrintWriter;
+import java.io.StringWriter;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+class ReproduceCommandTest {
+    private final StringWriter out = new StringWriter();
+    private final StringWriter err = new StringWriter();
+
+    private int run(String... args) {
+        return Main.run(args, new PrintWriter(out, true), new PrintWriter(err, true));
+    }
+
+    @Test
+    void oneFigureWritesItsJsonAndTheIndexWithTheClaimBesideOurNumbers(@TempDir Path dir) throws Exception {
+        Path outDir = dir.resolve("gallery");
+        assertThat(run("reproduce", "--out", outDir.toString(), "--figure", "12", "--quick", "--no-pictures")).isZero();
+        JsonNode fig = new ObjectMapper().readTree(outDir.resolve("fig12.json").toFile());
+        assertThat(fig.get("figure").asText()).isEqualTo("fig12");
+        assertThat(fig.get("metrics").get("agreement").asDouble()).isGreaterThan(0.99);
+        assertThat(fig.get("asPaper").isBoolean()).isTrue();
+        String index = Files.readString(outDir.resolve("index.html"));
+        assertThat(index).contains("Fig. 12").contains("Skin").contains("fig12.json");
+        assertThat(out.toString()).contains("1 figures");
+    }
+
+    @Test
+    void aFigureTheCommandDoesNotKnowIsRefusedAndNothingIsWritten(@TempDir Path dir) {
+        Path outDir = dir.resolve("gallery");
+        assertThat(run("reproduce", "--out", outDir.toString(), "--figure", "16")).isEqualTo(Main.EXIT_BAD_INPUT);
+        assertThat(err.toString()).contains("--figure").contains("1 to 15");
+        assertThat(outDir).doesNotExist();
+    }
+
+    @Test
+    void figureNineIsTheGrowthComparisonOfFigureEight() {
+        assertThat(dev.kitsuke.reproduce.Figures.covering(9).id()).isEqualTo("fig8");
+        assertThat(dev.kitsuke.reproduce.Figures.covering(15).id()).isEqualTo("fig4");
+    }
+}

@@ -72,7 +72,7 @@ public final class BonesFigure implements Figure {
     public FigureReport run(Lab lab) throws IOException {
         WrapRequest on = coarse(lab);
         WrapRequest off = new WrapRequest(on.body(), BoneSet.none(), on.pattern(), on.bodyStrokes(), on.edgeLength(), on.growth(),
-                on.clearance(), on.params(), on.relaxIterations());
+                on.clearance(), on.params(), on.relaxIterations(), on.refine());
         WrapResult with = lab.wrap("tshirt-coarse", on);
         WrapResult without = lab.wrap("tshirt-coarse-no-bones", off);
         BoneSet limbs = armsAndNeck(lab.bones());

@@ -127,7 +127,7 @@ public final class RewrapFigure implements Figure {
             m++;
         }
         hitsDest.add(Arrays.copyOf(hits, 3 * m));
-        return ClothStrokeConverter.toPattern(r.mesh().triPiece(), r.mesh().cornerUv(), Arrays.copyOf(tri, m),
+        return ClothStrokeConverter.toPattern(r.triPiece(), r.cornerUv(), Arrays.copyOf(tri, m),
                 Arrays.copyOf(bary, 2 * m), order);
     }
 

@@ -13,5 +13,8 @@ class RefinementFigureTest {
         assertThat(r.number("splitTriangles")).isGreaterThanOrEqualTo(r.number("flaggedTriangles"));
         assertThat(r.number("onCrossingEdges")).isLessThan(r.number("offCrossingEdges"));
         assertThat(r.number("onPenetratingVertices")).isZero();
+        assertThat(r.number("wrapOnTriangles")).isGreaterThan(r.number("wrapOffTriangles"));
+        assertThat(r.number("wrapOnCrossingEdges")).isLessThanOrEqualTo(r.number("wrapOffCrossingEdges"));
+        assertThat(r.number("wrapOnPenetratingVertices")).isZero();
     }
 }

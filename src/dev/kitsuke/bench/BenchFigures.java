@@ -11,6 +11,10 @@ public final class BenchFigures {
 
     /** Figure name to benchmark(s) and unit, in report order. */
     public static final List<BenchFigure> ALL = List.of(
+            new BenchFigure("meshFrontMs", "ms", PKG + "MesherBenchmark.front:edgeLength=0.007", null, 1e6,
+                    "mesh the T-shirt front at 7 mm edges, ~9.4k triangles (target <= 50 ms)"),
+            new BenchFigure("meshTshirtMs", "ms", PKG + "MesherBenchmark.tshirt:edgeLength=0.01", null, 1e6,
+                    "mesh the whole welded T-shirt at 1 cm edges, ~12k triangles"),
             new BenchFigure("relaxNsPerVertex", "ns/vertex", PKG + "RelaxBenchmark.iteration", null, RelaxBenchmark.VERTICES,
                     "one relaxation iteration with collision, per cloth vertex (10k-vertex tube on the default body)"),
             new BenchFigure("relaxIterationMs", "ms", PKG + "RelaxBenchmark.iteration", null, 1e6,
@@ -22,7 +26,9 @@ public final class BenchFigures {
             new BenchFigure("dragEventMs", "ms", PKG + "DragBenchmark.event", null, 1e6,
                     "one surface-drag event: propagation plus the default relaxation, ~10k-vertex T-shirt (target <= 8 ms)"),
             new BenchFigure("dragGrabMs", "ms", PKG + "DragBenchmark.grab", null, 1e6,
-                    "mouse-down of a surface drag: dependency tree and pin attenuation, ~10k-vertex T-shirt"));
+                    "mouse-down of a surface drag: dependency tree and pin attenuation, ~10k-vertex T-shirt"),
+            new BenchFigure("frameMs", "ms", PKG + "RenderBenchmark.bodyAndMovingClothFrame:size=640x640", null, 1e6,
+                    "one offscreen 640x640 frame read back: the default body and a 9.8k-triangle cloth moving every frame"));
 
     private BenchFigures() {
     }

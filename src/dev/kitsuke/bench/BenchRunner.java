@@ -5,6 +5,7 @@ import java.util.Collection;
 import java.util.LinkedHashMap;
 import java.util.Map;
 import java.util.TreeMap;
+import org.openjdk.jmh.infra.BenchmarkParams;
 import org.openjdk.jmh.results.Result;
 import org.openjdk.jmh.results.RunResult;
 import org.openjdk.jmh.runner.Runner;
@@ -20,7 +21,7 @@ public final class BenchRunner {
     /**
      * What a run measured.
      *
-     * @param scores  benchmark name to [score, error, unit] as JMH reports it
+     * @param scores  benchmark name (with its parameters, {@link #key}) to [score, error, unit] as JMH reports it
      * @param nanos   benchmark name to time per operation in nanoseconds
      * @param figures figure name to value ({@link BenchFigures}), only those whose benchmarks ran
      */
@@ -50,7 +51,7 @@ public final class BenchRunner {
         Map<String, Object[]> scores = new TreeMap<>();
         Map<String, Double> nanos = new TreeMap<>();
         for (RunResult r : results) {
-            String name = r.getParams().getBenchmark();
+            String name = key(r.getParams());
             Result<?> p = r.getPrimaryResult();
             scores.put(name, new Object[] {p.getScore(), p.getScoreError(), p.getScoreUnit()});
             Double ns = toNanos(p.getScore(), p.getScoreUnit());
@@ -62,6 +63,21 @@ public final class BenchRunner {
             if (v != null) figures.put(f.name(), v);
         }
         return new Report(scores, nanos, figures);
+    }
+
+    /**
+     * @param p a run's parameters
+     * @return the benchmark's name, with {@code :name=value,...} of its {@code @Param}s when it has any, so
+     *         that the runs of one benchmark with different parameters keep their own scores
+     */
+    static String key(BenchmarkParams p) {
+        StringBuilder s = new StringBuilder(p.getBenchmark());
+        String sep = ":";
+        for (String k : p.getParamsKeys()) {
+            s.append(sep).append(k).append('=').append(p.getParam(k));
+            sep = ",";
+        }
+        return s.toString();
     }
 
     /**

@@ -1,5 +1,7 @@
 package dev.kitsuke.reproduce;
 
+import dev.kitsuke.body.Body;
+import dev.kitsuke.body.SurfacePoint;
 import dev.kitsuke.cloth.ClothQuality;
 import dev.kitsuke.pattern.DefaultScene;
 import dev.kitsuke.pattern.Pattern;
@@ -78,10 +80,10 @@ public final class LinesFigure implements Figure {
                         : "The garment does not follow every stroke.");
         List<String> pictures = new ArrayList<>();
         if (lab.draws()) {
-            Overlay strokes = strokes(scene.bodyStrokes());
-            BufferedImage before = lab.shot(null, null, null, strokes, ViewPreset.FRONT, Pictures.UPPER_BODY);
-            BufferedImage after = lab.shot(r.model().tri, r.state().pos, null, strokes, ViewPreset.FRONT, Pictures.UPPER_BODY);
-            BufferedImage back = lab.shot(r.model().tri, r.state().pos, null, strokes, ViewPreset.BACK, Pictures.UPPER_BODY);
+            Overlay over = liftedStrokes(lab.body(), scene.bodyStrokes());
+            BufferedImage before = lab.shot(null, null, null, strokes(scene.bodyStrokes()), ViewPreset.FRONT, Pictures.UPPER_BODY);
+            BufferedImage after = lab.shot(r.model().tri, r.state().pos, null, over, ViewPreset.FRONT, Pictures.UPPER_BODY);
+            BufferedImage back = lab.shot(r.model().tri, r.state().pos, null, over, ViewPreset.BACK, Pictures.UPPER_BODY);
             pictures.add(lab.pictures().write(id() + ".png", Pictures.row(List.of(before, after, back),
                     List.of("strokes on the body", "after Wrap, front", "after Wrap, back"))));
         }
@@ -93,6 +95,33 @@ public final class LinesFigure implements Figure {
         Overlay.Builder b = Overlay.builder();
         for (float[] s : bodyStrokes) b.polyline(s, Palette.STROKE, 3);
         return b.build();
+    }
+
+    /** Height above the body at which strokes are drawn over a garment (it stands 1.5 cm off). */
+    static final float SHOW_ABOVE = 0.03f;
+
+    /**
+     * @param body a body
+     * @param line #P*3 points near it
+     * @return the points at {@link #SHOW_ABOVE} above their nearest body points, to draw over a garment
+     */
+    static float[] lifted(Body body, float[] line) {
+        float[] out = new float[line.length];
+        SurfacePoint sp = new SurfacePoint();
+        for (int i = 0; i < line.length; i += 3) {
+            body.nearest(line[i], line[i + 1], line[i + 2], sp);
+            out[i] = sp.x + SHOW_ABOVE * sp.nx;
+            out[i + 1] = sp.y + SHOW_ABOVE * sp.ny;
+            out[i + 2] = sp.z + SHOW_ABOVE * sp.nz;
+        }
+        return out;
+    }
+
+    /** The body strokes lifted over the garment ({@link #lifted}). */
+    static Overlay liftedStrokes(Body body, List<float[]> bodyStrokes) {
+        List<float[]> up = new ArrayList<>();
+        for (float[] s : bodyStrokes) up.add(lifted(body, s));
+        return strokes(up);
     }
 
     static String centimetres(List<Double> d) {

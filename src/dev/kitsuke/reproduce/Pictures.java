@@ -27,8 +27,8 @@ public final class Pictures implements AutoCloseable {
     private static final int CAPTION = 22;
     /** The upper body with the arms, the T-shirt's frame: min xyz, max xyz (metres). */
     public static final float[] UPPER_BODY = {-0.45f, 0.85f, -0.25f, 0.45f, 1.65f, 0.25f};
-    /** Waist to knees, the skirt's frame. */
-    public static final float[] LOWER_BODY = {-0.35f, 0.45f, -0.25f, 0.35f, 1.15f, 0.25f};
+    /** Chest to knees, the skirt's frame (as large as {@link #UPPER_BODY}, so both show at one scale). */
+    public static final float[] LOWER_BODY = {-0.45f, 0.55f, -0.25f, 0.45f, 1.35f, 0.25f};
 
     private final Renderer renderer;
     private final Path dir;

@@ -94,7 +94,7 @@ public final class RewrapFigure implements Figure {
         if (lab.draws()) {
             Overlay.Builder b = Overlay.builder();
             for (float[] c : clothPoints) b.polyline(c, 0x33CC55, 3);
-            for (float[] s : lowered) b.polyline(s, Palette.STROKE, 3);
+            for (float[] s : lowered) b.polyline(LinesFigure.lifted(lab.body(), s), Palette.STROKE, 3);
             Overlay marks = b.build();
             List<BufferedImage> panels = List.of(
                     lab.shot(r.model().tri, r.state().pos, null, marks, ViewPreset.FRONT, Pictures.UPPER_BODY),

@@ -8,7 +8,10 @@ import com.tngtech.archunit.core.importer.ImportOption;
 import com.tngtech.archunit.lang.ArchRule;
 import org.junit.jupiter.api.Test;
 
-/** Only the user interface, the renderer and the command line may touch AWT, Swing or LWJGL. */
+/**
+ * Only the user interface, the renderer, the command line and the figure gallery (it paints the pattern
+ * editor and composes pictures) may touch AWT, Swing or LWJGL.
+ */
 class LayeringTest {
     private static final JavaClasses CLASSES = new ClassFileImporter()
             .withImportOption(ImportOption.Predefined.DO_NOT_INCLUDE_TESTS)
@@ -17,7 +20,7 @@ class LayeringTest {
     @Test
     void coreDoesNotUseWindowingOrGl() {
         ArchRule rule = noClasses()
-                .that().resideOutsideOfPackages("dev.kitsuke.ui..", "dev.kitsuke.render..", "dev.kitsuke.cli..")
+                .that().resideOutsideOfPackages("dev.kitsuke.ui..", "dev.kitsuke.render..", "dev.kitsuke.cli..", "dev.kitsuke.reproduce..")
                 .should().dependOnClassesThat().resideInAnyPackage("java.awt..", "javax.swing..", "org.lwjgl..");
         rule.check(CLASSES);
     }

@@ -6,7 +6,7 @@ import dev.kitsuke.cloth.ClothState;
 
 /**
  * A whole drag gesture as a headless run or a test performs it: grab a vertex, move the cursor in equal
- * steps to a target taken to the body surface, release. Each waypoint is the point of the straight line
+ * steps to a target taken to the body surface, release (the cloth settles). Each waypoint is the point of the straight line
  * from the grabbed vertex to the target, taken to the nearest body point and lifted along its normal to
  * the grabbed vertex's height above the body (so the cursor slides over the body as a mouse on the 3D
  * view would).
@@ -43,7 +43,7 @@ public final class DragStroke {
             body.nearest(x, y, z, sp);
             dragger.moveTo(s, sp.x + lift * sp.nx, sp.y + lift * sp.ny, sp.z + lift * sp.nz);
         }
-        dragger.release();
+        dragger.release(s);
         return tree;
     }
 }

@@ -19,6 +19,12 @@ public final class Dragger {
      * 5 mm event leaves no visible stretch behind, few enough for a 10k-vertex garment to follow the mouse.
      */
     public static final int DEFAULT_RELAX_ITERATIONS = 5;
+    /**
+     * Relaxation iterations at mouse-up ({@link #release(ClothState)}), the grabbed vertex still held: the
+     * events' few iterations leave edges chorded through the curved parts the drag slid the cloth over
+     * (at 1 cm edges, 8 edges through the shoulders after a 10 cm drag down; none after 50 more).
+     */
+    public static final int SETTLE_ITERATIONS = 50;
 
     private final ClothModel model;
     private final Relaxer relaxer;
@@ -95,10 +101,34 @@ public final class Dragger {
         return tree;
     }
 
-    /** Mouse-up: the drag ends (the positions stay). */
+    /** The drag ends where it is, without settling (the positions stay), e.g. when it is abandoned. */
     public void release() {
         tree = null;
         mode = null;
+    }
+
+    /**
+     * Mouse-up: the cloth settles for {@value #SETTLE_ITERATIONS} iterations with the grabbed vertex
+     * still held where the user let go (none when this dragger relaxes 0 iterations between events),
+     * then the drag ends.
+     *
+     * @param s the state given to {@link #grab}
+     */
+    public void release(ClothState s) {
+        if (tree != null && relaxIterations > 0) relaxHolding(s, SETTLE_ITERATIONS);
+        release();
+    }
+
+    /** Relaxes with the grabbed vertex held where the drag put it (the cursor is there). */
+    private void relaxHolding(ClothState s, int iterations) {
+        if (tree.count == 0) {
+            relaxer.relax(s, iterations);
+            return;
+        }
+        boolean was = s.pinned[tree.root];
+        s.pinned[tree.root] = true;
+        relaxer.relax(s, iterations);
+        s.pinned[tree.root] = was;
     }
 
     /**
@@ -126,15 +156,8 @@ public final class Dragger {
      */
     public void moveBy(ClothState s, float dx, float dy, float dz) {
         propagate(s, dx, dy, dz);
-        if (tree.count == 0 || relaxIterations == 0) {
-            relaxer.relax(s, relaxIterations);
-            return;
-        }
         // the grabbed vertex stays under the cursor while the rest relaxes
-        boolean was = s.pinned[tree.root];
-        s.pinned[tree.root] = true;
-        relaxer.relax(s, relaxIterations);
-        s.pinned[tree.root] = was;
+        relaxHolding(s, relaxIterations);
     }
 
     /**

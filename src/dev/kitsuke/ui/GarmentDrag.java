@@ -86,7 +86,8 @@ final class GarmentDrag {
     }
 
     /**
-     * Mouse-up: the worker reaches the last target, releases and then runs {@code done}.
+     * Mouse-up: the worker reaches the last target, releases (the cloth settles,
+     * {@link Dragger#SETTLE_ITERATIONS}) and then runs {@code done}.
      *
      * @param done run on the worker thread after the release
      */
@@ -97,8 +98,8 @@ final class GarmentDrag {
                 for (int i = 0; t != null && i < CATCH_UP && !advance(t); i++) {
                     sink.moved(garment, pos);
                 }
+                garment.edit((s, relaxer) -> dragger.release(s), pos);
                 sink.moved(garment, pos);
-                dragger.release();
             }
             done.run();
         });

@@ -127,8 +127,8 @@ class DraggerGarmentTest {
                 distance(start, surface.pos, g), backSurface, backVertex);
         report("after surface drag", ClothQuality.measure(model(), surface.pos, body, bones));
         report("after vertex drag", ClothQuality.measure(model(), vertex.pos, body, bones));
-        // the issue asks 8 cm; the figure printed above says how far it is (turns over the shoulder send the upper back up)
-        assertThat(backSurface).isGreaterThanOrEqualTo(0.04);
+        // the whole garment slides down: the back follows the front by at least 8 of the 10 cm
+        assertThat(backSurface).isGreaterThanOrEqualTo(0.08);
         assertThat(backVertex).isLessThan(0.01);
     }
 

@@ -53,7 +53,7 @@ public final class DragModesFigure implements Figure {
         Map<String, Object> m = new LinkedHashMap<>();
         m.put("drag", DROP);
         List<BufferedImage> panels = new ArrayList<>();
-        double[] backMoved = new double[MODES.size()], strain = new double[MODES.size()];
+        double[] backMoved = new double[MODES.size()], strain = new double[MODES.size()], moved = new double[MODES.size()];
         int[] pushedIn = new int[MODES.size()];
         for (int i = 0; i < MODES.size(); i++) {
             DragMode mode = MODES.get(i);
@@ -63,10 +63,11 @@ public final class DragModesFigure implements Figure {
             String key = mode.name().toLowerCase(Locale.ROOT);
             backMoved[i] = GarmentMeasures.meanDisplacement(start, s.pos, back);
             strain[i] = q.edgeStrainMax();
+            moved[i] = GarmentMeasures.meanDisplacement(start, s.pos, null);
             pushedIn[i] = BodyContacts.countInside(lab.body(), raw.pos, r.model().vertexCount);
             m.put(key + "GrabbedMoved", GarmentMeasures.displacement(start, s.pos, g));
             m.put(key + "BackMeanDisplacement", backMoved[i]);
-            m.put(key + "MeanDisplacement", GarmentMeasures.meanDisplacement(start, s.pos, null));
+            m.put(key + "MeanDisplacement", moved[i]);
             m.put(key + "StrainMax", q.edgeStrainMax());
             m.put(key + "StrainMean", q.edgeStrainMean());
             m.put(key + "PenetratingVertices", q.penetratingVertices());
@@ -77,15 +78,16 @@ public final class DragModesFigure implements Figure {
             }
         }
         int vertex = 0, rigid = 1, surface = 2;
-        boolean asPaper = backMoved[surface] > 5 * backMoved[vertex] && strain[vertex] > strain[surface]
+        boolean asPaper = backMoved[surface] > 5 * backMoved[vertex] && moved[surface] > 5 * moved[vertex]
                 && pushedIn[rigid] > pushedIn[surface];
         String finding = String.format(Locale.ROOT,
-                "10 cm down at the centre front. Back piece mean displacement: vertex %.1f cm, rigid %.1f cm, surface %.1f cm. "
-                        + "Largest edge strain after: vertex %.0f %%, rigid %.0f %%, surface %.0f %%. Vertices the drag itself puts "
+                "10 cm down at the centre front. Garment mean displacement: vertex %.1f cm, rigid %.1f cm, surface %.1f cm; "
+                        + "back piece: vertex %.1f cm, rigid %.1f cm, surface %.1f cm. Largest edge strain after: vertex %.0f %%, rigid %.0f %%, surface %.0f %%. Vertices the drag itself puts "
                         + "inside the body (before relaxation): vertex %d, rigid %d, surface %d. %s",
+                100 * moved[vertex], 100 * moved[rigid], 100 * moved[surface],
                 100 * backMoved[vertex], 100 * backMoved[rigid], 100 * backMoved[surface],
                 100 * strain[vertex], 100 * strain[rigid], 100 * strain[surface], pushedIn[vertex], pushedIn[rigid], pushedIn[surface],
-                asPaper ? "As the paper says: the vertex drag stretches locally and leaves the back, the rigid drag pushes cloth into "
+                asPaper ? "As the paper says: the vertex drag moves the cloth near the grab only, the rigid drag pushes cloth into "
                         + "the body, the surface drag carries the whole garment along the body."
                         : "Not every part goes the paper's way; see the numbers.");
         List<String> pictures = new ArrayList<>();

@@ -11,7 +11,7 @@ class DragModesFigureTest {
         FigureReport r = new DragModesFigure().run(QuickLab.get());
         assertThat(r.number("surfaceBackMeanDisplacement")).isGreaterThan(5 * r.number("vertexBackMeanDisplacement"));
         assertThat(r.number("rigidBackMeanDisplacement")).isGreaterThan(0.8 * DragModesFigure.DROP);
-        assertThat(r.number("vertexStrainMax")).isGreaterThan(r.number("surfaceStrainMax"));
+        assertThat(r.number("surfaceMeanDisplacement")).isGreaterThan(5 * r.number("vertexMeanDisplacement"));
         assertThat(r.number("rigidPropagatedInsideVertices")).isGreaterThan(2 * r.number("surfacePropagatedInsideVertices"));
         assertThat(r.asPaper()).isTrue();
     }

@@ -15,7 +15,8 @@ import dev.kitsuke.cloth.Relaxer;
  * across the crease stays. Each round turns every triangle facing the body rigidly about its centroid
  * until its front faces the body normal there, and lifts both ends of every edge through the body until
  * its middle lies at the cloth offset outside (corners moved by several take the mean); then relaxes the
- * cloth a few iterations so the neighbours follow.
+ * cloth a few iterations so the neighbours follow. The first round checks the whole cloth, later ones the
+ * parts within two rings of what they moved; it stops when two rounds in a row leave no fewer to mend.
  */
 final class CreaseMender {
     private static final double FLIP_COS = -Math.sin(Math.toRadians(ClothQuality.FLIP_TOLERANCE_DEGREES));
@@ -34,31 +35,63 @@ final class CreaseMender {
      * @return the triangles facing the body and edges through it that are left
      */
     static int mend(ClothModel model, ClothState state, Body body, Relaxer relaxer, float offset, int rounds, int iterations) {
-        int nv = model.vertexCount, nf = model.triangleCount();
+        int nv = model.vertexCount, nf = model.triangleCount(), ne = model.edgeCount();
         float[] p = state.pos;
         double[] move = new double[3 * nv];
         int[] count = new int[nv];
+        // what is checked: everything first, then only around what was mended (the exact tests are the cost)
+        boolean[] watchTri = new boolean[nf], watchEdge = new boolean[ne], near = new boolean[nv];
+        java.util.Arrays.fill(watchTri, true);
+        java.util.Arrays.fill(watchEdge, true);
         SurfacePoint sp = new SurfacePoint();
-        int flipped = 0;
+        int found = 0, best = Integer.MAX_VALUE, stalled = 0;
         for (int round = 0; round <= rounds; round++) {
             java.util.Arrays.fill(move, 0);
             java.util.Arrays.fill(count, 0);
-            flipped = 0;
+            found = 0;
             for (int f = 0; f < nf; f++) {
-                if (turn(model.tri, f, p, body, sp, move, count)) flipped++;
+                if (watchTri[f] && turn(model.tri, f, p, body, sp, move, count)) found++;
             }
-            for (int e = 0; e < model.edgeCount(); e++) {
-                if (lift(model.edges, e, p, body, offset, sp, move, count)) flipped++;
+            for (int e = 0; e < ne; e++) {
+                if (watchEdge[e] && lift(model.edges, e, p, body, offset, sp, move, count)) found++;
             }
-            if (flipped == 0 || round == rounds) break;
-            // each turned corner to the mean of its triangles' turned places
+            if (found < best) {
+                best = found;
+                stalled = 0;
+            } else {
+                stalled++;
+            }
+            // done, or two rounds without fewer to mend: what is left does not give way
+            if (found == 0 || round == rounds || stalled >= 2) break;
+            // each moved corner to the mean of its triangles' and edges' moves
             for (int v = 0; v < nv; v++) {
                 if (count[v] == 0 || state.pinned[v]) continue;
                 for (int k = 0; k < 3; k++) p[3 * v + k] += (float) (move[3 * v + k] / count[v]);
             }
             relaxer.relax(state, iterations);
+            watchAround(model, count, near, watchTri, watchEdge);
         }
-        return flipped;
+        return found;
+    }
+
+    /** Watches the triangles within two rings of the moved vertices (count &gt; 0) and their edges. */
+    private static void watchAround(ClothModel model, int[] count, boolean[] near, boolean[] watchTri, boolean[] watchEdge) {
+        int[] start = model.vertexTriStart, tris = model.vertexTris, tri = model.tri, te = model.topology.triEdges;
+        for (int v = 0; v < near.length; v++) near[v] = count[v] > 0;
+        for (int ring = 0; ring < 2; ring++) {
+            java.util.Arrays.fill(watchTri, false);
+            for (int v = 0; v < near.length; v++) {
+                if (!near[v]) continue;
+                for (int i = start[v]; i < start[v + 1]; i++) watchTri[tris[i]] = true;
+            }
+            for (int f = 0; f < watchTri.length; f++) {
+                if (watchTri[f]) for (int k = 0; k < 3; k++) near[tri[3 * f + k]] = true;
+            }
+        }
+        java.util.Arrays.fill(watchEdge, false);
+        for (int f = 0; f < watchTri.length; f++) {
+            if (watchTri[f]) for (int k = 0; k < 3; k++) watchEdge[te[3 * f + k]] = true;
+        }
     }
 
     /**

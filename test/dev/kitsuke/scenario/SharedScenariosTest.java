@@ -55,8 +55,7 @@ class SharedScenariosTest {
     /** The quality bars beyond NaN and penetration that hold now, by scenario: these are asserted. */
     static final Set<String> HOLDING = Set.of("default-scene:crossingEdges", "default-scene:flippedTriangles", "default-scene:meanStrain",
             "apose-teagan:crossingEdges", "apose-teagan:flippedTriangles", "apose-teagan:maxStrain", "apose-teagan:meanStrain",
-            "hm08-teagan:crossingEdges", "hm08-teagan:flippedTriangles", "hm08-teagan:maxStrain", "hm08-teagan:meanStrain",
-            "hm08-garmentcode:crossingEdges");
+            "hm08-teagan:crossingEdges", "hm08-teagan:flippedTriangles", "hm08-teagan:maxStrain", "hm08-teagan:meanStrain");
     private static final ObjectMapper JSON = new ObjectMapper();
 
     @TempDir

@@ -7,17 +7,12 @@ import static dev.kitsuke.ui.PaneControls.toggleButton;
 import dev.kitsuke.body.Body;
 import dev.kitsuke.body.BoneSet;
 import dev.kitsuke.cloth.ClothQuality;
-import dev.kitsuke.cloth.RelaxParams;
-import dev.kitsuke.io.BadInputException;
 import dev.kitsuke.pattern.Pattern;
 import dev.kitsuke.ui.undo.EditHistory;
 import dev.kitsuke.ui.view3d.StrokeTool3D;
 import dev.kitsuke.ui.view3d.View3DPanel;
-import dev.kitsuke.wrap.ClothStrokeConverter;
-import dev.kitsuke.wrap.GrowthMode;
 import dev.kitsuke.wrap.StrokeSet;
 import dev.kitsuke.wrap.SurfaceStroke.Surface;
-import dev.kitsuke.wrap.WrapRequest;
 import dev.kitsuke.wrap.WrapResult;
 import java.awt.BorderLayout;
 import java.awt.event.InputEvent;
@@ -29,16 +24,14 @@ import java.util.Locale;
 import java.util.function.DoubleSupplier;
 import java.util.function.Supplier;
 import javax.swing.Action;
-import javax.swing.JOptionPane;
 import javax.swing.JPanel;
 import javax.swing.JToolBar;
 import javax.swing.KeyStroke;
-import javax.swing.SwingUtilities;
 
 /**
  * The left pane: the 3D view with its tool bar, and dressing by strokes (PAPER.md Technique 1). It
- * holds the strokes drawn on the body and the cloth, runs Wrap off the event thread (the growth is
- * watched; Cancel restores the scene), holds the garment and relaxes it on demand, and shows the
+ * holds the strokes drawn on the body and the cloth, runs Wrap off the event thread with a
+ * {@link WrapRunner} (the growth is watched; Cancel restores the scene), holds the garment and relaxes it on demand, and shows the
  * garment's quality figures in the status bar. Every change of the strokes, the garment and the scene
  * is an undoable edit in the window's {@link EditHistory} (see {@link DressingHistory}).
  */
@@ -57,7 +50,7 @@ public final class DressingPane extends JPanel {
     private final transient DressingHistory history;
     private final transient DragControls controls;
     private transient Garment garment;
-    private transient WrapTask task;
+    private final transient WrapRunner wrapper;
 
     private final transient Action wrap;
     private final transient ToggleAction draw;
@@ -145,6 +138,39 @@ public final class DressingPane extends JPanel {
                 if (strokes().count(Surface.CLOTH) > 0) editing.show(strokes(), null);
             }
         });
+        wrapper = new WrapRunner(this, status, shown, bones, history, new WrapRunner.Host() {
+            @Override
+            public Scene scene() {
+                return DressingPane.this.scene();
+            }
+
+            @Override
+            public WrapRunner.Settings settings() {
+                return new WrapRunner.Settings(pattern.get(), edgeLength.getAsDouble(), fromCloth.isOn(), refine.isOn());
+            }
+
+            @Override
+            public void suspend() {
+                shown.stopRelaxing();
+                // the growing cloth replaces the garment in the view: no drag on it meanwhile
+                controls.setGarment(null);
+            }
+
+            @Override
+            public void put(Garment g, StrokeSet strokes) {
+                DressingPane.this.put(g, strokes);
+            }
+
+            @Override
+            public void changed() {
+                updateActions();
+            }
+
+            @Override
+            public void show(Scene s) {
+                DressingPane.this.show(s);
+            }
+        });
         add(toolbar(extra), BorderLayout.NORTH);
         add(view, BorderLayout.CENTER);
         bindKeys();
@@ -173,8 +199,6 @@ public final class DressingPane extends JPanel {
         return bar;
     }
 
-
-
     private void bindKeys() {
         bind(this, KeyStroke.getKeyStroke(KeyEvent.VK_W, 0), "wrap", wrap);
         bind(this, KeyStroke.getKeyStroke(KeyEvent.VK_K, 0), "draw", draw);
@@ -186,7 +210,6 @@ public final class DressingPane extends JPanel {
         bind(this, KeyStroke.getKeyStroke(KeyEvent.VK_DELETE, InputEvent.SHIFT_DOWN_MASK), "clear", clear);
         bind(this, KeyStroke.getKeyStroke(KeyEvent.VK_ESCAPE, 0), "escape", PaneControls.action("escape", "escape", null, this::escape));
     }
-
 
     /** @return the actions for the window's Garment menu, in order (null: a separator) */
     public List<Action> menuActions() {
@@ -322,7 +345,7 @@ public final class DressingPane extends JPanel {
 
     /** Before an undo or redo: none while a wrap runs; a relaxation run ends (and becomes an edit) first. */
     private String beforeUndo() {
-        if (task != null) return "Wait for the wrap to finish, or cancel it (Esc), before undoing";
+        if (wrapper.running()) return "Wait for the wrap to finish, or cancel it (Esc), before undoing";
         if (relax.isOn()) relax.setOn(false);
         return null;
     }
@@ -337,8 +360,8 @@ public final class DressingPane extends JPanel {
     }
 
     private void escape() {
-        if (task != null) {
-            status.cancel();
+        if (wrapper.running()) {
+            wrapper.cancel();
             return;
         }
         editing.escape();
@@ -358,108 +381,19 @@ public final class DressingPane extends JPanel {
      * @return the running task, or null when none was started
      */
     public javax.swing.SwingWorker<WrapResult, ?> wrap() {
-        if (task != null || body == null) return null;
-        StrokeSet set = strokes();
-        boolean again = garment != null && set.count(Surface.CLOTH) > 0;
-        Pattern p;
-        try {
-            p = again ? ClothStrokeConverter.toPattern(garment.pattern(), garment.result(), set) : pattern.get();
-        } catch (BadInputException e) {
-            refused(e.getMessage());
-            return null;
-        }
-        Body b = body;
-        Path file = bodyFile;
-        List<float[]> onBody = set.bodyPoints();
-        double edge = edgeLength.getAsDouble();
-        Garment before = garment;
-        shown.stopRelaxing();
-        // the growing cloth replaces the garment in the view: no drag on it meanwhile
-        controls.setGarment(null);
-        boolean flat = fromCloth.isOn();
-        boolean fine = refine.isOn();
-        WrapTask t = new WrapTask(() -> {
-            WrapRequest r = WrapRequest.of(b, bones.bonesFor(b, file), p, onBody, edge).withRefine(fine);
-            return flat ? r.withGrowth(GrowthMode.FROM_CLOTH) : r;
-        }, new WrapTask.View() {
-            @Override
-            public void frame(WrapTask.Frame f) {
-                status.progress(phaseText(f.phase(), f.fraction()), f.fraction());
-                shown.growth(f);
-            }
-
-            @Override
-            public void finished(WrapResult r) {
-                ended();
-                // another body was opened meanwhile: this garment belongs to the old one
-                if (body != b) return;
-                Scene from = scene();
-                dressed(new Garment(r, p, b, bones.bonesFor(b, file), RelaxParams.defaults()), again);
-                history.scene(again ? "Wrap again" : "Wrap", from, scene(), DressingPane.this::show);
-            }
-
-            @Override
-            public void refused(String message) {
-                unwrapped(b, before, () -> DressingPane.this.refused(message));
-            }
-
-            @Override
-            public void cancelled() {
-                unwrapped(b, before, () -> status.show("Wrap cancelled: the scene is as it was before"));
-            }
-
-            @Override
-            public void failed(Throwable e) {
-                unwrapped(b, before, () -> status.error("Wrap failed: " + e));
-            }
-        });
-        task = t;
-        updateActions();
-        status.startProgress("wrapping\u2026", t::requestCancel);
-        status.show((again ? "Wrapping again with " + set.count(Surface.CLOTH) + " cloth strokes" : "Wrapping") + "\u2026 (Esc or Cancel stops)");
-        t.execute();
-        return t;
+        return wrapper.start();
     }
 
-    private static String phaseText(String phase, double fraction) {
-        return String.format(Locale.ROOT, "%s %.0f%%", phase, 100 * fraction);
-    }
-
-    private void ended() {
-        task = null;
-        status.endProgress();
-        updateActions();
-    }
-
-    private void refused(String message) {
-        status.error("Cannot wrap: " + message);
-        JOptionPane.showMessageDialog(SwingUtilities.getWindowAncestor(this), message, "Cannot wrap", JOptionPane.WARNING_MESSAGE);
-    }
-
-    /** A wrap on body b ended without a garment: shows the garment before it again, and says why (no edit). */
-    private void unwrapped(Body b, Garment before, Runnable say) {
-        ended();
-        // another body was opened meanwhile: its scene stays
-        if (body != b) return;
-        garment = before;
-        shown.show(before);
-        controls.setGarment(before);
-        if (relax.isOn() && before != null) setRelaxing(true);
-        say.run();
-    }
-
-    private void dressed(Garment g, boolean again) {
+    /** Shows a garment (or none) with strokes, posting no edit; relaxes it when Relax is on (a wrap ended). */
+    private void put(Garment g, StrokeSet set) {
         garment = g;
-        ClothQuality q = g.quality();
         shown.show(g);
         controls.setGarment(g);
-        // cloth strokes name triangles of the garment they were drawn on: a new garment drops them
-        editing.show(strokes().without(Surface.CLOTH), null);
-        status.show(String.format(Locale.ROOT, "%s in %.2f s: %,d cloth triangles%s", again ? "Wrapped again" : "Wrapped",
-                g.result().millis() / 1000.0, q.triangles(), q.meetsBars() ? ", within the quality bars" : ""));
-        showQuality(q);
+        editing.show(set, null);
+        status.garment("");
+        if (g != null) showQuality(g.quality());
         updateActions();
-        if (relax.isOn()) setRelaxing(true);
+        if (relax.isOn() && g != null) setRelaxing(true);
     }
 
     /** @return the garment's figures as the status bar shows them */
@@ -485,12 +419,12 @@ public final class DressingPane extends JPanel {
 
     /** Cancels a running wrap (as the Cancel button does). */
     public void cancelWrap() {
-        if (task != null) status.cancel();
+        wrapper.cancel();
     }
 
     /** @return whether a wrap is running */
     public boolean wrapping() {
-        return task != null;
+        return wrapper.running();
     }
 
     private void setRelaxing(boolean on) {
@@ -504,13 +438,13 @@ public final class DressingPane extends JPanel {
 
     /** Stops the relaxation and a running wrap (the window closes). */
     public void shutDown() {
-        if (task != null) task.requestCancel();
+        wrapper.shutDown();
         shown.stopRelaxing();
         controls.shutDown();
     }
 
     private void updateActions() {
-        boolean idle = task == null;
+        boolean idle = !wrapper.running();
         boolean again = garment != null && strokes().count(Surface.CLOTH) > 0;
         wrap.putValue(Action.NAME, again ? "Wrap again" : "Wrap");
         wrap.setEnabled(idle && body != null);

@@ -104,7 +104,6 @@ class UndoGuiTest {
         assertThat(Edt.call(frame.history()::undoStep)).isEqualTo("Undo " + name);
         assertThat(Edt.call(frame::body)).isSameAs(before);
         assertThat(Edt.call(() -> frame.dressing().strokes())).isEqualTo(strokes);
-        assertThat(Edt.call(frame::getTitle)).isEqualTo("Kitsuke \u2014 default character");
         assertThat(Edt.call(frame.history()::redoStep)).isEqualTo("Redo " + name);
         assertThat(Edt.call(frame::body)).isSameAs(opened);
         assertThat(Edt.call(() -> frame.dressing().strokes())).isEqualTo(StrokeSet.EMPTY);

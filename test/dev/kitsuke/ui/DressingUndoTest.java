@@ -134,6 +134,8 @@ class DressingUndoTest {
         StrokeSet strokes = Edt.call(p::strokes);
         Garment.Snapshot dressed = wrapped(p);
         Garment g = Edt.call(p::garment);
+        // what a garment step keeps: positions, pins and contacts, no more
+        assertThat(dressed.bytes()).isEqualTo(14L * g.model().vertexCount);
         roundTrip(h, "Wrap", () -> {
             assertThat(p.garment()).isNull();
             assertThat(p.strokes()).isEqualTo(strokes);

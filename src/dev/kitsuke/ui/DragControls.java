@@ -69,6 +69,8 @@ final class DragControls {
     private PinTool3D pin;
     private PinLayer pins;
     private Garment.Snapshot before;
+    /** Whether the cursor moved since the grab (a press and release in place is a click). */
+    private boolean movedSinceGrab;
 
     /**
      * @param view   the 3D view
@@ -142,7 +144,7 @@ final class DragControls {
         for (ToggleAction a : modes) menu.add(new JCheckBoxMenuItem(a));
         menu.addSeparator();
         menu.add(new JCheckBoxMenuItem(naivePins));
-        JButton modesButton = new JButton("Mode \u25be");
+        JButton modesButton = new JButton("\u25be");
         modesButton.setFocusable(false);
         modesButton.setToolTipText("<html><b>Drag mode</b> (1 to 4, Shift+P for naive pins)<br>How a drag moves the garment, and how pins act; for comparison.</html>");
         modesButton.addActionListener(e -> menu.show(modesButton, 0, modesButton.getHeight()));
@@ -184,7 +186,9 @@ final class DragControls {
 
             @Override
             public void moved(float x, float y, float z) {
-                if (before != null) worker.moveTo(x, y, z);
+                if (before == null) return;
+                movedSinceGrab = true;
+                worker.moveTo(x, y, z);
             }
 
             @Override
@@ -288,6 +292,7 @@ final class DragControls {
         // the last drag is still catching up with its cursor: this press waits for the next
         if (garment == null || before != null) return;
         before = garment.snapshot();
+        movedSinceGrab = false;
         worker.grab(garment, vertex, mode(), pinMode());
         status.show(before.pinned()[vertex] ? "That point is pinned: it does not move (Pin tool: click it to unpin)"
                 : "Dragging (" + modeName() + ")\u2026");
@@ -295,6 +300,12 @@ final class DragControls {
 
     private void release() {
         if (before == null) return;
+        if (!movedSinceGrab) {
+            // a click on the cloth: no drag, no settling, no undo step
+            worker.drop();
+            before = null;
+            return;
+        }
         Garment g = garment;
         Garment.Snapshot from = before;
         worker.release(() -> {

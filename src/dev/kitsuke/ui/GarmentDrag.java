@@ -114,10 +114,20 @@ final class GarmentDrag {
                 garment = null;
                 dragger = null;
             }).get(5, TimeUnit.SECONDS);
-        } catch (Exception e) {
-            // the worker is stuck or gone: nothing of the old garment will be shown (the sink checks)
+        } catch (InterruptedException e) {
             Thread.currentThread().interrupt();
+        } catch (java.util.concurrent.ExecutionException | java.util.concurrent.TimeoutException
+                 | java.util.concurrent.RejectedExecutionException e) {
+            // the worker is stuck or gone: it shows nothing of another garment (the view shows the one it is given)
         }
+    }
+
+    /** Mouse-up after a grab that never moved: the drag ends, nothing settles. */
+    void drop() {
+        target.set(null);
+        worker.execute(() -> {
+            if (dragger != null) dragger.release();
+        });
     }
 
     /** Ends the worker (the window closes). */

@@ -116,6 +116,12 @@ class DragGuiTest {
         click("Drag");
         assertThat(Edt.call(() -> frame.view3d().tool())).isInstanceOf(DragTool3D.class);
         float[] before = g.positions();
+        // a click on the cloth is no drag: nothing moves and no undo step is made (checked at the end)
+        Vector3f clickAt = screen(new Vector3f(-0.05f, 1.1f, 0.14f));
+        mouse(MouseEvent.MOUSE_PRESSED, clickAt, InputEvent.BUTTON1_DOWN_MASK);
+        mouse(MouseEvent.MOUSE_RELEASED, clickAt, 0);
+        awaitDrag();
+        assertThat(g.positions()).containsExactly(before);
         drag(new Vector3f(0f, 1.15f, 0.14f), new Vector3f(0f, 1.07f, 0.14f));
         awaitDrag();
         float[] after = g.positions();

@@ -105,10 +105,16 @@ final class ExportActions {
      * Writes the garment as OBJ (metres) with its MTL beside it.
      *
      * @param file the OBJ
-     * @return the running export, or null when there is no garment (said in the status bar)
+     * @return the running export, or null when there is no garment or it cannot be exported (a refined
+     *         cloth; said in the status bar)
      */
     SwingWorker<String, Void> exportObj(Path file) {
-        GarmentSurface g = garment();
+        GarmentSurface g;
+        try {
+            g = garment();
+        } catch (BadInputException e) {
+            return refuse(e.getMessage());
+        }
         if (g == null) return refuse("No garment to export yet: Wrap first");
         return start(() -> {
             Path mtl = ObjExporter.write(g, file, LengthUnit.M);
@@ -120,11 +126,16 @@ final class ExportActions {
      * Writes body and garment (the body alone before a wrap) as glTF binary.
      *
      * @param file the {@code .glb}
-     * @return the running export
+     * @return the running export, or null when the garment cannot be exported (a refined cloth; said in the status bar)
      */
     SwingWorker<String, Void> exportGlb(Path file) {
         TriMesh body = dressing.scene().body().mesh();
-        GarmentSurface g = garment();
+        GarmentSurface g;
+        try {
+            g = garment();
+        } catch (BadInputException e) {
+            return refuse(e.getMessage());
+        }
         return start(() -> {
             GltfExporter.write(body, g, file);
             return "Exported " + file + (g == null ? " (body only: no garment yet)" : " (body and garment)");
@@ -162,7 +173,7 @@ final class ExportActions {
         });
     }
 
-    /** The garment as it is now (a copy), or null without one. */
+    /** The garment as it is now (a copy), or null without one; a refined cloth is refused (BadInputException). */
     private GarmentSurface garment() {
         Garment g = dressing.scene().garment();
         return g == null ? null : GarmentSurface.of(g.mesh(), g.tri(), g.positions(), g.pattern());

@@ -57,4 +57,17 @@ class ExportArgumentsTest {
         assertThat(s.uv()).containsExactly(0, 0, 1, 0, 0, 1, 5, 5, 1, 1);
         assertThat(s.gather(new float[] {10, 11, 12, 13}, 1)).containsExactly(10, 11, 12, 12, 13);
     }
+
+    @Test
+    void refusesARefinedClothAndNonFinitePositions() {
+        dev.kitsuke.pattern.Pattern p = dev.kitsuke.pattern.DefaultPatterns.tshirt();
+        dev.kitsuke.pattern.PatternMesh m = dev.kitsuke.pattern.PatternMesher.mesh(p, 0.05);
+        int[] more = java.util.Arrays.copyOf(m.tri(), m.tri().length + 3);
+        assertThatThrownBy(() -> GarmentSurface.of(m, more, m.layoutPos(), p)).isInstanceOf(BadInputException.class)
+                .hasMessageStartingWith("garment: the cloth was refined");
+        float[] pos = m.layoutPos().clone();
+        pos[4] = Float.NaN;
+        assertThatThrownBy(() -> GarmentSurface.of(m, m.tri(), pos, p)).isInstanceOf(BadInputException.class)
+                .hasMessage("garment: positions are not finite; nothing exported");
+    }
 }

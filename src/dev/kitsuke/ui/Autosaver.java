@@ -64,10 +64,15 @@ final class Autosaver {
         timer.start();
     }
 
-    /** Stops for good (the window closes); a write under way finishes. */
+    /** Stops for good (the window closes); a write under way finishes first (up to 5 s). */
     void stop() {
         timer.stop();
         writer.shutdown();
+        try {
+            writer.awaitTermination(5, java.util.concurrent.TimeUnit.SECONDS);
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+        }
     }
 
     /** The work was saved or dropped: nothing to recover until it changes again. */
@@ -81,6 +86,7 @@ final class Autosaver {
      * @return the write under way, or null when there was nothing to write
      */
     java.util.concurrent.Future<?> saveNow() {
+        if (writer.isShutdown()) return null;
         Object version = source.version();
         if (!source.dirty() || version == saved && version != null) return null;
         Path to = target.get();

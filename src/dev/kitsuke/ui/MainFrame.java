@@ -111,7 +111,7 @@ public final class MainFrame extends JFrame {
 
             @Override
             public void windowClosed(WindowEvent e) {
-                projects.autosave().stop();
+                projects.closed();
                 dressing.shutDown();
                 view3d.dispose();
             }
@@ -391,6 +391,11 @@ public final class MainFrame extends JFrame {
         showBody(loaded, name, warnings);
         setBonesShown(bonesShown);
         dressing.open(scene, saved);
+    }
+
+    /** @return what the body shown is called (its file name, or "default character") */
+    String bodyName() {
+        return bodyName;
     }
 
     /** @return the window's own toggles a project saves, by name */

@@ -21,7 +21,6 @@ import java.util.concurrent.ExecutionException;
 import java.util.prefs.Preferences;
 import javax.swing.AbstractAction;
 import javax.swing.Action;
-import javax.swing.JMenu;
 import javax.swing.JMenuItem;
 import javax.swing.KeyStroke;
 import javax.swing.SwingWorker;
@@ -34,13 +33,10 @@ import javax.swing.undo.UndoableEdit;
  * edit is the one it was saved after.
  */
 public final class ProjectActions {
-    /** How many recent projects the menu lists. */
-    static final int RECENT = 8;
     /** The mark the title gets while there are unsaved changes. */
     static final String DIRTY_MARK = " \u2022";
 
     private final MainFrame frame;
-    private Preferences prefs;
     private Path userDirectory;
     private final ProjectState state = new ProjectState();
     private final Autosaver autosave;
@@ -51,7 +47,7 @@ public final class ProjectActions {
     private boolean forcedDirty;
     /** The recovery file this window took over from a recovered unsaved project, or null. */
     private Path adoptedRecovery;
-    private final JMenu recent = new JMenu("Open Recent");
+    private final RecentProjects recent;
     final Action newProject = action("New", "Start over on the default character and T-shirt",
             KeyStroke.getKeyStroke(KeyEvent.VK_N, InputEvent.CTRL_DOWN_MASK), this::newProject);
     final Action open = action("Open\u2026", "Open a project (.kitsuke)",
@@ -67,7 +63,6 @@ public final class ProjectActions {
      */
     ProjectActions(MainFrame frame, Preferences prefs, Path userDirectory) {
         this.frame = frame;
-        this.prefs = prefs;
         this.userDirectory = userDirectory;
         dialogs = ProjectDialogs.swing(frame, prefs);
         autosave = new Autosaver(new Autosaver.Source() {
@@ -87,7 +82,9 @@ public final class ProjectActions {
             }
         }, this::recoveryFile, frame.status()::error);
         frame.history().addChangeListener(e -> updateTitle());
-        rebuildRecent();
+        recent = new RecentProjects(prefs, f -> {
+            if (confirmDiscard()) open(f);
+        });
         autosave.start();
     }
 
@@ -101,14 +98,13 @@ public final class ProjectActions {
      */
     void useSurroundings(ProjectDialogs d, Preferences p, Path userDirectory) {
         dialogs = d;
-        prefs = p;
         this.userDirectory = userDirectory;
-        rebuildRecent();
+        recent.use(p);
     }
 
     /** @return the menu items, in order (null: a separator) */
     List<JMenuItem> menuItems() {
-        List<JMenuItem> out = new ArrayList<>(List.of(new JMenuItem(newProject), new JMenuItem(open), recent, new JMenuItem(save), new JMenuItem(saveAs)));
+        List<JMenuItem> out = new ArrayList<>(List.of(new JMenuItem(newProject), new JMenuItem(open), recent.menu(), new JMenuItem(save), new JMenuItem(saveAs)));
         out.add(null);
         return out;
     }
@@ -134,13 +130,16 @@ public final class ProjectActions {
         return autosave;
     }
 
-    /** Sets the title: the project's name, with {@link #DIRTY_MARK} while there are unsaved changes. */
+    /**
+     * Sets the title: the project's file name (the body's name while it was never saved), with
+     * {@link #DIRTY_MARK} while there are unsaved changes.
+     */
     void updateTitle() {
-        frame.setTitle("Kitsuke \u2014 " + name() + (isDirty() ? DIRTY_MARK : ""));
+        frame.setTitle("Kitsuke \u2014 " + (file == null ? frame.bodyName() : file.getFileName()) + (isDirty() ? DIRTY_MARK : ""));
     }
 
     private String name() {
-        return file == null ? "untitled" : file.getFileName().toString();
+        return file == null ? "the untitled project" : file.getFileName().toString();
     }
 
     /**
@@ -183,7 +182,7 @@ public final class ProjectActions {
         file = f;
         RecoveryFiles.delete(recoveryFile());
         markClean();
-        remember(f);
+        recent.remember(f);
         frame.status().show("Saved " + f);
         return true;
     }
@@ -217,10 +216,16 @@ public final class ProjectActions {
 
     /** Closes the window after "Save changes?" (File > Quit, the window's close button). */
     void closeWindow() {
-        if (!confirmDiscard()) return;
+        if (confirmDiscard()) frame.dispose();
+    }
+
+    /**
+     * The window is gone (closed, or disposed by a program): autosave stops, and its recovery file goes,
+     * since only a crash should leave one.
+     */
+    void closed() {
         autosave.stop();
         dropRecovery();
-        frame.dispose();
     }
 
     private void newProject() {
@@ -324,20 +329,26 @@ public final class ProjectActions {
         markClean();
         forcedDirty = dirty;
         updateTitle();
-        if (asFile != null && !recovered) remember(asFile);
+        if (asFile != null && !recovered) recent.remember(asFile);
         frame.status().show((recovered ? "Recovered " : asFile == null ? "New project" : "Opened ") + (asFile != null ? asFile : "")
                 + (l.warnings().isEmpty() ? "" : " (" + l.warnings().get(0) + ")"));
     }
 
+    /** @return the recent projects, newest first */
+    List<Path> recentFiles() {
+        return recent.files();
+    }
+
     /** At the start: offers back the newest work an earlier run left in a recovery file. */
     void offerRecovery() {
-        List<Path> found = RecoveryFiles.find(userDirectory, recentFiles(), recoveryFile());
+        List<Path> found = RecoveryFiles.find(userDirectory, recent.files(), recoveryFile());
         if (found.isEmpty()) return;
         Path r = found.get(0);
         Path project = RecoveryFiles.projectOf(r);
         String when;
         try {
-            when = java.nio.file.Files.getLastModifiedTime(r).toInstant().truncatedTo(java.time.temporal.ChronoUnit.SECONDS).toString();
+            when = java.time.format.DateTimeFormatter.ofPattern("yyyy-MM-dd HH:mm")
+                    .format(java.nio.file.Files.getLastModifiedTime(r).toInstant().atZone(java.time.ZoneId.systemDefault()));
         } catch (IOException e) {
             when = "earlier";
         }
@@ -347,41 +358,6 @@ public final class ProjectActions {
             return;
         }
         load(r, project, null, true);
-    }
-
-    /** @return the recent projects, newest first */
-    List<Path> recentFiles() {
-        List<Path> out = new ArrayList<>();
-        for (int i = 0; i < RECENT; i++) {
-            String s = prefs.get("recent" + i, null);
-            if (s != null) out.add(Path.of(s));
-        }
-        return out;
-    }
-
-    private void remember(Path f) {
-        List<Path> list = new ArrayList<>(recentFiles());
-        list.remove(f);
-        list.add(0, f);
-        for (int i = 0; i < RECENT; i++) {
-            if (i < list.size()) prefs.put("recent" + i, list.get(i).toString());
-            else prefs.remove("recent" + i);
-        }
-        rebuildRecent();
-    }
-
-    private void rebuildRecent() {
-        recent.removeAll();
-        List<Path> list = recentFiles();
-        for (int i = 0; i < list.size(); i++) {
-            Path f = list.get(i);
-            JMenuItem item = new JMenuItem((i + 1) + "  " + f.getFileName() + "  \u2014  " + f.getParent());
-            item.addActionListener(e -> {
-                if (confirmDiscard()) open(f);
-            });
-            recent.add(item);
-        }
-        recent.setEnabled(!list.isEmpty());
     }
 
     private static Action action(String name, String tip, KeyStroke key, Runnable run) {

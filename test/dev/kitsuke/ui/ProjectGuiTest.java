@@ -96,9 +96,9 @@ class ProjectGuiTest {
     @Order(1)
     void saveOpenAndTheDirtyFlag() throws Exception {
         ProjectActions projects = frame.projects();
-        assertThat(Edt.call(frame::getTitle)).isEqualTo("Kitsuke \u2014 untitled");
+        assertThat(Edt.call(frame::getTitle)).isEqualTo("Kitsuke \u2014 default character");
         edit("Move piece", 0.01);
-        assertThat(Edt.call(frame::getTitle)).isEqualTo("Kitsuke \u2014 untitled \u2022");
+        assertThat(Edt.call(frame::getTitle)).isEqualTo("Kitsuke \u2014 default character \u2022");
 
         // autosave of an unsaved project goes to the per-user folder
         Path untitled = Edt.call(projects::recoveryFile);

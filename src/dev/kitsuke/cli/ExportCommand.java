@@ -69,8 +69,8 @@ public final class ExportCommand implements Callable<Integer> {
     @Option(names = "--size", defaultValue = "800x1000", paramLabel = "WxH", description = "the picture's size in pixels (default: ${DEFAULT-VALUE})")
     String size;
 
-    @Option(names = "--view", defaultValue = "front", paramLabel = "front|back|side",
-            converter = RenderCommand.ViewConverter.class, description = "where the picture looks from (default: ${DEFAULT-VALUE})")
+    @Option(names = "--view", paramLabel = "front|back|side", converter = RenderCommand.ViewConverter.class,
+            description = "where the picture looks from (default: a project's saved view, else front)")
     ViewPreset view;
 
     @Option(names = "--svg", paramLabel = "FILE.svg", description = "the pattern, laid out as in the editor (millimetres)")
@@ -126,9 +126,14 @@ public final class ExportCommand implements Callable<Integer> {
                 if (scene.garment() != null) r.setCloth(scene.garment().tri(), scene.garment().pos());
                 Camera camera = new Camera();
                 camera.frame(scene.body().bounds(new float[6]));
-                camera.preset(view);
+                boolean saved = view == null && scene.camera() != null;
+                if (saved) {
+                    camera.setPose(scene.camera());
+                } else {
+                    camera.preset(view == null ? ViewPreset.FRONT : view);
+                }
                 PngCapture.write(r.renderImage(camera, pixels.width(), pixels.height()), png);
-                out.println(png + ": " + pixels + ", " + view.name().toLowerCase(Locale.ROOT));
+                out.println(png + ": " + pixels + ", " + (saved ? "the saved view" : (view == null ? ViewPreset.FRONT : view).name().toLowerCase(Locale.ROOT)));
             }
             if (svg != null) {
                 SvgPatternWriter.write(scene.pattern(), svg);
@@ -148,7 +153,7 @@ public final class ExportCommand implements Callable<Integer> {
         for (String w : warnings) spec.commandLine().getErr().println("warning: " + w);
         GarmentState g = p.garment();
         GarmentSurface garment = g == null ? null : GarmentSurface.of(g.mesh(), g.model().tri, g.positions(), g.pattern());
-        return new ExportScene(body.mesh(), fileUnit(p.body()), garment, p.pattern());
+        return new ExportScene(body.mesh(), fileUnit(p.body()), garment, p.pattern(), p.camera() == null ? null : p.camera().toArray());
     }
 
     /** The unit of the project's body file, read again to detect it when the project says auto. */
@@ -166,6 +171,6 @@ public final class ExportCommand implements Callable<Integer> {
         if (ScenarioOutputs.nonFinite(result.state().pos) > 0) return null;
         for (String w : inputs.warnings()) spec.commandLine().getErr().println("warning: " + w);
         GarmentSurface g = GarmentSurface.of(result.mesh(), result.model().tri, result.state().pos, inputs.request().pattern());
-        return new ExportScene(inputs.body().mesh(), inputs.bodyUnit(), g, inputs.request().pattern());
+        return new ExportScene(inputs.body().mesh(), inputs.bodyUnit(), g, inputs.request().pattern(), null);
     }
 }

@@ -12,8 +12,9 @@ import dev.kitsuke.pattern.Pattern;
  *                 that file's body; never {@link LengthUnit#AUTO}
  * @param garment  the garment, metres, or null when there is none yet
  * @param pattern  the pattern
+ * @param camera   the saved 3D view's camera pose (9 floats, as {@code render.Camera.pose} gives), or null
  */
-public record ExportScene(TriMesh body, LengthUnit bodyUnit, GarmentSurface garment, Pattern pattern) {
+public record ExportScene(TriMesh body, LengthUnit bodyUnit, GarmentSurface garment, Pattern pattern, float[] camera) {
     /**
      * @throws IllegalArgumentException when the unit is {@link LengthUnit#AUTO}
      */

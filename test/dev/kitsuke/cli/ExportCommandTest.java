@@ -10,6 +10,9 @@ import dev.kitsuke.mesh.LengthUnit;
 import dev.kitsuke.mesh.ObjFile;
 import dev.kitsuke.mesh.ObjWriter;
 import dev.kitsuke.project.BodyRef;
+import dev.kitsuke.project.CameraPose;
+import dev.kitsuke.render.Camera;
+import dev.kitsuke.render.ViewPreset;
 import dev.kitsuke.project.GarmentState;
 import dev.kitsuke.project.Project;
 import dev.kitsuke.project.ProjectWriter;
@@ -115,12 +118,8 @@ class ExportCommandTest {
         // a project on a body saved in centimetres, with the garment of a wrap (metres inside)
         Path cm = dir.resolve("body-cm.obj");
         ObjWriter.write(ObjReader.read(BODY).mesh().scaled(100), cm, new String[0], null);
-        ScenarioInputs inputs = ScenarioRunner.load(ScenarioReader.read(scenario()));
-        WrapResult r = ScenarioRunner.wrap(inputs, WrapListener.NONE);
         Path file = dir.resolve("shirt.kitsuke");
-        GarmentState g = GarmentState.of(inputs.request().pattern(), r.mesh(), r.model(), r.state(), r.millis());
-        ProjectWriter.write(new Project(BodyRef.ofFile(file, cm, LengthUnit.AUTO), inputs.request().pattern(), StrokeSet.EMPTY, null, g,
-                null, Settings.defaults()), file);
+        WrapResult r = project(file, cm, null);
 
         assertThat(run("export", file.toString(), "--obj", dir.resolve("g.obj").toString(), "--glb", dir.resolve("g.glb").toString()))
                 .as(err.toString()).isZero();
@@ -139,6 +138,42 @@ class ExportCommandTest {
         assertThat(run("export", file.toString(), "--svg", dir.resolve("p.svg").toString())).isEqualTo(Main.EXIT_BAD_INPUT);
         assertThat(err.toString()).hasLineCount(1).contains("body-cm.obj");
         assertThat(dir.resolve("p.svg")).doesNotExist();
+    }
+
+    /** Wraps the panel scenario and saves it as a project on a body file, with a camera or none; returns the wrap. */
+    private WrapResult project(Path file, Path body, CameraPose camera) throws IOException {
+        ScenarioInputs inputs = ScenarioRunner.load(ScenarioReader.read(scenario()));
+        WrapResult r = ScenarioRunner.wrap(inputs, WrapListener.NONE);
+        GarmentState g = GarmentState.of(inputs.request().pattern(), r.mesh(), r.model(), r.state(), r.millis());
+        ProjectWriter.write(new Project(BodyRef.ofFile(file, body, LengthUnit.AUTO), inputs.request().pattern(), StrokeSet.EMPTY, null, g,
+                camera, Settings.defaults()), file);
+        return r;
+    }
+
+    @Test
+    void aProjectsPictureLooksFromItsSavedViewUnlessAnotherIsAsked() throws IOException {
+        Camera back = new Camera();
+        back.frame(ObjReader.read(BODY).mesh().bounds(new float[6]));
+        back.preset(ViewPreset.BACK);
+        Path file = dir.resolve("back.kitsuke");
+        project(file, BODY, CameraPose.of(back.pose(new float[9])));
+        int status = run("export", file.toString(), "--png", dir.resolve("saved.png").toString(), "--size", "120x150");
+        Assumptions.assumeTrue(status != RenderCommand.EXIT_NO_GL, "no OpenGL");
+        assertThat(status).as(err.toString()).isZero();
+        assertThat(out.toString()).contains("the saved view");
+        assertThat(run("export", file.toString(), "--png", dir.resolve("back.png").toString(), "--size", "120x150", "--view", "back")).isZero();
+        assertThat(run("export", file.toString(), "--png", dir.resolve("front.png").toString(), "--size", "120x150", "--view", "front")).isZero();
+        BufferedImage saved = ImageIO.read(dir.resolve("saved.png").toFile()), b = ImageIO.read(dir.resolve("back.png").toFile());
+        BufferedImage f = ImageIO.read(dir.resolve("front.png").toFile());
+        int sameAsBack = 0, sameAsFront = 0;
+        for (int y = 0; y < 150; y++) {
+            for (int x = 0; x < 120; x++) {
+                if (saved.getRGB(x, y) == b.getRGB(x, y)) sameAsBack++;
+                if (saved.getRGB(x, y) == f.getRGB(x, y)) sameAsFront++;
+            }
+        }
+        assertThat(sameAsBack).isEqualTo(120 * 150);
+        assertThat(sameAsFront).isLessThan(120 * 150);
     }
 
     @ParameterizedTest

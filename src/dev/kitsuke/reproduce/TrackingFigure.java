@@ -1,11 +1,15 @@
 package dev.kitsuke.reproduce;
 
 import dev.kitsuke.bench.TorsoCloud;
+import dev.kitsuke.bench.TrackerBenchmark;
 import dev.kitsuke.body.Body;
 import dev.kitsuke.body.SurfacePoint;
 import dev.kitsuke.body.SurfaceTracker;
-import dev.kitsuke.bench.TrackerBenchmark;
+import dev.kitsuke.render.Overlay;
+import dev.kitsuke.render.ViewPreset;
 import java.io.IOException;
+import java.util.ArrayList;
+import java.util.Arrays;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Locale;
@@ -15,7 +19,8 @@ import java.util.Map;
  * Fig. 12: Skin-style tracking of the nearest body point against the exact (brute-force BVH) query,
  * for the benchmark's moving 10k-point cloud around the default body's torso: agreement, how often the
  * tracker fell back to the exact query, and the wall-clock time of both over the same steps (one run,
- * no warm-up: {@code kitsuke bench} measures {@code trackerSpeedup} properly).
+ * no warm-up: {@code kitsuke bench} measures {@code trackerSpeedup} properly). The picture shows the
+ * cloud's last step, each point green where its tracked body point is the exact one, red where not.
  */
 public final class TrackingFigure implements Figure {
     @Override
@@ -85,6 +90,29 @@ public final class TrackingFigure implements Figure {
                         + "by the exact query, %.1f× faster (one cold run; kitsuke bench gives trackerSpeedup). %s",
                 n, steps, 100 * agreement, 1000 * worst, 100 * fallbackRate, trackNanos / 1e6 / steps, exactNanos / 1e6 / steps,
                 speedup, asPaper ? "As the paper says: as good and faster." : "Not the paper's way; see the numbers.");
-        return new FigureReport(id(), title(), claim(), finding, asPaper, m, List.of());
+        List<String> pictures = new ArrayList<>();
+        if (lab.draws()) {
+            Overlay marks = marks(cloud.at(steps), closest, exact, n);
+            pictures.add(lab.pictures().write(id() + ".png", Pictures.row(List.of(
+                    lab.shot(null, null, null, marks, ViewPreset.FRONT, Pictures.UPPER_BODY),
+                    lab.shot(null, null, null, marks, ViewPreset.BACK, Pictures.UPPER_BODY)),
+                    List.of(String.format(Locale.ROOT, "front: tracked = exact for %.2f %% (green)", 100 * agreement), "back; red: not the exact point"))));
+        }
+        return new FigureReport(id(), title(), claim(), finding, asPaper, m, pictures);
+    }
+
+    /** The cloud's last step: green where the tracked point is the exact one, red where not. */
+    private static Overlay marks(float[] pos, float[] closest, float[] exact, int n) {
+        float[] good = new float[3 * n], bad = new float[3 * n];
+        int g = 0, b = 0;
+        for (int i = 0; i < n; i++) {
+            double dx = exact[3 * i] - closest[3 * i], dy = exact[3 * i + 1] - closest[3 * i + 1], dz = exact[3 * i + 2] - closest[3 * i + 2];
+            boolean same = dx * dx + dy * dy + dz * dz <= TrackerBenchmark.AGREE * TrackerBenchmark.AGREE;
+            if (same) System.arraycopy(pos, 3 * i, good, 3 * g++, 3); else System.arraycopy(pos, 3 * i, bad, 3 * b++, 3);
+        }
+        Overlay.Builder o = Overlay.builder();
+        if (g > 0) o.points(Arrays.copyOf(good, 3 * g), 0x33CC55, 2);
+        if (b > 0) o.points(Arrays.copyOf(bad, 3 * b), 0xE53935, 6);
+        return o.build();
     }
 }

@@ -15,6 +15,7 @@ import dev.kitsuke.wrap.StrokeSet;
 import dev.kitsuke.wrap.SurfaceStroke.Surface;
 import dev.kitsuke.wrap.WrapResult;
 import java.awt.BorderLayout;
+import java.awt.GridLayout;
 import java.awt.event.InputEvent;
 import java.awt.event.KeyEvent;
 import java.nio.file.Path;
@@ -179,23 +180,33 @@ public final class DressingPane extends JPanel {
         updateActions();
     }
 
-    private JToolBar toolbar(List<Action> extra) {
+    /** Two rows, so that every control shows at the window's default width: strokes and Wrap; then tools and views. */
+    private JPanel toolbar(List<Action> extra) {
+        JToolBar strokesBar = bar();
+        strokesBar.add(wrap).setFocusable(false);
+        strokesBar.addSeparator();
+        strokesBar.add(toggleButton(draw, "Draw"));
+        strokesBar.add(toggleButton(laser, "Laser"));
+        strokesBar.add(button(delete, "Delete"));
+        strokesBar.add(button(renumber, "Renumber"));
+        strokesBar.add(button(clear, "Clear"));
+        JToolBar garmentBar = bar();
+        controls.addTo(garmentBar);
+        garmentBar.addSeparator();
+        garmentBar.add(toggleButton(relax, "Relax"));
+        garmentBar.add(toggleButton(refine, "Refine"));
+        garmentBar.add(toggleButton(strainMaps.edge, "Strain"));
+        garmentBar.addSeparator();
+        for (Action a : extra) garmentBar.add(a.getValue(Action.SELECTED_KEY) != null ? toggleButton(a, null) : button(a, null));
+        JPanel rows = new JPanel(new GridLayout(2, 1));
+        rows.add(strokesBar);
+        rows.add(garmentBar);
+        return rows;
+    }
+
+    private static JToolBar bar() {
         JToolBar bar = new JToolBar();
         bar.setFloatable(false);
-        bar.add(wrap).setFocusable(false);
-        bar.addSeparator();
-        bar.add(toggleButton(draw, "Draw"));
-        bar.add(toggleButton(laser, "Laser"));
-        bar.add(button(delete, "Delete"));
-        bar.add(button(renumber, "Renumber"));
-        bar.add(button(clear, "Clear"));
-        bar.addSeparator();
-        controls.addTo(bar);
-        bar.addSeparator();
-        bar.add(toggleButton(relax, "Relax"));
-        bar.add(toggleButton(refine, "Refine"));
-        bar.add(toggleButton(strainMaps.edge, "Strain"));
-        for (Action a : extra) bar.add(a.getValue(Action.SELECTED_KEY) != null ? toggleButton(a, null) : button(a, null));
         return bar;
     }
 

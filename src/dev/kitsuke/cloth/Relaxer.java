@@ -43,8 +43,8 @@ public final class Relaxer {
     private final float boneCull;
     /** The longest rest edge. */
     private final float longestRest;
-    /** The most edges on one vertex. */
-    private final int maxValence;
+    /** #V how far the strain limit moved each vertex in this iteration (with bones; cleared by the bone test). */
+    private final float[] travel;
     /** #V clearance (distance beyond radius + margin) to the nearest capsule when last measured. */
     private final float[] boneClear;
     /** #V*3 where each vertex was when its clearance was measured. */
@@ -89,10 +89,7 @@ public final class Relaxer {
         for (float l : model.restLength) longest = Math.max(longest, l);
         longestRest = longest;
         boneCull = 2 * longest;
-        int[] valence = new int[model.vertexCount];
-        int most = 0;
-        for (int v : model.edges) most = Math.max(most, ++valence[v]);
-        maxValence = most;
+        travel = new float[model.vertexCount];
     }
 
     /** @return how many edges the last iteration handed to the bone test (the others cannot reach a bone) */
@@ -159,18 +156,18 @@ public final class Relaxer {
         // both corrections from the same positions, applied together (Jacobi)
         VertexMover.apply(p, acc, model.invTriWeight, params.stiffness(), accBend, model.invBendCount, params.bending(), s.pinned, n);
         // strain limit: no edge stays stretched or squeezed beyond the limit
-        float moved = StrainLimiter.limit(model.edges, model.restLength, params.strainLimit(), activeVertex, p, s.pinned);
-        // no vertex moves more than this after the check of one of its edges (one correction per edge)
-        moved *= maxValence;
+        // (with bones, noting how far each vertex moves, for the bone test's bound on edge lengths)
+        StrainLimiter.limit(model.edges, model.restLength, params.strainLimit(), activeVertex, p, s.pinned, boneSeg.length > 0 ? travel : null);
+        float pushed = 0;
         if (onBody) {
             // Skin-style tracking of each vertex's nearest body point (not for far ones), then collision:
             // a vertex closer than the offset goes back to the offset along the normal
-            moved += trackAndCollide(tracker, s, params, far, n);
+            pushed = trackAndCollide(tracker, s, params, far, n);
         }
         if (boneSeg.length > 0) {
             // bones: points and edges out of the capsules where the surface test cannot see (thin parts);
             // only the vertices and edges that can reach a capsule are handed over
-            int ne = nearBones(p, n, params.boneMargin(), (1 + params.strainLimit()) * longestRest + 2 * moved);
+            int ne = nearBones(p, n, params.boneMargin(), pushed);
             if (ne < 0) bones.pushPointsOut(p, n, params.boneMargin(), s.pinned);
             if (ne != 0) bones.pushEdgesOut(p, boneEdges, Math.abs(ne) - 1, params.boneMargin(), s.pinned);
         }
@@ -226,16 +223,21 @@ public final class Relaxer {
      * (distance is 1-Lipschitz), so settled cloth costs one distance per vertex. When no vertex is
      * marked, only an edge longer than 2 boneCull could reach a capsule (both ends are more than
      * boneCull from the point that does), so when no edge can be that long the edges are not looked at.
+     * The bound: an edge the bone test may push (one with an active, free end) was at most
+     * 1 + strainLimit times its rest length when the strain limit looked at it, and since then each of
+     * its ends has moved at most its {@link #travel} plus the largest collision push.
      *
-     * @param longest an upper bound on the length of every edge the bone test may push (one with an
-     *                active, free end)
+     * @param pushed the farthest the collision moved a vertex in this iteration
      * @return 0 when nothing can reach a bone; else (edge count + 1), negated when some vertex is inside a capsule
      */
-    private int nearBones(float[] p, int n, float margin, float longest) {
+    private int nearBones(float[] p, int n, float margin, float pushed) {
         boolean inside = false, any = false;
         float[] seg = boneSeg;
+        float most = 0;
         for (int v = 0; v < n; v++) {
             int i = 3 * v;
+            most = Math.max(most, travel[v]);
+            travel[v] = 0;
             float px = p[i], py = p[i + 1], pz = p[i + 2];
             float mx = px - boneAt[i], my = py - boneAt[i + 1], mz = pz - boneAt[i + 2];
             float spare = boneClear[v] - boneCull;
@@ -260,6 +262,7 @@ public final class Relaxer {
             inside |= clear < 0;
         }
         // a little spare for the rounding of the bound
+        float longest = (1 + params.strainLimit()) * longestRest + 2 * (most + pushed);
         if (!any && longest * 1.001f < 2 * boneCull) {
             lastBoneEdges = 0;
             return 0;

@@ -14,11 +14,11 @@ final class StrainLimiter {
      * one when the other is pinned), in edge order (Gauss-Seidel).
      *
      * @param active #V vertices taking part (an edge with any other is skipped), or null for all
-     * @return the farthest any one correction moved a vertex (0 when none was needed)
+     * @param travel #V, or null: each vertex's travel (the summed lengths of its corrections) is added to it
      */
-    static float limit(int[] edges, float[] rest, float limit, boolean[] active, float[] p, boolean[] pinned) {
+    static void limit(int[] edges, float[] rest, float limit, boolean[] active, float[] p, boolean[] pinned, float[] travel) {
         int ne = rest.length;
-        float hi = 1 + limit, lo = Math.max(0, 1 - limit), most = 0;
+        float hi = 1 + limit, lo = Math.max(0, 1 - limit);
         for (int e = 0; e < ne; e++) {
             int a = edges[2 * e], b = edges[2 * e + 1];
             if (active != null && !(active[a] && active[b])) continue;
@@ -31,9 +31,13 @@ final class StrainLimiter {
             if (pa && pb) continue;
             float l = (float) Math.sqrt(l2), excess = l - (l2 > max * max ? max : min);
             float k = excess / l;
-            // a vertex moves |k| l = |excess| when its end is the only free one, half that otherwise
-            most = Math.max(most, Math.abs(excess));
             float ka = pa ? 0 : pb ? k : 0.5f * k, kb = pb ? 0 : pa ? k : 0.5f * k;
+            if (travel != null) {
+                // each free end moves |k| l: |excess| when it is the only free one, half that otherwise
+                float move = pa || pb ? Math.abs(excess) : 0.5f * Math.abs(excess);
+                travel[a] += move;
+                travel[b] += move;
+            }
             p[ia] += ka * dx;
             p[ia + 1] += ka * dy;
             p[ia + 2] += ka * dz;
@@ -41,6 +45,5 @@ final class StrainLimiter {
             p[ib + 1] -= kb * dy;
             p[ib + 2] -= kb * dz;
         }
-        return most;
     }
 }

@@ -43,6 +43,8 @@ public final class SurfaceTracker {
     private final int[] vertexTris;
     private final float[] table;
     private final int triangleCount;
+    /** #F*9 per triangle: corner 0, then the gradients of the barycentrics of corners 1 and 2 (see {@link #closestOn}). */
+    private final float[] face;
     private final SurfacePoint s = new SurfacePoint();
 
     /**
@@ -56,6 +58,58 @@ public final class SurfaceTracker {
         vertexTris = body.topology().vertexTris;
         table = body.trackerTables().table;
         triangleCount = body.mesh().triangleCount();
+        face = faceFrames(body.mesh().pos, bodyTri, triangleCount);
+    }
+
+    /**
+     * For each triangle a, b, c with edges e1 = b - a, e2 = c - a and normal m = e1 x e2: a, then
+     * (e2 x m) / |m|^2 and (m x e1) / |m|^2, whose dot products with p - a are the barycentrics of b and c
+     * of p's projection onto the plane (NaN for a degenerate triangle, so no projection lies inside it).
+     */
+    private static float[] faceFrames(float[] pos, int[] tri, int nf) {
+        float[] out = new float[9 * nf];
+        for (int f = 0; f < nf; f++) {
+            int a = 3 * tri[3 * f], b = 3 * tri[3 * f + 1], c = 3 * tri[3 * f + 2];
+            double ux = pos[b] - pos[a], uy = pos[b + 1] - pos[a + 1], uz = pos[b + 2] - pos[a + 2];
+            double vx = pos[c] - pos[a], vy = pos[c + 1] - pos[a + 1], vz = pos[c + 2] - pos[a + 2];
+            double mx = uy * vz - uz * vy, my = uz * vx - ux * vz, mz = ux * vy - uy * vx;
+            double m2 = mx * mx + my * my + mz * mz, k = m2 > 0 ? 1 / m2 : Double.NaN;
+            int o = 9 * f;
+            out[o] = pos[a];
+            out[o + 1] = pos[a + 1];
+            out[o + 2] = pos[a + 2];
+            out[o + 3] = (float) ((vy * mz - vz * my) * k);
+            out[o + 4] = (float) ((vz * mx - vx * mz) * k);
+            out[o + 5] = (float) ((vx * my - vy * mx) * k);
+            out[o + 6] = (float) ((my * uz - mz * uy) * k);
+            out[o + 7] = (float) ((mz * ux - mx * uz) * k);
+            out[o + 8] = (float) ((mx * uy - my * ux) * k);
+        }
+        return out;
+    }
+
+    /**
+     * Squared distance from p to triangle t, with the scratch barycentrics and feature in s. Most
+     * queries of a walk project inside the triangle: the barycentrics of the projection
+     * ({@link #faceFrames}) tell so, and the distance is then the distance to the plane; others take
+     * the general test ({@link Body#closestOn}).
+     */
+    private double closestOn(int t, double px, double py, double pz) {
+        float[] fr = face;
+        int o = 9 * t;
+        double rx = px - fr[o], ry = py - fr[o + 1], rz = pz - fr[o + 2];
+        double bu = rx * fr[o + 3] + ry * fr[o + 4] + rz * fr[o + 5];
+        double bv = rx * fr[o + 6] + ry * fr[o + 7] + rz * fr[o + 8];
+        if (bu > 0 && bv > 0 && bu + bv < 1) {
+            int n = TrackerTables.STRIDE * t;
+            float[] tb = table;
+            double h = rx * tb[n] + ry * tb[n + 1] + rz * tb[n + 2];
+            s.su = bu;
+            s.sv = bv;
+            s.sfeature = Triangles.FACE;
+            return h * h;
+        }
+        return body.closestOn(t, px, py, pz, s);
     }
 
     /** @return the body tracked */
@@ -137,7 +191,7 @@ public final class SurfaceTracker {
      */
     private boolean walk(double px, double py, double pz, int t) {
         SurfacePoint s = this.s;
-        s.bestD2 = body.closestOn(t, px, py, pz, s);
+        s.bestD2 = closestOn(t, px, py, pz);
         s.tri = t;
         s.bu = s.su;
         s.bv = s.sv;
@@ -207,7 +261,7 @@ public final class SurfaceTracker {
         // less the float plane offset's rounding (half an ulp of 2), so the bound stays below the distance
         h = Math.abs(h) - 2.5e-7;
         if (h > 0 && h * h >= s.bestD2) return false;
-        double d2 = body.closestOn(g, px, py, pz, s);
+        double d2 = closestOn(g, px, py, pz);
         if (!(d2 < s.bestD2)) return false;
         s.bestD2 = d2;
         s.tri = g;

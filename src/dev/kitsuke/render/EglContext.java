@@ -23,6 +23,10 @@ final class EglContext extends GlContext {
     /** {@code EGL_PLATFORM_SURFACELESS_MESA} (LWJGL has no constant for it). */
     private static final int EGL_PLATFORM_SURFACELESS_MESA = 0x31DD;
 
+    /** EGL's library and its surfaceless display are the process's: the last context to close frees them (guarded by the lock). */
+    private static final Object EGL_LOCK = new Object();
+    private static int users;
+
     private final long display;
     private final long context;
 
@@ -33,7 +37,10 @@ final class EglContext extends GlContext {
 
     /** @return a surfaceless EGL context, current on the calling thread */
     static EglContext surfaceless() throws GlUnavailableException {
-        EGL.create();
+        synchronized (EGL_LOCK) {
+            if (users == 0) EGL.create();
+            users++;
+        }
         long display = 0;
         try {
             EGLCapabilities client = EGL.getCapabilities();
@@ -79,19 +86,24 @@ final class EglContext extends GlContext {
             }
             return new EglContext(display, context);
         } catch (GlUnavailableException | RuntimeException e) {
-            if (display != EGL_NO_DISPLAY) eglTerminate(display);
-            EGL.destroy();
+            release(display);
             throw e;
         }
     }
 
     @Override
     public void close() {
-        GL.setCapabilities(null);
-        GL.destroy();
+        releaseFunctions();
         eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
         eglDestroyContext(display, context);
-        eglTerminate(display);
-        EGL.destroy();
+        release(display);
+    }
+
+    private static void release(long display) {
+        synchronized (EGL_LOCK) {
+            if (--users > 0) return;
+            if (display != EGL_NO_DISPLAY) eglTerminate(display);
+            EGL.destroy();
+        }
     }
 }

@@ -15,6 +15,10 @@ import org.lwjgl.system.FunctionProvider;
  * Use a context only on the thread that opened it, and close it there.
  */
 abstract class GlContext implements AutoCloseable {
+    /** LWJGL loads the GL library once for the process; contexts on other threads share it (guarded by the lock). */
+    private static final Object FUNCTIONS_LOCK = new Object();
+    private static int functionUsers;
+
     static {
         // load GL functions ourselves, from the provider of the context that is made, so that a
         // missing libGL is a caught failure and not an error in a static initializer
@@ -65,14 +69,25 @@ abstract class GlContext implements AutoCloseable {
      * @throws GlUnavailableException when the context is older than 3.3
      */
     static void loadFunctions(FunctionProvider functions) throws GlUnavailableException {
-        GL.create(functions);
+        synchronized (FUNCTIONS_LOCK) {
+            if (functionUsers == 0) GL.create(functions);
+            functionUsers++;
+        }
         try {
             if (!GL.createCapabilities().OpenGL33) {
                 throw new GlUnavailableException("OpenGL 3.3 not supported (" + GL11C.glGetString(GL11C.GL_VERSION) + ")");
             }
         } catch (GlUnavailableException | RuntimeException e) {
-            GL.destroy();
+            releaseFunctions();
             throw e;
+        }
+    }
+
+    /** Forgets this thread's GL functions; the last context to close unloads the GL library. */
+    static void releaseFunctions() {
+        GL.setCapabilities(null);
+        synchronized (FUNCTIONS_LOCK) {
+            if (--functionUsers == 0) GL.destroy();
         }
     }
 

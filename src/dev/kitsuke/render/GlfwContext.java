@@ -12,12 +12,21 @@ import org.lwjgl.system.Platform;
  * never to the window.
  */
 final class GlfwContext extends GlContext {
-    private final long window;
-    private final GLFWErrorCallback errors;
+    /**
+     * GLFW's state is the process's, not a context's: initialising, terminating and making windows go
+     * through this lock, and GLFW is terminated only when its last context closes (the 3D view and an
+     * export or a test's renderer may each hold one, on their own threads).
+     */
+    private static final Object GLFW_LOCK = new Object();
+    /** Contexts open now (guarded by GLFW_LOCK). */
+    private static int users;
+    /** The platform GLFW was initialised for while {@link #users} is above 0 (guarded by GLFW_LOCK). */
+    private static int initialisedPlatform;
 
-    private GlfwContext(long window, GLFWErrorCallback errors) {
+    private final long window;
+
+    private GlfwContext(long window) {
         this.window = window;
-        this.errors = errors;
     }
 
     /** @return a context in a hidden window on the current X display */
@@ -32,6 +41,16 @@ final class GlfwContext extends GlContext {
     }
 
     private static GlfwContext open(int platform, int contextApi) throws GlUnavailableException {
+        synchronized (GLFW_LOCK) {
+            if (users > 0 && initialisedPlatform != platform) throw new GlUnavailableException("GLFW is in use on another platform");
+            GlfwContext c = openLocked(platform, contextApi);
+            users++;
+            initialisedPlatform = platform;
+            return c;
+        }
+    }
+
+    private static GlfwContext openLocked(int platform, int contextApi) throws GlUnavailableException {
         StringBuilder lastError = new StringBuilder();
         GLFWErrorCallback errors = GLFWErrorCallback.create((code, text) -> {
             lastError.setLength(0);
@@ -39,7 +58,7 @@ final class GlfwContext extends GlContext {
         });
         glfwSetErrorCallback(errors);
         glfwInitHint(GLFW_PLATFORM, platform);
-        if (!glfwInit()) {
+        if (users == 0 && !glfwInit()) {
             glfwSetErrorCallback(null);
             errors.free();
             throw new GlUnavailableException("init failed (" + lastError + ")");
@@ -55,7 +74,7 @@ final class GlfwContext extends GlContext {
         glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, forwardCompatible ? GLFW_TRUE : GLFW_FALSE);
         long window = glfwCreateWindow(16, 16, "Kitsuke GL", 0, 0);
         if (window == 0) {
-            glfwTerminate();
+            if (users == 0) glfwTerminate();
             glfwSetErrorCallback(null);
             errors.free();
             throw new GlUnavailableException("no 3.3 core context (" + lastError + ")");
@@ -65,22 +84,24 @@ final class GlfwContext extends GlContext {
             loadFunctions(name -> glfwGetProcAddress(name));
         } catch (GlUnavailableException | RuntimeException e) {
             glfwDestroyWindow(window);
-            glfwTerminate();
+            if (users == 0) glfwTerminate();
             glfwSetErrorCallback(null);
             errors.free();
             throw e;
         }
-        return new GlfwContext(window, errors);
+        // errors matter only while opening: the callback is GLFW's one, shared by every context
+        glfwSetErrorCallback(null);
+        errors.free();
+        return new GlfwContext(window);
     }
 
     @Override
     public void close() {
-        GL.setCapabilities(null);
-        GL.destroy();
+        releaseFunctions();
         glfwMakeContextCurrent(0);
-        glfwDestroyWindow(window);
-        glfwTerminate();
-        glfwSetErrorCallback(null);
-        errors.free();
+        synchronized (GLFW_LOCK) {
+            glfwDestroyWindow(window);
+            if (--users == 0) glfwTerminate();
+        }
     }
 }

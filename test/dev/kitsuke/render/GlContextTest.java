@@ -6,6 +6,7 @@ import dev.kitsuke.mesh.ObjReader;
 import dev.kitsuke.mesh.TriMesh;
 import java.nio.file.Path;
 import org.junit.jupiter.api.Assumptions;
+import org.junit.jupiter.api.Test;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.ValueSource;
 
@@ -58,6 +59,34 @@ class GlContextTest {
             assertThat(differ).as("pixels where %s's silhouette differs", kind).isLessThan(W * H / 100);
         } finally {
             renderer.close();
+        }
+    }
+
+    /** The 3D view and an export each hold a renderer: closing one must leave the other drawing. */
+    @Test
+    void closingOneRendererLeavesAnotherDrawing() throws Exception {
+        Renderer first;
+        try {
+            first = Renderer.open();
+        } catch (GlUnavailableException e) {
+            Assumptions.abort("no OpenGL: " + e.getMessage());
+            return;
+        }
+        TriMesh body = ObjReader.read(Path.of("models/makehuman-default-apose.obj")).mesh();
+        Camera cam = new Camera();
+        cam.frame(body.bounds(new float[6]));
+        try {
+            first.setBody(body);
+            int[] before = first.renderArgb(cam, W, H, new int[W * H]);
+            Renderer second = Renderer.open();
+            second.setBody(body);
+            int[] other = second.renderArgb(cam, W, H, new int[W * H]);
+            second.close();
+            int[] after = first.renderArgb(cam, W, H, new int[W * H]);
+            assertThat(other).as("the second renderer draws what the first does").isEqualTo(before);
+            assertThat(after).as("the first renderer after the second closed").isEqualTo(before);
+        } finally {
+            first.close();
         }
     }
 }

@@ -71,6 +71,8 @@ final class DragControls {
     private Garment.Snapshot before;
     /** Whether the cursor moved since the grab (a press and release in place is a click). */
     private boolean movedSinceGrab;
+    /** Whether another tool (bone editing) holds the view. */
+    private java.util.function.BooleanSupplier elsewhere = () -> false;
 
     /**
      * @param view   the 3D view
@@ -110,6 +112,16 @@ final class DragControls {
         });
         self[0].putValue("mode", m);
         return self[0];
+    }
+
+    /** @param otherTool whether another tool holds the view: then these tools leave it alone */
+    void yieldTo(java.util.function.BooleanSupplier otherTool) {
+        elsewhere = otherTool;
+    }
+
+    /** @return the Drag and Pin toggles */
+    List<ToggleAction> tools() {
+        return List.of(dragTool, pinTool);
     }
 
     /** @return the drag mode chosen */
@@ -216,7 +228,7 @@ final class DragControls {
         if (g != garment) {
             worker.cancel();
             before = null;
-            if (garment == null && g != null && !draw.isOn() && !pinTool.isOn()) dragTool.putValue(Action.SELECTED_KEY, true);
+            if (garment == null && g != null && !draw.isOn() && !pinTool.isOn() && !elsewhere.getAsBoolean()) dragTool.putValue(Action.SELECTED_KEY, true);
             garment = g;
         }
         refreshPins();
@@ -280,7 +292,7 @@ final class DragControls {
 
     /** Puts the active tool on the view (the stroke tool, when on, is the pane's). */
     private void install() {
-        if (draw.isOn() || drag == null) return;
+        if (draw.isOn() || drag == null || elsewhere.getAsBoolean()) return;
         view.setTool(garment == null ? null : pinTool.isOn() ? pin : dragTool.isOn() ? drag : null);
     }
 

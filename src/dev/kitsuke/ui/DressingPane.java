@@ -64,6 +64,7 @@ public final class DressingPane extends JPanel {
     private final transient StrainToggles strainMaps;
     private final transient ToggleAction fromCloth;
     private final transient ToggleAction refine;
+    private final transient BoneControls boneEdit;
 
     /**
      * @param view       the 3D view
@@ -172,10 +173,17 @@ public final class DressingPane extends JPanel {
                 DressingPane.this.show(s);
             }
         });
+        Action shownToggle = extra.stream().filter(a -> "Bones".equals(a.getValue(Action.NAME))).findFirst().orElse(null);
+        List<ToggleAction> tools = new ArrayList<>(List.of(draw));
+        tools.addAll(controls.tools());
+        boneEdit = new BoneControls(view, status, bones, undo, this::scene,
+                () -> shownToggle != null && Boolean.TRUE.equals(shownToggle.getValue(Action.SELECTED_KEY)), tools, () -> controls.drawing(false));
+        controls.yieldTo(boneEdit::isOn);
         add(toolbar(extra), BorderLayout.NORTH);
         add(view, BorderLayout.CENTER);
         bindKeys();
         controls.bindKeys(this);
+        boneEdit.bindKeys(this);
         view.addClickListener(e -> editing.select(e.getX(), e.getY()));
         updateActions();
     }
@@ -197,6 +205,7 @@ public final class DressingPane extends JPanel {
         garmentBar.add(toggleButton(refine, "Refine"));
         garmentBar.add(toggleButton(strainMaps.edge, "Strain"));
         garmentBar.addSeparator();
+        garmentBar.add(toggleButton(boneEdit.edit, "Edit bones"));
         for (Action a : extra) garmentBar.add(a.getValue(Action.SELECTED_KEY) != null ? toggleButton(a, null) : button(a, null));
         JPanel rows = new JPanel(new GridLayout(2, 1));
         rows.add(strokesBar);
@@ -229,6 +238,8 @@ public final class DressingPane extends JPanel {
         out.addAll(List.of(draw, laser, delete, number, renumber, clear));
         out.add(null);
         out.addAll(controls.menuActions());
+        out.add(null);
+        out.addAll(boneEdit.menuActions());
         return out;
     }
 
@@ -301,6 +312,20 @@ public final class DressingPane extends JPanel {
         relax.setOn(false);
         bones.use(s.body(), saved);
         show(s);
+    }
+
+    /**
+     * @param b    a body
+     * @param file its OBJ, or null for the embedded default
+     * @return its bones as Wrap uses them (edited ones included)
+     */
+    BoneSet bonesFor(Body b, Path file) {
+        return bones.bonesFor(b, file);
+    }
+
+    /** @return the bone editing controls */
+    BoneControls boneControls() {
+        return boneEdit;
     }
 
     /** @return the bones found for the body shown, or null when none were needed yet */

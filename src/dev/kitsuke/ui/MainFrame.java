@@ -389,8 +389,9 @@ public final class MainFrame extends JFrame {
     void showScene(Body loaded, String name, List<String> warnings, DressingPane.Scene scene, BoneSet saved) {
         bodyFile = scene.bodyFile();
         showBody(loaded, name, warnings);
-        setBonesShown(bonesShown);
+        // the pane takes the saved bones first: the bones shown are its own
         dressing.open(scene, saved);
+        setBonesShown(bonesShown);
     }
 
     /** @return what the body shown is called (its file name, or "default character") */
@@ -460,7 +461,8 @@ public final class MainFrame extends JFrame {
         new SwingWorker<BoneSet, Void>() {
             @Override
             protected BoneSet doInBackground() {
-                return file == null ? BoneSet.fit(of) : BoneSet.loadOrFit(file, of, warnings);
+                // the pane's bones, which Wrap uses and may have been edited
+                return dressing.bonesFor(of, file);
             }
 
             @Override

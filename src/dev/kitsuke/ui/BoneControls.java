@@ -83,6 +83,11 @@ final class BoneControls {
             }
 
             @Override
+            public void resize(boolean thicker) {
+                BoneControls.this.resize(thicker ? STEP : 1 / STEP);
+            }
+
+            @Override
             public void selected(int index) {
                 Bone b = bones().bones().get(index);
                 status.show(String.format(java.util.Locale.ROOT, "Bone %s: %.0f mm long, radius %.1f mm (+ and - change it, Delete removes it)",
@@ -98,7 +103,7 @@ final class BoneControls {
         });
         edit = new ToggleAction("Edit bones", "<html><b>Edit bones (E)</b><br>Click the body twice to place a bone between the two points"
                 + "<br>(each midway through the body under the cursor); drag a bone's end to move it; click a bone to select it."
-                + "<br>+ and - change the selected bone's radius, Delete removes it. Wrap uses the bones; a project saves them.</html>",
+                + "<br>+ and - (or the wheel over it) change the selected bone's radius, Delete removes it. Wrap uses the bones; a project saves them.</html>",
                 null, this::setEditing);
         delete = PaneControls.action("Delete bone", "<html><b>Delete bone (Delete, while editing bones)</b><br>Remove the selected bone</html>",
                 null, this::deleteSelected);

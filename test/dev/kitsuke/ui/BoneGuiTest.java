@@ -25,12 +25,16 @@ import org.joml.Vector3f;
 import org.junit.jupiter.api.AfterAll;
 import org.junit.jupiter.api.Assumptions;
 import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.MethodOrderer;
+import org.junit.jupiter.api.Order;
 import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.TestMethodOrder;
 import org.junit.jupiter.api.io.TempDir;
 
 /** Editing bones with the mouse in the real window: select, delete, place, resize, undo, save (needs a display). */
 @Tag("gui")
+@TestMethodOrder(MethodOrderer.OrderAnnotation.class)
 class BoneGuiTest {
     private static MainFrame frame;
 
@@ -81,6 +85,7 @@ class BoneGuiTest {
     }
 
     @Test
+    @Order(1)
     void aBoneIsReplacedWithTwoClicksResizedDeletedUndoneAndSaved(@TempDir Path dir) throws Exception {
         AbstractButton toggle = Edt.call(() -> button(frame.dressing(), "Edit bones"));
         assertThat(toggle).as("the Edit bones button").isNotNull();
@@ -132,5 +137,35 @@ class BoneGuiTest {
         }
         SwingUtilities.invokeAndWait(toggle::doClick);
         assertThat(Edt.call(() -> frame.view3d().tool())).as("no tool: there is no garment to drag").isNull();
+    }
+
+    /** After the test on the default body: this one opens another. */
+    @Test
+    @Order(2)
+    void saveBonesAsSidecarWritesThemBesideTheBodyFile(@TempDir Path dir) throws Exception {
+        Path shared = Path.of("..", "shared", "models", "makehuman-default-apose.obj");
+        Assumptions.assumeTrue(Files.exists(shared), "no ../shared models");
+        Path obj = Files.copy(shared, dir.resolve("figure.obj"));
+        Edt.call(() -> frame.openBody(obj)).get();
+        for (int i = 0; i < 100 && Edt.call(() -> frame.dressing().scene().bodyFile()) == null; i++) Thread.sleep(50);
+        BoneControls c = frame.dressing().boneControls();
+        List<Bone> own = bones();
+        SwingUtilities.invokeAndWait(() -> {
+            if (!c.isOn()) c.edit.setOn(true);
+            c.tool().select(0);
+        });
+        key("bone-thinner");
+        List<Bone> edited = bones();
+        assertThat(edited.get(0).radius()).isLessThan(own.get(0).radius());
+        SwingUtilities.invokeAndWait(c::saveSidecar);
+        Path sidecar = dir.resolve("figure.bones.json");
+        assertThat(sidecar).exists();
+        List<Bone> back = BoneSet.load(sidecar).bones();
+        assertThat(back).hasSize(edited.size());
+        for (int i = 0; i < back.size(); i++) {
+            assertThat(back.get(i).name()).isEqualTo(edited.get(i).name());
+            assertThat(back.get(i).radius()).isCloseTo(edited.get(i).radius(), org.assertj.core.data.Offset.offset(6e-5f));
+        }
+        SwingUtilities.invokeAndWait(() -> c.edit.setOn(false));
     }
 }

@@ -8,6 +8,7 @@ import java.awt.BasicStroke;
 import java.awt.Color;
 import java.awt.Graphics2D;
 import java.awt.event.MouseEvent;
+import java.awt.event.MouseWheelEvent;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.function.Supplier;
@@ -37,6 +38,9 @@ public final class BoneTool3D implements View3DTool {
          * @param after the bone with its end moved
          */
         void moved(int index, Bone after);
+
+        /** @param thicker whether the wheel over the selected bone asks for a thicker one (else thinner) */
+        void resize(boolean thicker);
 
         /** @param index the bone selected by a click, or -1 */
         void selected(int index);
@@ -190,6 +194,14 @@ public final class BoneTool3D implements View3DTool {
         }
         dragBone = -1;
         click(e.getX(), e.getY(), camera);
+    }
+
+    /** The wheel over the selected bone changes its radius (up: thicker); elsewhere the view zooms. */
+    @Override
+    public boolean wheel(MouseWheelEvent e, Camera camera) {
+        if (selected < 0 || e.getPreciseWheelRotation() == 0 || nearest(e.getX(), e.getY(), camera) != selected) return false;
+        listener.resize(e.getPreciseWheelRotation() < 0);
+        return true;
     }
 
     private void click(int x, int y, Camera camera) {

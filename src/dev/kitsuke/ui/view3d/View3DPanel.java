@@ -336,6 +336,7 @@ public final class View3DPanel extends JPanel {
 
         @Override
         public void mouseWheelMoved(MouseWheelEvent e) {
+            if (tool != null && tool.wheel(e, camera.update(getWidth(), getHeight()))) return;
             camera.zoom((float) -e.getPreciseWheelRotation());
             requestFrame();
         }

@@ -43,6 +43,11 @@ class BoneTool3DTest {
         }
 
         @Override
+        public void resize(boolean thicker) {
+            events.add(thicker ? "thicker" : "thinner");
+        }
+
+        @Override
         public void selected(int index) {
             events.add("selected " + index);
         }
@@ -161,6 +166,17 @@ class BoneTool3DTest {
         assertThat(tool.selected()).isZero();
         assertThat(tool.placing()).isFalse();
         assertThat(bones).hasSize(1);
+        // the wheel over the selected bone changes its radius (up: thicker); away from it, the view zooms
+        assertThat(tool.wheel(wheel(mid, -1), camera)).isTrue();
+        assertThat(tool.wheel(wheel(mid, 1), camera)).isTrue();
+        assertThat(tool.wheel(wheel(new Vector3f(3, 3, 0), -1), camera)).isFalse();
+        assertThat(events).containsSubsequence("selected 0", "thicker", "thinner");
+        assertThat(events).filteredOn(s -> s.startsWith("thi")).hasSize(2);
+    }
+
+    private java.awt.event.MouseWheelEvent wheel(Vector3f at, int rotation) {
+        return new java.awt.event.MouseWheelEvent(source, java.awt.event.MouseEvent.MOUSE_WHEEL, 0L, 0, Math.round(at.x), Math.round(at.y), 0, false,
+                java.awt.event.MouseWheelEvent.WHEEL_UNIT_SCROLL, 1, rotation);
     }
 
     @Test

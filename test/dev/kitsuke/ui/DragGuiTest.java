@@ -45,9 +45,6 @@ class DragGuiTest {
 
     @AfterAll
     static void close() throws Exception {
-        // let the frames asked for by the last undo be drawn: closing the renderer while one is in flight
-        // left GLFW unable to open the next test's window
-        Thread.sleep(1500);
         if (frame != null) SwingUtilities.invokeAndWait(frame::dispose);
     }
 

@@ -4,18 +4,12 @@ import static org.assertj.core.api.Assertions.assertThat;
 
 import dev.kitsuke.body.Bone;
 import dev.kitsuke.body.BoneSet;
-import dev.kitsuke.body.BodyLoader;
-import dev.kitsuke.pattern.DefaultScene;
 import dev.kitsuke.project.Project;
 import dev.kitsuke.ui.view3d.BoneTool3D;
-import java.awt.Component;
-import java.awt.Container;
-import java.awt.GraphicsEnvironment;
 import java.awt.event.ActionEvent;
 import java.awt.event.MouseEvent;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.util.ArrayList;
 import java.util.List;
 import javax.imageio.ImageIO;
 import javax.swing.AbstractButton;
@@ -40,27 +34,13 @@ class BoneGuiTest {
 
     @BeforeAll
     static void open() throws Exception {
-        Assumptions.assumeFalse(GraphicsEnvironment.isHeadless(), "no display");
-        DefaultScene scene = DefaultScene.create();
-        frame = MainFrame.launch(BodyLoader.loadDefault(new ArrayList<>()), "default character", scene.pattern(), scene.bodyStrokes(), new ArrayList<>());
-        Assumptions.assumeTrue(frame.view3d().unavailableReason() == null, () -> "no GL: " + frame.view3d().unavailableReason());
+        frame = GuiFrames.openDefaultScene();
     }
 
     @AfterAll
     static void close() throws Exception {
         Thread.sleep(1000);
-        if (frame != null) SwingUtilities.invokeAndWait(frame::dispose);
-    }
-
-    private static AbstractButton button(Container c, String text) {
-        for (Component k : c.getComponents()) {
-            if (k instanceof AbstractButton b && text.equals(b.getText()) && b.isShowing()) return b;
-            if (k instanceof Container inner) {
-                AbstractButton b = button(inner, text);
-                if (b != null) return b;
-            }
-        }
-        return null;
+        GuiFrames.close(frame);
     }
 
     private static Vector3f screen(float x, float y, float z) throws Exception {
@@ -87,7 +67,7 @@ class BoneGuiTest {
     @Test
     @Order(1)
     void aBoneIsReplacedWithTwoClicksResizedDeletedUndoneAndSaved(@TempDir Path dir) throws Exception {
-        AbstractButton toggle = Edt.call(() -> button(frame.dressing(), "Edit bones"));
+        AbstractButton toggle = Edt.call(() -> GuiFrames.button(frame.dressing(), "Edit bones"));
         assertThat(toggle).as("the Edit bones button").isNotNull();
         SwingUtilities.invokeAndWait(toggle::doClick);
         assertThat(Edt.call(() -> frame.view3d().tool())).isInstanceOf(BoneTool3D.class);

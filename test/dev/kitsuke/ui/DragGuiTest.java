@@ -2,27 +2,20 @@ package dev.kitsuke.ui;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
-import dev.kitsuke.body.BodyLoader;
 import dev.kitsuke.drag.Pins;
-import dev.kitsuke.pattern.DefaultScene;
 import dev.kitsuke.ui.view3d.DragTool3D;
 import dev.kitsuke.ui.view3d.PinTool3D;
-import java.awt.Component;
-import java.awt.Container;
-import java.awt.GraphicsEnvironment;
 import java.awt.event.InputEvent;
 import java.awt.event.MouseEvent;
 import java.awt.image.BufferedImage;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.util.ArrayList;
 import javax.imageio.ImageIO;
 import javax.swing.AbstractButton;
 import javax.swing.JComponent;
 import javax.swing.SwingUtilities;
 import org.joml.Vector3f;
 import org.junit.jupiter.api.AfterAll;
-import org.junit.jupiter.api.Assumptions;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
@@ -34,33 +27,18 @@ class DragGuiTest {
 
     @BeforeAll
     static void openAndWrap() throws Exception {
-        Assumptions.assumeFalse(GraphicsEnvironment.isHeadless(), "no display");
-        DefaultScene scene = DefaultScene.create();
-        frame = MainFrame.launch(BodyLoader.loadDefault(new ArrayList<>()), "default character", scene.pattern(), scene.bodyStrokes(), new ArrayList<>());
-        Assumptions.assumeTrue(frame.view3d().unavailableReason() == null, () -> "no GL: " + frame.view3d().unavailableReason());
+        frame = GuiFrames.openDefaultScene();
         click("Wrap");
-        for (int i = 0; i < 1800 && Edt.call(() -> frame.dressing().wrapping()); i++) Thread.sleep(100);
-        assertThat(Edt.call(() -> frame.dressing().garment())).as("a garment after Wrap").isNotNull();
+        GuiFrames.awaitGarment(frame);
     }
 
     @AfterAll
     static void close() throws Exception {
-        if (frame != null) SwingUtilities.invokeAndWait(frame::dispose);
-    }
-
-    private static AbstractButton button(Container c, String text) {
-        for (Component k : c.getComponents()) {
-            if (k instanceof AbstractButton b && text.equals(b.getText()) && b.isShowing()) return b;
-            if (k instanceof Container inner) {
-                AbstractButton b = button(inner, text);
-                if (b != null) return b;
-            }
-        }
-        return null;
+        GuiFrames.close(frame);
     }
 
     private static void click(String text) throws Exception {
-        AbstractButton b = Edt.call(() -> button(frame.dressing(), text));
+        AbstractButton b = Edt.call(() -> GuiFrames.button(frame.dressing(), text));
         assertThat(b).as("button " + text).isNotNull();
         SwingUtilities.invokeAndWait(b::doClick);
     }

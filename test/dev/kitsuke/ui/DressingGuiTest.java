@@ -2,14 +2,9 @@ package dev.kitsuke.ui;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
-import dev.kitsuke.body.BodyLoader;
 import dev.kitsuke.cloth.ClothQuality;
-import dev.kitsuke.pattern.DefaultScene;
 import dev.kitsuke.render.ViewPreset;
 import dev.kitsuke.wrap.SurfaceStroke.Surface;
-import java.awt.Component;
-import java.awt.Container;
-import java.awt.GraphicsEnvironment;
 import java.awt.Window;
 import java.awt.event.InputEvent;
 import java.awt.event.MouseEvent;
@@ -23,7 +18,6 @@ import javax.swing.JDialog;
 import javax.swing.SwingUtilities;
 import org.joml.Vector3f;
 import org.junit.jupiter.api.AfterAll;
-import org.junit.jupiter.api.Assumptions;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.MethodOrderer;
 import org.junit.jupiter.api.Order;
@@ -39,31 +33,16 @@ class DressingGuiTest {
 
     @BeforeAll
     static void open() throws Exception {
-        Assumptions.assumeFalse(GraphicsEnvironment.isHeadless(), "no display");
-        java.util.List<String> warnings = new java.util.ArrayList<>();
-        DefaultScene scene = DefaultScene.create();
-        frame = MainFrame.launch(BodyLoader.loadDefault(warnings), "default character", scene.pattern(), scene.bodyStrokes(), warnings);
-        Assumptions.assumeTrue(frame.view3d().unavailableReason() == null, () -> "no GL: " + frame.view3d().unavailableReason());
+        frame = GuiFrames.openDefaultScene();
     }
 
     @AfterAll
     static void close() throws Exception {
-        if (frame != null) SwingUtilities.invokeAndWait(frame::dispose);
-    }
-
-    private static AbstractButton button(Container c, String text) {
-        for (Component k : c.getComponents()) {
-            if (k instanceof AbstractButton b && text.equals(b.getText()) && b.isShowing()) return b;
-            if (k instanceof Container inner) {
-                AbstractButton b = button(inner, text);
-                if (b != null) return b;
-            }
-        }
-        return null;
+        GuiFrames.close(frame);
     }
 
     private static void click(String text) throws Exception {
-        AbstractButton b = Edt.call(() -> button(frame.dressing(), text));
+        AbstractButton b = Edt.call(() -> GuiFrames.button(frame.dressing(), text));
         assertThat(b).as("button " + text).isNotNull();
         SwingUtilities.invokeAndWait(b::doClick);
     }
@@ -117,11 +96,11 @@ class DressingGuiTest {
     void strainMapAndWireframeToggleOnAndOff() throws Exception {
         click("Strain");
         click("Wireframe");
-        assertThat(Edt.call(() -> button(frame.dressing(), "Strain").isSelected())).isTrue();
+        assertThat(Edt.call(() -> GuiFrames.button(frame.dressing(), "Strain").isSelected())).isTrue();
         save(frame.dressing(), "gui-wrap-strain.png");
         click("Strain");
         click("Wireframe");
-        assertThat(Edt.call(() -> button(frame.dressing(), "Wireframe").isSelected())).isFalse();
+        assertThat(Edt.call(() -> GuiFrames.button(frame.dressing(), "Wireframe").isSelected())).isFalse();
     }
 
     @Test
@@ -177,7 +156,7 @@ class DressingGuiTest {
         drag(new Vector3f(0.03f, 1.2f, 0.14f), new Vector3f(0.03f, 1.05f, 0.14f), 0);
         assertThat(Edt.call(() -> frame.dressing().strokes().count(Surface.CLOTH))).isEqualTo(1);
         save(frame.dressing(), "gui-cloth-stroke.png");
-        assertThat(Edt.call(() -> button(frame.dressing(), "Wrap again"))).isNotNull();
+        assertThat(Edt.call(() -> GuiFrames.button(frame.dressing(), "Wrap again"))).isNotNull();
         click("Draw");
 
         // wrap again with strokes that do not pair: refused with one line, nothing changes

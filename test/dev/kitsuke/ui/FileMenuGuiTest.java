@@ -6,23 +6,18 @@ import de.javagl.jgltf.model.AccessorModel;
 import de.javagl.jgltf.model.GltfModel;
 import de.javagl.jgltf.model.MeshModel;
 import de.javagl.jgltf.model.io.GltfModelReader;
-import dev.kitsuke.body.BodyLoader;
 import dev.kitsuke.export.ImageSize;
 import dev.kitsuke.mesh.ObjFile;
 import dev.kitsuke.mesh.ObjWriter;
 import dev.kitsuke.mesh.ObjReader;
-import dev.kitsuke.pattern.DefaultScene;
 import dev.kitsuke.pattern.io.PatternFiles;
 import dev.kitsuke.render.Palette;
-import java.awt.GraphicsEnvironment;
 import java.awt.image.BufferedImage;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import javax.imageio.ImageIO;
-import javax.swing.SwingUtilities;
 import javax.swing.SwingWorker;
 import org.junit.jupiter.api.AfterAll;
-import org.junit.jupiter.api.Assumptions;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.MethodOrderer;
 import org.junit.jupiter.api.Order;
@@ -45,16 +40,12 @@ class FileMenuGuiTest {
 
     @BeforeAll
     static void open() throws Exception {
-        Assumptions.assumeFalse(GraphicsEnvironment.isHeadless(), "no display");
-        java.util.List<String> warnings = new java.util.ArrayList<>();
-        DefaultScene scene = DefaultScene.create();
-        frame = MainFrame.launch(BodyLoader.loadDefault(warnings), "default character", scene.pattern(), scene.bodyStrokes(), warnings);
-        Assumptions.assumeTrue(frame.view3d().unavailableReason() == null, () -> "no GL: " + frame.view3d().unavailableReason());
+        frame = GuiFrames.openDefaultScene();
     }
 
     @AfterAll
     static void close() throws Exception {
-        if (frame != null) SwingUtilities.invokeAndWait(frame::dispose);
+        GuiFrames.close(frame);
     }
 
     private static String done(SwingWorker<String, Void> w) throws Exception {

@@ -35,7 +35,7 @@ class MainFrameGuiTest {
 
     @AfterAll
     static void close() throws Exception {
-        if (frame != null) SwingUtilities.invokeAndWait(frame::dispose);
+        GuiFrames.close(frame);
     }
 
     @Test

@@ -81,7 +81,7 @@ class ProjectGuiTest {
 
     @AfterAll
     static void close() throws Exception {
-        if (frame != null) SwingUtilities.invokeAndWait(frame::dispose);
+        GuiFrames.close(frame);
         if (prefs != null) prefs.removeNode();
     }
 

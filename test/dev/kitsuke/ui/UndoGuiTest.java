@@ -36,7 +36,7 @@ class UndoGuiTest {
 
     @AfterAll
     static void close() throws Exception {
-        if (frame != null) SwingUtilities.invokeAndWait(frame::dispose);
+        GuiFrames.close(frame);
     }
 
     /** Presses a key with Ctrl (and Shift) on a component, as the keyboard would while it has the focus. */

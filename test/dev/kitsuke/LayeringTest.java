@@ -25,6 +25,15 @@ class LayeringTest {
         rule.check(CLASSES);
     }
 
+    /** The gallery sits on top, as the command line does: only the command line may call it, so the rest stays headless. */
+    @Test
+    void onlyTheCommandLineUsesTheGallery() {
+        ArchRule rule = noClasses()
+                .that().resideOutsideOfPackages("dev.kitsuke.reproduce..", "dev.kitsuke.cli..")
+                .should().dependOnClassesThat().resideInAPackage("dev.kitsuke.reproduce..");
+        rule.check(CLASSES);
+    }
+
     @Test
     void theRuleSeesTheClassesItGuards() {
         // a rule over an empty import would pass vacuously: make sure the layers are there

@@ -102,6 +102,11 @@ public final class Relaxer {
         return params;
     }
 
+    /** @return the body the cloth is kept outside of, or null for cloth in free space */
+    public Body body() {
+        return tracker == null ? null : tracker.body();
+    }
+
     /**
      * Restricts the stretch, bending and strain-limit phases to part of the cloth, e.g. the part a wrap
      * has placed so far. Pin the vertices outside it (their positions mean nothing yet).

@@ -1,7 +1,9 @@
 package dev.kitsuke.drag;
 
+import dev.kitsuke.body.Body;
 import dev.kitsuke.cloth.ClothModel;
 import dev.kitsuke.cloth.ClothState;
+import dev.kitsuke.cloth.CreaseMender;
 import dev.kitsuke.cloth.Relaxer;
 
 /**
@@ -25,6 +27,16 @@ public final class Dragger {
      * (at 1 cm edges, 8 edges through the shoulders after a 10 cm drag down; none after 50 more).
      */
     public static final int SETTLE_ITERATIONS = 50;
+    /**
+     * Relaxation iterations after those, the grabbed vertex let go: where the drag stretched the cloth
+     * (a neckline dragged down onto the wider chest, a garment pulled against pins) it springs back,
+     * while friction keeps the rest where the drag put it.
+     */
+    public static final int LET_GO_ITERATIONS = 30;
+    /** Rounds of {@link CreaseMender} after settling, at most. */
+    public static final int MEND_ROUNDS = 10;
+    /** Relaxation iterations after each mending round. */
+    public static final int MEND_ITERATIONS = 3;
 
     private final ClothModel model;
     private final Relaxer relaxer;
@@ -109,13 +121,21 @@ public final class Dragger {
 
     /**
      * Mouse-up: the cloth settles for {@value #SETTLE_ITERATIONS} iterations with the grabbed vertex
-     * still held where the user let go (none when this dragger relaxes 0 iterations between events),
-     * then the drag ends.
+     * still held where the user let go, then {@value #LET_GO_ITERATIONS} with it free, and on a body
+     * {@link CreaseMender} turns back the folds and lifts the edges the drag left through the body (none
+     * of this when the dragger relaxes 0 iterations between events); then the drag ends.
      *
      * @param s the state given to {@link #grab}
      */
     public void release(ClothState s) {
-        if (tree != null && relaxIterations > 0) relaxHolding(s, SETTLE_ITERATIONS);
+        if (tree != null && relaxIterations > 0) {
+            relaxHolding(s, SETTLE_ITERATIONS);
+            // let go: what the held point kept stretched springs back
+            relaxer.relax(s, LET_GO_ITERATIONS);
+            // folds and cuts the drag left in creases
+            Body body = relaxer.body();
+            if (body != null) CreaseMender.mend(model, s, body, relaxer, relaxer.params().clothOffset(), MEND_ROUNDS, MEND_ITERATIONS);
+        }
         release();
     }
 

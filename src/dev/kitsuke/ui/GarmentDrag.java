@@ -86,7 +86,7 @@ final class GarmentDrag {
     }
 
     /**
-     * Mouse-up: the worker reaches the last target, releases (the cloth settles,
+     * Mouse-up: the worker reaches the last target, releases (the cloth settles and its creases are mended,
      * {@link Dragger#SETTLE_ITERATIONS}) and then runs {@code done}.
      *
      * @param done run on the worker thread after the release

@@ -5,6 +5,7 @@ import dev.kitsuke.body.SurfacePoint;
 import dev.kitsuke.cloth.ClothModel;
 import dev.kitsuke.cloth.ClothQuality;
 import dev.kitsuke.cloth.ClothState;
+import dev.kitsuke.cloth.CreaseMender;
 import dev.kitsuke.cloth.Relaxer;
 import dev.kitsuke.io.BadInputException;
 import dev.kitsuke.pattern.Pattern;

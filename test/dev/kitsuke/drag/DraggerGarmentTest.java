@@ -151,7 +151,9 @@ class DraggerGarmentTest {
         report("after two pinned surface drags", q);
         assertThat(q.nanVertices()).isZero();
         assertThat(q.penetratingVertices()).isZero();
-        assertThat(distance(start, s.pos, g)).isGreaterThan(0.08);
+        // 10 cm down and 8 cm across against three pins: where that stretched the cloth it springs back at
+        // mouse-up, but the grabbed point stays well away from where it was
+        assertThat(distance(start, s.pos, g)).isGreaterThan(0.06);
     }
 
     @Test

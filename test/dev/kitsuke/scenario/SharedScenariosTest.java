@@ -108,6 +108,39 @@ class SharedScenariosTest {
         check("default-scene", keep("default-scene", JSON.writerWithDefaultPrettyPrinter().writeValueAsString(root)));
     }
 
+    /**
+     * Drags on the dressed FreeSewing T-shirt (surface drags 10 cm down and back up, one against two pins
+     * on the back hem, a short vertex drag, then unpinned and relaxed): every quality bar holds after
+     * every step, and pins do not move.
+     */
+    @Test
+    void dragsOnTheDressedTShirtKeepTheQualityBars() throws IOException {
+        Assumptions.assumeTrue(Files.isDirectory(SHARED.resolve("models")) && Files.isDirectory(SHARED.resolve("patterns")), "no ../shared");
+        String json;
+        try (InputStream in = SharedScenariosTest.class.getResourceAsStream("apose-teagan-drags.json")) {
+            json = new String(in.readAllBytes(), StandardCharsets.UTF_8);
+        }
+        JsonNode m = check("apose-teagan-drags", keep("apose-teagan-drags", json.replace("@shared/", SHARED.toString().replace('\\', '/') + "/")));
+        JsonNode steps = m.get("steps");
+        assertThat(steps.size()).isEqualTo(7);
+        for (JsonNode step : steps) {
+            JsonNode q = step.get("quality");
+            String figures = String.format(Locale.ROOT, "step %d (%s): moved mean %.2f cm, max %.2f cm; penetrating %d, crossing %d, flipped %d, NaN %d, strain max %.2f %% mean %.2f %%",
+                    step.get("index").asInt(), step.get("kind").asText(), 100 * step.get("meanDisplacement").asDouble(), 100 * step.get("maxDisplacement").asDouble(),
+                    q.get("penetratingVertices").asInt(), q.get("crossingEdges").asInt(), q.get("flippedTriangles").asInt(), q.get("nanVertices").asInt(),
+                    100 * q.get("edgeStrainMax").asDouble(), 100 * q.get("edgeStrainMean").asDouble());
+            System.out.println("[scenario] apose-teagan-drags " + figures);
+            assertThat(q.get("penetratingVertices").asInt()).as(figures).isZero();
+            assertThat(q.get("crossingEdges").asInt()).as(figures).isZero();
+            assertThat(q.get("flippedTriangles").asInt()).as(figures).isZero();
+            assertThat(q.get("nanVertices").asInt()).as(figures).isZero();
+            assertThat(q.get("edgeStrainMax").asDouble()).as(figures).isLessThanOrEqualTo(0.10);
+            assertThat(step.get("pinnedMoved").asDouble()).as(figures).isZero();
+        }
+        // the first drag carried the garment down with the grabbed point
+        assertThat(steps.get(0).get("meanDisplacement").asDouble()).isGreaterThan(0.03);
+    }
+
     /** Writes the scenario where a user can run it again. */
     private static Path keep(String name, String json) throws IOException {
         Path f = REPO.resolve("target/scenarios/" + name + ".json");
@@ -116,7 +149,8 @@ class SharedScenariosTest {
         return f;
     }
 
-    private void check(String name, Path scenario) throws IOException {
+    /** @return the scenario's metrics */
+    private JsonNode check(String name, Path scenario) throws IOException {
         Path out = dir.resolve(name);
         StringWriter o = new StringWriter(), e = new StringWriter();
         int status = Main.run(new String[] {"wrap", scenario.toString(), "--out", out.toString()}, new PrintWriter(o, true), new PrintWriter(e, true));
@@ -151,5 +185,6 @@ class SharedScenariosTest {
         assertThat(b[4] - b[1]).as("garment height, m").isBetween(0.2f, 1.0f);
         long vt = Files.readAllLines(out.resolve("garment.obj")).stream().filter(l -> l.startsWith("vt ")).count();
         assertThat(vt).as("a vt per vertex, more on seams").isGreaterThanOrEqualTo(m.get("clothVertices").asInt());
+        return m;
     }
 }

@@ -1,11 +1,7 @@
-package dev.kitsuke.wrap;
+package dev.kitsuke.cloth;
 
 import dev.kitsuke.body.Body;
 import dev.kitsuke.body.SurfacePoint;
-import dev.kitsuke.cloth.ClothModel;
-import dev.kitsuke.cloth.ClothQuality;
-import dev.kitsuke.cloth.ClothState;
-import dev.kitsuke.cloth.Relaxer;
 
 /**
  * Mends what the relaxation leaves in the body's creases (an armpit: arm on one side, torso on the
@@ -18,7 +14,7 @@ import dev.kitsuke.cloth.Relaxer;
  * cloth a few iterations so the neighbours follow. The first round checks the whole cloth, later ones the
  * parts within two rings of what they moved; it stops when two rounds in a row leave no fewer to mend.
  */
-final class CreaseMender {
+public final class CreaseMender {
     private static final double FLIP_COS = -Math.sin(Math.toRadians(ClothQuality.FLIP_TOLERANCE_DEGREES));
 
     private CreaseMender() {
@@ -34,7 +30,7 @@ final class CreaseMender {
      * @param offset     distance kept from the body, metres
      * @return the triangles facing the body and edges through it that are left
      */
-    static int mend(ClothModel model, ClothState state, Body body, Relaxer relaxer, float offset, int rounds, int iterations) {
+    public static int mend(ClothModel model, ClothState state, Body body, Relaxer relaxer, float offset, int rounds, int iterations) {
         int nv = model.vertexCount, nf = model.triangleCount(), ne = model.edgeCount();
         float[] p = state.pos;
         double[] move = new double[3 * nv];

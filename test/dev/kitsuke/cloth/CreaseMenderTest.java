@@ -1,14 +1,9 @@
-package dev.kitsuke.wrap;
+package dev.kitsuke.cloth;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
 import dev.kitsuke.body.Body;
 import dev.kitsuke.body.BodyLoader;
-import dev.kitsuke.cloth.ClothQuality;
-import dev.kitsuke.cloth.ClothState;
-import dev.kitsuke.cloth.GridCloth;
-import dev.kitsuke.cloth.RelaxParams;
-import dev.kitsuke.cloth.Relaxer;
 import java.util.ArrayList;
 import org.junit.jupiter.api.Test;
 

@@ -29,8 +29,8 @@ public final class Relaxer {
     private final float[] accBend;
     /** #F*3 unit front normals of the triangles at the start of the stretch phase (0 where degenerate). */
     private final float[] triNormal;
-    /** 3 doubles of scratch for a degenerate triangle's frame. */
-    private final double[] frame = new double[3];
+    /** Scratch lanes of the stretch phase. */
+    private final ShapeMatcher.Scratch lanes = new ShapeMatcher.Scratch();
     /** #V whether a vertex is known to be far from the body this iteration. */
     private final boolean[] far;
     /** 6 floats of scratch for a fold's exact turn. */
@@ -155,7 +155,7 @@ public final class Relaxer {
         // gravity: every free vertex steps toward the ground; friction keeps touching ones from sliding; pins are noted
         VertexMover.gravity(p, s.pinned, onBody ? s.contact : null, s.normal, n, params.gravityStep(), params.friction(), held);
         // stretch: each triangle pulls toward its best-fit rest shape, turned front-out where flipped
-        ShapeMatcher.match(model, activeTri, p, onBody ? s.closest : null, s.normal, params.unflipDistance(), acc, triNormal, frame);
+        ShapeMatcher.match(model, activeTri, p, onBody ? s.closest : null, s.normal, params.unflipDistance(), acc, triNormal, lanes);
         // bending: the two wings of each interior edge turn toward a flat (180°) hinge
         HingeFlattener.flatten(model.bendPairs, model.bendTris, activeVertex, triNormal, p, accBend, turn);
         // both corrections from the same positions, applied together (Jacobi)

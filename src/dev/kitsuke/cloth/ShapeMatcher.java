@@ -1,14 +1,44 @@
 package dev.kitsuke.cloth;
 
+import static dev.kitsuke.cloth.Lanes.diff;
+import static dev.kitsuke.cloth.Lanes.dot;
+import static dev.kitsuke.cloth.Lanes.lin;
+import static dev.kitsuke.cloth.Lanes.square;
+import static dev.kitsuke.cloth.Lanes.subAdd;
+import static dev.kitsuke.cloth.Lanes.sumTimes;
+
 /**
  * The stretch phase of a {@link Relaxer} iteration (PAPER.md A3): 2D shape matching per triangle, each
  * rest triangle rotated onto the current one by the best rotation and its corners pulling toward it.
- * Loops over packed arrays; no allocation.
+ * The triangles go in blocks: their edges are gathered into lanes, the fit runs lane-wise (loops the
+ * JIT vectorizes, {@link Lanes}), then each triangle's pulls go into the accumulator in triangle order,
+ * the few special ones (degenerate, or to be turned back over) taking the exact in-plane fit instead.
+ * No allocation.
  */
 final class ShapeMatcher {
     private static final float THIRD = 1f / 3;
+    /** Triangles per block: the lanes of a block stay in the cache. */
+    static final int BLOCK = 512;
 
     private ShapeMatcher() {
+    }
+
+    /** Lanes of one block of triangles (BLOCK floats each, named as in {@link #fit}), and scratch. */
+    static final class Scratch {
+        final float[] e1x = lane(), e1y = lane(), e1z = lane(), e2x = lane(), e2y = lane(), e2z = lane();
+        final float[] r1x = lane(), r1y = lane(), r2x = lane(), r2y = lane(), w = lane();
+        final float[] a0x = lane(), a0y = lane(), a0z = lane(), a1x = lane(), a1y = lane(), a1z = lane();
+        final float[] nx = lane(), ny = lane(), nz = lane(), s00 = lane(), s11 = lane(), s01 = lane();
+        final float[] d2 = lane(), tr = lane(), margin = lane(), delta = lane(), k = lane(), kn = lane();
+        final float[] m00 = lane(), m01 = lane(), m11 = lane(), gx = lane(), gy = lane(), gz = lane();
+        final float[] c0x = lane(), c0y = lane(), c0z = lane(), c1x = lane(), c1y = lane(), c1z = lane();
+        final float[] ux = lane(), uy = lane(), uz = lane(), vx = lane(), vy = lane(), vz = lane();
+        /** 3 doubles for a degenerate triangle's frame. */
+        final double[] frame = new double[3];
+
+        private static float[] lane() {
+            return new float[BLOCK];
+        }
     }
 
     /**
@@ -29,57 +59,130 @@ final class ShapeMatcher {
      * @param active  #F triangles taking part, or null for all
      * @param acc     #V*3 accumulator, added to
      * @param triN    #F*3 receives each triangle's unit front normal (0 when degenerate)
-     * @param frame   3 doubles of scratch
+     * @param s       scratch lanes
      */
-    static void match(ClothModel m, boolean[] active, float[] p, float[] closest, float[] normal, float unflipDistance, float[] acc, float[] triN, double[] frame) {
+    static void match(ClothModel m, boolean[] active, float[] p, float[] closest, float[] normal, float unflipDistance, float[] acc, float[] triN, Scratch s) {
+        int nf = m.tri.length / 3;
+        for (int f0 = 0; f0 < nf; f0 += BLOCK) {
+            int n = Math.min(BLOCK, nf - f0);
+            gather(m, p, f0, n, s);
+            fit(n, s);
+            pull(m, active, p, closest, normal, unflipDistance, f0, n, acc, triN, s);
+        }
+    }
+
+    /** The edges e1 = p1 - p0, e2 = p2 - p0 and the rest shape of triangles f0..f0+n-1 into the lanes. */
+    private static void gather(ClothModel m, float[] p, int f0, int n, Scratch s) {
         int[] t = m.tri;
         float[] r = m.restShape;
-        int nf = t.length / 3;
-        for (int f = 0; f < nf; f++) {
+        for (int j = 0; j < n; j++) {
+            int f = f0 + j, i0 = 3 * t[3 * f], i1 = 3 * t[3 * f + 1], i2 = 3 * t[3 * f + 2], o = 5 * f;
+            float ox = p[i0], oy = p[i0 + 1], oz = p[i0 + 2];
+            s.e1x[j] = p[i1] - ox;
+            s.e1y[j] = p[i1 + 1] - oy;
+            s.e1z[j] = p[i1 + 2] - oz;
+            s.e2x[j] = p[i2] - ox;
+            s.e2y[j] = p[i2 + 1] - oy;
+            s.e2z[j] = p[i2 + 2] - oz;
+            s.r1x[j] = r[o];
+            s.r1y[j] = r[o + 1];
+            s.r2x[j] = r[o + 2];
+            s.r2y[j] = r[o + 3];
+            s.w[j] = r[o + 4];
+        }
+    }
+
+    /** The fit of the lanes' n triangles, lane-wise: the front normals and the pulls u, v of corners 1 and 2. */
+    private static void fit(int n, Scratch s) {
+        // covariance columns A0 = e1 r1x + e2 r2x, A1 = e1 r1y + e2 r2y (float keeps them normal down to 0.01 mm triangles)
+        lin(s.e1x, s.r1x, s.e2x, s.r2x, n, s.a0x);
+        lin(s.e1y, s.r1x, s.e2y, s.r2x, n, s.a0y);
+        lin(s.e1z, s.r1x, s.e2z, s.r2x, n, s.a0z);
+        lin(s.e1x, s.r1y, s.e2x, s.r2y, n, s.a1x);
+        lin(s.e1y, s.r1y, s.e2y, s.r2y, n, s.a1y);
+        lin(s.e1z, s.r1y, s.e2z, s.r2y, n, s.a1z);
+        // A0 x A1 points along the current front normal; its length is sqrt(det A^T A)
+        diff(s.a0y, s.a1z, s.a0z, s.a1y, n, s.nx);
+        diff(s.a0z, s.a1x, s.a0x, s.a1z, n, s.ny);
+        diff(s.a0x, s.a1y, s.a0y, s.a1x, n, s.nz);
+        // S = A^T A, d2 = det S
+        square(s.a0x, s.a0y, s.a0z, n, s.s00);
+        square(s.a1x, s.a1y, s.a1z, n, s.s11);
+        dot(s.a0x, s.a0y, s.a0z, s.a1x, s.a1y, s.a1z, n, s.s01);
+        square(s.nx, s.ny, s.nz, n, s.d2);
+        // tr S, and the margin d2 - 1e-8 tr^2 (not positive: degenerate)
+        float[] s00 = s.s00, s11 = s.s11, d2 = s.d2, tr = s.tr, margin = s.margin;
+        for (int j = 0; j < n; j++) {
+            tr[j] = s00[j] + s11[j];
+            margin[j] = d2[j] - 1e-8f * tr[j] * tr[j];
+        }
+        // R = A (sqrt S)^-1 with sqrt S = (S + delta I) / tau, delta = sqrt det S, tau = sqrt(tr S + 2 delta); k = 1 / (delta tau)
+        float[] delta = s.delta, k = s.k, kn = s.kn, m01 = s.m01, s01 = s.s01, w = s.w;
+        for (int j = 0; j < n; j++) {
+            float dl = (float) Math.sqrt(d2[j]);
+            float tau = (float) Math.sqrt(tr[j] + 2 * dl);
+            float kk = 1 / (dl * tau);
+            delta[j] = dl;
+            k[j] = kk;
+            kn[j] = kk * tau;
+        }
+        // w (sqrt S)^-1 = (S + delta I) k w with S's diagonal swapped and off-diagonal negated
+        sumTimes(s11, delta, k, w, n, s.m00);
+        for (int j = 0; j < n; j++) m01[j] = -s01[j] * (k[j] * w[j]);
+        sumTimes(s00, delta, k, w, n, s.m11);
+        // w R = A w (sqrt S)^-1, columns c0, c1
+        lin(s.a0x, s.m00, s.a1x, m01, n, s.c0x);
+        lin(s.a0y, s.m00, s.a1y, m01, n, s.c0y);
+        lin(s.a0z, s.m00, s.a1z, m01, n, s.c0z);
+        lin(s.a0x, m01, s.a1x, s.m11, n, s.c1x);
+        lin(s.a0y, m01, s.a1y, s.m11, n, s.c1y);
+        lin(s.a0z, m01, s.a1z, s.m11, n, s.c1z);
+        // pulls w (R r_k - q_k) of corners 1 and 2, with q_k = e_k - g / w, g = (e_1 + e_2) w / 3
+        sumTimes(s.e1x, s.e2x, w, THIRD, n, s.gx);
+        sumTimes(s.e1y, s.e2y, w, THIRD, n, s.gy);
+        sumTimes(s.e1z, s.e2z, w, THIRD, n, s.gz);
+        lin(s.c0x, s.r1x, s.c1x, s.r1y, n, s.ux);
+        lin(s.c0y, s.r1x, s.c1y, s.r1y, n, s.uy);
+        lin(s.c0z, s.r1x, s.c1z, s.r1y, n, s.uz);
+        lin(s.c0x, s.r2x, s.c1x, s.r2y, n, s.vx);
+        lin(s.c0y, s.r2x, s.c1y, s.r2y, n, s.vy);
+        lin(s.c0z, s.r2x, s.c1z, s.r2y, n, s.vz);
+        subAdd(w, s.e1x, s.gx, n, s.ux);
+        subAdd(w, s.e1y, s.gy, n, s.uy);
+        subAdd(w, s.e1z, s.gz, n, s.uz);
+        subAdd(w, s.e2x, s.gx, n, s.vx);
+        subAdd(w, s.e2y, s.gy, n, s.vy);
+        subAdd(w, s.e2z, s.gz, n, s.vz);
+    }
+
+    /**
+     * Each triangle's pulls into acc, in triangle order, and its unit front normal into triN; a special
+     * triangle (degenerate, or near the body with its front toward it) takes {@link #matchInPlane}.
+     */
+    private static void pull(ClothModel m, boolean[] active, float[] p, float[] closest, float[] normal, float unflipDistance,
+                             int f0, int n, float[] acc, float[] triN, Scratch s) {
+        int[] t = m.tri;
+        for (int j = 0; j < n; j++) {
+            int f = f0 + j;
             if (active != null && !active[f]) continue;
             int i0 = 3 * t[3 * f], i1 = 3 * t[3 * f + 1], i2 = 3 * t[3 * f + 2];
-            float ox = p[i0], oy = p[i0 + 1], oz = p[i0 + 2];
-            float e1x = p[i1] - ox, e1y = p[i1 + 1] - oy, e1z = p[i1 + 2] - oz;
-            float e2x = p[i2] - ox, e2y = p[i2 + 1] - oy, e2z = p[i2 + 2] - oz;
-            int o = 5 * f;
-            float r1x = r[o], r1y = r[o + 1], r2x = r[o + 2], r2y = r[o + 3], w = r[o + 4];
-            // covariance columns A0 = sum q r_x, A1 = sum q r_y (float keeps them normal down to 0.01 mm triangles)
-            float a0x = e1x * r1x + e2x * r2x, a0y = e1y * r1x + e2y * r2x, a0z = e1z * r1x + e2z * r2x;
-            float a1x = e1x * r1y + e2x * r2y, a1y = e1y * r1y + e2y * r2y, a1z = e1z * r1y + e2z * r2y;
-            // A0 x A1 points along the current front normal; its length is sqrt(det A^T A)
-            float nx = a0y * a1z - a0z * a1y, ny = a0z * a1x - a0x * a1z, nz = a0x * a1y - a0y * a1x;
-            float s00 = a0x * a0x + a0y * a0y + a0z * a0z, s11 = a1x * a1x + a1y * a1y + a1z * a1z;
-            float s01 = a0x * a1x + a0y * a1y + a0z * a1z;
-            float d2 = nx * nx + ny * ny + nz * nz, tr = s00 + s11;
-            boolean special = !(d2 > 1e-8f * tr * tr);
+            float nx = s.nx[j], ny = s.ny[j], nz = s.nz[j];
+            boolean special = !(s.margin[j] > 0);
             if (!special && closest != null) {
                 float bx = normal[i0] + normal[i1] + normal[i2], by = normal[i0 + 1] + normal[i1 + 1] + normal[i2 + 1], bz = normal[i0 + 2] + normal[i1 + 2] + normal[i2 + 2];
                 special = nx * bx + ny * by + nz * bz < 0 && near(p, closest, normal, i0, unflipDistance)
                         && near(p, closest, normal, i1, unflipDistance) && near(p, closest, normal, i2, unflipDistance);
             }
             if (special) {
-                frontNormal(e1x, e1y, e1z, e2x, e2y, e2z, triN, 3 * f);
-                matchInPlane(p, closest, normal, unflipDistance, i0, i1, i2, m.restLocal, 6 * f, w, acc, frame);
+                frontNormal(s.e1x[j], s.e1y[j], s.e1z[j], s.e2x[j], s.e2y[j], s.e2z[j], triN, 3 * f);
+                matchInPlane(p, closest, normal, unflipDistance, i0, i1, i2, m.restLocal, 6 * f, s.w[j], acc, s.frame);
                 continue;
             }
-            // R = A (sqrt S)^-1 with sqrt S = (S + delta I) / tau, delta = sqrt det S, tau = sqrt(tr S + 2 delta)
-            float delta = (float) Math.sqrt(d2);
-            float tau = (float) Math.sqrt(tr + 2 * delta);
-            float k = 1 / (delta * tau);
-            float kn = k * tau;
+            float kn = s.kn[j];
             triN[3 * f] = nx * kn;
             triN[3 * f + 1] = ny * kn;
             triN[3 * f + 2] = nz * kn;
-            // w R as w A (sqrt S)^-1, columns c0, c1
-            float kw = k * w;
-            float m00 = (s11 + delta) * kw, m01 = -s01 * kw, m11 = (s00 + delta) * kw;
-            float c0x = a0x * m00 + a1x * m01, c0y = a0y * m00 + a1y * m01, c0z = a0z * m00 + a1z * m01;
-            float c1x = a0x * m01 + a1x * m11, c1y = a0y * m01 + a1y * m11, c1z = a0z * m01 + a1z * m11;
-            // pulls w (R r_k - q_k) of corners 1 and 2, with q_k = e_k - (e_1 + e_2) / 3
-            float w3 = w * THIRD;
-            float gx = (e1x + e2x) * w3, gy = (e1y + e2y) * w3, gz = (e1z + e2z) * w3;
-            float ux = c0x * r1x + c1x * r1y - w * e1x + gx, uy = c0y * r1x + c1y * r1y - w * e1y + gy, uz = c0z * r1x + c1z * r1y - w * e1z + gz;
-            float vx = c0x * r2x + c1x * r2y - w * e2x + gx, vy = c0y * r2x + c1y * r2y - w * e2y + gy, vz = c0z * r2x + c1z * r2y - w * e2z + gz;
+            float ux = s.ux[j], uy = s.uy[j], uz = s.uz[j], vx = s.vx[j], vy = s.vy[j], vz = s.vz[j];
             acc[i0] -= ux + vx;
             acc[i0 + 1] -= uy + vy;
             acc[i0 + 2] -= uz + vz;

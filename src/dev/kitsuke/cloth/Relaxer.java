@@ -30,7 +30,7 @@ public final class Relaxer {
     /** #F*3 unit front normals of the triangles at the start of the stretch phase (0 where degenerate). */
     private final float[] triNormal;
     /** Scratch lanes of the stretch phase. */
-    private final ShapeMatcher.Scratch lanes = new ShapeMatcher.Scratch();
+    private final ShapeMatcher.Scratch lanes;
     /** #V whether a vertex is known to be far from the body this iteration. */
     private final boolean[] far;
     /** 6 floats of scratch for a fold's exact turn. */
@@ -72,6 +72,7 @@ public final class Relaxer {
         accBend = new float[model.vertexCount * 3];
         triNormal = new float[model.triangleCount() * 3];
         far = new boolean[model.vertexCount];
+        lanes = new ShapeMatcher.Scratch(model);
         java.util.List<dev.kitsuke.body.Bone> list = bones == null ? java.util.List.of() : bones.bones();
         boneSeg = new float[list.size() * 8];
         for (int b = 0; b < list.size(); b++) {

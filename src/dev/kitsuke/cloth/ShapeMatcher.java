@@ -23,18 +23,43 @@ final class ShapeMatcher {
     private ShapeMatcher() {
     }
 
-    /** Lanes of one block of triangles (BLOCK floats each, named as in {@link #fit}), and scratch. */
+    /**
+     * Lanes of one block of triangles (BLOCK floats each, named as in {@link #fit}), the rest shapes of a
+     * model's triangles as lanes block by block, and scratch.
+     */
     static final class Scratch {
         final float[] e1x = lane(), e1y = lane(), e1z = lane(), e2x = lane(), e2y = lane(), e2z = lane();
-        final float[] r1x = lane(), r1y = lane(), r2x = lane(), r2y = lane(), w = lane();
         final float[] a0x = lane(), a0y = lane(), a0z = lane(), a1x = lane(), a1y = lane(), a1z = lane();
         final float[] nx = lane(), ny = lane(), nz = lane(), s00 = lane(), s11 = lane(), s01 = lane();
         final float[] d2 = lane(), tr = lane(), margin = lane(), delta = lane(), k = lane(), kn = lane();
         final float[] m00 = lane(), m01 = lane(), m11 = lane(), gx = lane(), gy = lane(), gz = lane();
         final float[] c0x = lane(), c0y = lane(), c0z = lane(), c1x = lane(), c1y = lane(), c1z = lane();
         final float[] ux = lane(), uy = lane(), uz = lane(), vx = lane(), vy = lane(), vz = lane();
+        final float[] bx = lane(), by = lane(), bz = lane(), facing = lane();
+        /** #blocks*5 lanes: rest corners 1 and 2 relative to the rest centroid (r1x, r1y, r2x, r2y), rest area w. */
+        private final float[][] rest;
+        /** The current block's rest lanes. */
+        float[] r1x, r1y, r2x, r2y, w;
         /** 3 doubles for a degenerate triangle's frame. */
         final double[] frame = new double[3];
+
+        /** @param m the model whose rest shapes the lanes hold */
+        Scratch(ClothModel m) {
+            int nf = m.triangleCount(), blocks = (nf + BLOCK - 1) / BLOCK;
+            rest = new float[5 * blocks][BLOCK];
+            for (int f = 0; f < nf; f++) {
+                for (int c = 0; c < 5; c++) rest[5 * (f / BLOCK) + c][f % BLOCK] = m.restShape[5 * f + c];
+            }
+        }
+
+        /** Makes block b's rest lanes current. */
+        void select(int b) {
+            r1x = rest[5 * b];
+            r1y = rest[5 * b + 1];
+            r2x = rest[5 * b + 2];
+            r2y = rest[5 * b + 3];
+            w = rest[5 * b + 4];
+        }
 
         private static float[] lane() {
             return new float[BLOCK];
@@ -65,18 +90,24 @@ final class ShapeMatcher {
         int nf = m.tri.length / 3;
         for (int f0 = 0; f0 < nf; f0 += BLOCK) {
             int n = Math.min(BLOCK, nf - f0);
-            gather(m, p, f0, n, s);
+            s.select(f0 / BLOCK);
+            gather(m, p, closest != null ? normal : null, f0, n, s);
             fit(n, s);
+            if (closest != null) dot(s.nx, s.ny, s.nz, s.bx, s.by, s.bz, n, s.facing);
             pull(m, active, p, closest, normal, unflipDistance, f0, n, acc, triN, s);
         }
     }
 
-    /** The edges e1 = p1 - p0, e2 = p2 - p0 and the rest shape of triangles f0..f0+n-1 into the lanes. */
-    private static void gather(ClothModel m, float[] p, int f0, int n, Scratch s) {
+    /** The edges e1 = p1 - p0, e2 = p2 - p0 of triangles f0..f0+n-1 into the lanes. */
+    private static void gather(ClothModel m, float[] p, float[] normal, int f0, int n, Scratch s) {
         int[] t = m.tri;
-        float[] r = m.restShape;
         for (int j = 0; j < n; j++) {
-            int f = f0 + j, i0 = 3 * t[3 * f], i1 = 3 * t[3 * f + 1], i2 = 3 * t[3 * f + 2], o = 5 * f;
+            int f = f0 + j, i0 = 3 * t[3 * f], i1 = 3 * t[3 * f + 1], i2 = 3 * t[3 * f + 2];
+            if (normal != null) {
+                s.bx[j] = normal[i0] + normal[i1] + normal[i2];
+                s.by[j] = normal[i0 + 1] + normal[i1 + 1] + normal[i2 + 1];
+                s.bz[j] = normal[i0 + 2] + normal[i1 + 2] + normal[i2 + 2];
+            }
             float ox = p[i0], oy = p[i0 + 1], oz = p[i0 + 2];
             s.e1x[j] = p[i1] - ox;
             s.e1y[j] = p[i1 + 1] - oy;
@@ -84,11 +115,6 @@ final class ShapeMatcher {
             s.e2x[j] = p[i2] - ox;
             s.e2y[j] = p[i2 + 1] - oy;
             s.e2z[j] = p[i2 + 2] - oz;
-            s.r1x[j] = r[o];
-            s.r1y[j] = r[o + 1];
-            s.r2x[j] = r[o + 2];
-            s.r2y[j] = r[o + 3];
-            s.w[j] = r[o + 4];
         }
     }
 
@@ -169,8 +195,7 @@ final class ShapeMatcher {
             float nx = s.nx[j], ny = s.ny[j], nz = s.nz[j];
             boolean special = !(s.margin[j] > 0);
             if (!special && closest != null) {
-                float bx = normal[i0] + normal[i1] + normal[i2], by = normal[i0 + 1] + normal[i1 + 1] + normal[i2 + 1], bz = normal[i0 + 2] + normal[i1 + 2] + normal[i2 + 2];
-                special = nx * bx + ny * by + nz * bz < 0 && near(p, closest, normal, i0, unflipDistance)
+                special = s.facing[j] < 0 && near(p, closest, normal, i0, unflipDistance)
                         && near(p, closest, normal, i1, unflipDistance) && near(p, closest, normal, i2, unflipDistance);
             }
             if (special) {

@@ -199,19 +199,42 @@ public final class BoneSet {
      * @return how many edges moved
      */
     public int pushEdgesOut(float[] pos, int[] edges, int ne, float margin, boolean[] pinned) {
+        return pushEdgesOut(pos, edges, null, ne, margin, pinned);
+    }
+
+    /**
+     * {@link #pushEdgesOut(float[], int[], int, float, boolean[])} testing each edge only against the
+     * bones its mask names (bit b for bone b, in bone order; -1 for every bone, as with more than 32 bones).
+     *
+     * @param pos    #n*3 positions, updated
+     * @param edges  #E*2 vertex pairs
+     * @param masks  #E bones to test per edge, or null for every bone
+     * @param ne     number of edges
+     * @param margin extra distance beyond the radius, metres
+     * @param pinned #n, true for points not to move; may be null
+     * @return how many edges moved
+     */
+    public int pushEdgesOut(float[] pos, int[] edges, int[] masks, int ne, float margin, boolean[] pinned) {
         int moved = 0;
         for (int e = 0; e < ne; e++) {
             int i = edges[2 * e], j = edges[2 * e + 1];
             boolean pi = pinned != null && pinned[i], pj = pinned != null && pinned[j];
             if (pi && pj) continue;
+            int mask = masks == null ? -1 : masks[e];
             boolean any = false;
-            for (int b = 0; b < seg.length; b += 7) {
-                if (misses(pos, 3 * i, 3 * j, b, margin)) continue;
-                if (edgeBone(pos, 3 * i, 3 * j, b, margin, pi, pj, true)) any = true;
+            if (mask == -1) {
+                for (int b = 0; b < seg.length; b += 7) any |= edgeOut(pos, 3 * i, 3 * j, b, margin, pi, pj);
+            } else {
+                for (int m = mask; m != 0; m &= m - 1) any |= edgeOut(pos, 3 * i, 3 * j, 7 * Integer.numberOfTrailingZeros(m), margin, pi, pj);
             }
             if (any) moved++;
         }
         return moved;
+    }
+
+    /** Pushes edge (p, q) out of bone b when it passes through it; whether it did. */
+    private boolean edgeOut(float[] pos, int p, int q, int b, float margin, boolean pinP, boolean pinQ) {
+        return !misses(pos, p, q, b, margin) && edgeBone(pos, p, q, b, margin, pinP, pinQ, true);
     }
 
     /**

@@ -17,6 +17,8 @@ import dev.kitsuke.body.SurfaceTracker;
  * Not thread-safe: use one per thread.
  */
 public final class Relaxer {
+    /** A vertex counts as near a bone within this many boneCull of it (1 with a little spare for rounding). */
+    private static final float NEAR_SPARE = 1.001f;
     private final ClothModel model;
     private final SurfaceTracker tracker;
     private final BoneSet bones;
@@ -39,6 +41,12 @@ public final class Relaxer {
     private final float[] boneSeg;
     /** Edges that may reach a bone this iteration, #E*2 (the first boneEdgeCount pairs are valid). */
     private final int[] boneEdges;
+    /** #E bones each listed edge is tested against (bit b for bone b; all for a long edge), parallel to boneEdges. */
+    private final int[] boneEdgeMask;
+    /** #V bones within boneCull of each vertex when its clearance was last measured (bit b for bone b). */
+    private final int[] boneNear;
+    /** #bones squared distance from each bone's axis within which a vertex is near it (radius + margin + boneCull, with spare). */
+    private final float[] boneNearReach2;
     /** Edges longer than this always go to the bone test: 2 x the longest rest edge. */
     private final float boneCull;
     /** The longest rest edge. */
@@ -83,6 +91,8 @@ public final class Relaxer {
             System.arraycopy(seg, 0, boneSeg, 8 * b, 8);
         }
         boneEdges = new int[list.isEmpty() ? 0 : model.edges.length];
+        boneEdgeMask = new int[list.isEmpty() ? 0 : model.edges.length / 2];
+        boneNear = new int[list.isEmpty() ? 0 : model.vertexCount];
         boneClear = new float[list.isEmpty() ? 0 : model.vertexCount];
         java.util.Arrays.fill(boneClear, Float.NEGATIVE_INFINITY);
         boneAt = new float[list.isEmpty() ? 0 : model.vertexCount * 3];
@@ -90,6 +100,11 @@ public final class Relaxer {
         for (float l : model.restLength) longest = Math.max(longest, l);
         longestRest = longest;
         boneCull = 2 * longest;
+        boneNearReach2 = new float[list.size()];
+        for (int b = 0; b < list.size(); b++) {
+            float reach = list.get(b).radius() + params.boneMargin() + NEAR_SPARE * boneCull;
+            boneNearReach2[b] = reach * reach;
+        }
         travel = new float[model.vertexCount];
     }
 
@@ -175,7 +190,7 @@ public final class Relaxer {
             // only the vertices and edges that can reach a capsule are handed over
             int ne = nearBones(p, n, params.boneMargin(), pushed);
             if (ne < 0) bones.pushPointsOut(p, n, params.boneMargin(), s.pinned);
-            if (ne != 0) bones.pushEdgesOut(p, boneEdges, Math.abs(ne) - 1, params.boneMargin(), s.pinned);
+            if (ne != 0) bones.pushEdgesOut(p, boneEdges, boneEdgeMask, Math.abs(ne) - 1, params.boneMargin(), s.pinned);
         }
         // pins: exactly where they were
         VertexMover.holdPins(p, held, s.pinned, n);
@@ -232,6 +247,9 @@ public final class Relaxer {
      * The bound: an edge the bone test may push (one with an active, free end) was at most
      * 1 + strainLimit times its rest length when the strain limit looked at it, and since then each of
      * its ends has moved at most its {@link #travel} plus the largest collision push.
+     * Each listed edge carries the bones it is tested against ({@link #boneEdgeMask}): for an edge no
+     * longer than boneCull, those within boneCull of one of its ends (one it could reach is within that of
+     * both), for a longer one every bone.
      *
      * @param pushed the farthest the collision moved a vertex in this iteration
      * @return 0 when nothing can reach a bone; else (edge count + 1), negated when some vertex is inside a capsule
@@ -252,13 +270,18 @@ public final class Relaxer {
                 continue;
             }
             float clear = Float.POSITIVE_INFINITY;
+            int near = 0;
             for (int b = 0; b < seg.length; b += 8) {
                 float dx = seg[b + 3], dy = seg[b + 4], dz = seg[b + 5];
                 float rx = px - seg[b], ry = py - seg[b + 1], rz = pz - seg[b + 2];
                 float t = Math.max(0, Math.min(1, (rx * dx + ry * dy + rz * dz) * seg[b + 7]));
                 float ox = rx - t * dx, oy = ry - t * dy, oz = rz - t * dz;
-                clear = Math.min(clear, (float) Math.sqrt(ox * ox + oy * oy + oz * oz) - seg[b + 6] - margin);
+                float d2 = ox * ox + oy * oy + oz * oz, reach = seg[b + 6] + margin, bound = clear + reach;
+                if (d2 <= boneNearReach2[b >> 3]) near |= 1 << (b >> 3);
+                // the square root only where this bone may be the nearest
+                if (d2 < bound * bound) clear = Math.min(clear, (float) Math.sqrt(d2) - seg[b + 6] - margin);
             }
+            boneNear[v] = near;
             boneClear[v] = clear;
             boneAt[i] = px;
             boneAt[i + 1] = py;
@@ -286,8 +309,12 @@ public final class Relaxer {
                 take = dx * dx + dy * dy + dz * dz > cull2;
             }
             if (take) {
+                // a short edge can reach only a bone within boneCull of both its ends; a long one, any
+                float dx = p[3 * b] - p[3 * a], dy = p[3 * b + 1] - p[3 * a + 1], dz = p[3 * b + 2] - p[3 * a + 2];
+                boolean longEdge = dx * dx + dy * dy + dz * dz > cull2;
                 boneEdges[2 * count] = a;
                 boneEdges[2 * count + 1] = b;
+                boneEdgeMask[count] = longEdge || boneSeg.length > 8 * 32 ? -1 : boneNear[a] | boneNear[b];
                 count++;
             }
         }

@@ -194,6 +194,26 @@ class BoneSetTest {
         assertThat(BoneSet.none().countEdgesThrough(pos, edges, 3)).isZero();
     }
 
+    @Test
+    void anEdgeIsPushedOnlyOutOfTheBonesItsMaskNames() {
+        // two capsules: one along x at y = 0, one along x at y = 1
+        BoneSet bones = new BoneSet(List.of(new Bone("low", 0, 0, 0, 1, 0, 0, 0.05f), new Bone("high", 0, 1, 0, 1, 1, 0, 0.05f)));
+        // edge 0 crosses the low capsule, edge 1 the high one
+        float[] start = {0.5f, -0.1f, 0.02f, 0.5f, 0.1f, 0.02f, 0.5f, 0.9f, 0.02f, 0.5f, 1.1f, 0.02f};
+        int[] edges = {0, 1, 2, 3};
+        float[] all = start.clone(), masked = start.clone(), wrong = start.clone();
+        bones.pushEdgesOut(all, edges, 2, 0.005f, null);
+        // the right bone per edge: the same push, bit for bit
+        bones.pushEdgesOut(masked, edges, new int[] {0b01, 0b10}, 2, 0.005f, null);
+        assertThat(masked).containsExactly(all);
+        assertThat(bones.countEdgesThrough(masked, edges, 2)).isZero();
+        // the other bone per edge: nothing moves; -1 tests every bone
+        bones.pushEdgesOut(wrong, edges, new int[] {0b10, 0b01}, 2, 0.005f, null);
+        assertThat(wrong).containsExactly(start);
+        bones.pushEdgesOut(wrong, edges, new int[] {-1, -1}, 2, 0.005f, null);
+        assertThat(wrong).containsExactly(all);
+    }
+
     private static float dist(float ax, float ay, float az, float bx, float by, float bz) {
         return (float) Math.sqrt((ax - bx) * (ax - bx) + (ay - by) * (ay - by) + (az - bz) * (az - bz));
     }

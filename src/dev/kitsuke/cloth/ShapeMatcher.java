@@ -137,25 +137,14 @@ final class ShapeMatcher {
         dot(s.a0x, s.a0y, s.a0z, s.a1x, s.a1y, s.a1z, n, s.s01);
         square(s.nx, s.ny, s.nz, n, s.d2);
         // tr S, and the margin d2 - 1e-8 tr^2 (not positive: degenerate)
-        float[] s00 = s.s00, s11 = s.s11, d2 = s.d2, tr = s.tr, margin = s.margin;
-        for (int j = 0; j < n; j++) {
-            tr[j] = s00[j] + s11[j];
-            margin[j] = d2[j] - 1e-8f * tr[j] * tr[j];
-        }
+        traceAndMargin(n, s);
         // R = A (sqrt S)^-1 with sqrt S = (S + delta I) / tau, delta = sqrt det S, tau = sqrt(tr S + 2 delta); k = 1 / (delta tau)
-        float[] delta = s.delta, k = s.k, kn = s.kn, m01 = s.m01, s01 = s.s01, w = s.w;
-        for (int j = 0; j < n; j++) {
-            float dl = (float) Math.sqrt(d2[j]);
-            float tau = (float) Math.sqrt(tr[j] + 2 * dl);
-            float kk = 1 / (dl * tau);
-            delta[j] = dl;
-            k[j] = kk;
-            kn[j] = kk * tau;
-        }
+        roots(n, s);
         // w (sqrt S)^-1 = (S + delta I) k w with S's diagonal swapped and off-diagonal negated
-        sumTimes(s11, delta, k, w, n, s.m00);
-        for (int j = 0; j < n; j++) m01[j] = -s01[j] * (k[j] * w[j]);
-        sumTimes(s00, delta, k, w, n, s.m11);
+        float[] w = s.w, m01 = s.m01;
+        sumTimes(s.s11, s.delta, s.k, w, n, s.m00);
+        offDiagonal(n, s);
+        sumTimes(s.s00, s.delta, s.k, w, n, s.m11);
         // w R = A w (sqrt S)^-1, columns c0, c1
         lin(s.a0x, s.m00, s.a1x, m01, n, s.c0x);
         lin(s.a0y, s.m00, s.a1y, m01, n, s.c0y);
@@ -179,6 +168,34 @@ final class ShapeMatcher {
         subAdd(w, s.e2x, s.gx, n, s.vx);
         subAdd(w, s.e2y, s.gy, n, s.vy);
         subAdd(w, s.e2z, s.gz, n, s.vz);
+    }
+
+    // the loops of fit that are not a Lanes shape, as methods of their own: fit has no loop, so the JIT
+    // compiles it once instead of also at each loop entry (on-stack replacement) while warming up
+
+    private static void traceAndMargin(int n, Scratch s) {
+        float[] s00 = s.s00, s11 = s.s11, d2 = s.d2, tr = s.tr, margin = s.margin;
+        for (int j = 0; j < n; j++) {
+            tr[j] = s00[j] + s11[j];
+            margin[j] = d2[j] - 1e-8f * tr[j] * tr[j];
+        }
+    }
+
+    private static void roots(int n, Scratch s) {
+        float[] d2 = s.d2, tr = s.tr, delta = s.delta, k = s.k, kn = s.kn;
+        for (int j = 0; j < n; j++) {
+            float dl = (float) Math.sqrt(d2[j]);
+            float tau = (float) Math.sqrt(tr[j] + 2 * dl);
+            float kk = 1 / (dl * tau);
+            delta[j] = dl;
+            k[j] = kk;
+            kn[j] = kk * tau;
+        }
+    }
+
+    private static void offDiagonal(int n, Scratch s) {
+        float[] m01 = s.m01, s01 = s.s01, k = s.k, w = s.w;
+        for (int j = 0; j < n; j++) m01[j] = -s01[j] * (k[j] * w[j]);
     }
 
     /**

@@ -36,6 +36,10 @@ final class ShapeMatcher {
         final float[] c0x = lane(), c0y = lane(), c0z = lane(), c1x = lane(), c1y = lane(), c1z = lane();
         final float[] ux = lane(), uy = lane(), uz = lane(), vx = lane(), vy = lane(), vz = lane();
         final float[] bx = lane(), by = lane(), bz = lane(), facing = lane();
+        /** The vector lanes by component (x, y, z), for the loops over components in {@link #fit}. */
+        final float[][] e1 = {e1x, e1y, e1z}, e2 = {e2x, e2y, e2z}, a0 = {a0x, a0y, a0z}, a1 = {a1x, a1y, a1z};
+        final float[][] nrm = {nx, ny, nz}, c0 = {c0x, c0y, c0z}, c1 = {c1x, c1y, c1z}, g = {gx, gy, gz};
+        final float[][] u = {ux, uy, uz}, v = {vx, vy, vz};
         /** #blocks*5 lanes: rest corners 1 and 2 relative to the rest centroid (r1x, r1y, r2x, r2y), rest area w. */
         private final float[][] rest;
         /** The current block's rest lanes. */
@@ -118,19 +122,19 @@ final class ShapeMatcher {
         }
     }
 
-    /** The fit of the lanes' n triangles, lane-wise: the front normals and the pulls u, v of corners 1 and 2. */
+    /**
+     * The fit of the lanes' n triangles, lane-wise: the front normals and the pulls u, v of corners 1 and 2.
+     * A vector's components go through one call in a loop over them: each call is a loop the JIT
+     * compiles (and vectorizes) into fit, so fewer of them make fit quicker to compile.
+     */
     private static void fit(int n, Scratch s) {
+        float[][] e1 = s.e1, e2 = s.e2, a0 = s.a0, a1 = s.a1, c0 = s.c0, c1 = s.c1, g = s.g, u = s.u, v = s.v;
+        float[] w = s.w;
         // covariance columns A0 = e1 r1x + e2 r2x, A1 = e1 r1y + e2 r2y (float keeps them normal down to 0.01 mm triangles)
-        lin(s.e1x, s.r1x, s.e2x, s.r2x, n, s.a0x);
-        lin(s.e1y, s.r1x, s.e2y, s.r2x, n, s.a0y);
-        lin(s.e1z, s.r1x, s.e2z, s.r2x, n, s.a0z);
-        lin(s.e1x, s.r1y, s.e2x, s.r2y, n, s.a1x);
-        lin(s.e1y, s.r1y, s.e2y, s.r2y, n, s.a1y);
-        lin(s.e1z, s.r1y, s.e2z, s.r2y, n, s.a1z);
+        for (int c = 0; c < 3; c++) lin(e1[c], s.r1x, e2[c], s.r2x, n, a0[c]);
+        for (int c = 0; c < 3; c++) lin(e1[c], s.r1y, e2[c], s.r2y, n, a1[c]);
         // A0 x A1 points along the current front normal; its length is sqrt(det A^T A)
-        diff(s.a0y, s.a1z, s.a0z, s.a1y, n, s.nx);
-        diff(s.a0z, s.a1x, s.a0x, s.a1z, n, s.ny);
-        diff(s.a0x, s.a1y, s.a0y, s.a1x, n, s.nz);
+        for (int c = 0; c < 3; c++) diff(a0[(c + 1) % 3], a1[(c + 2) % 3], a0[(c + 2) % 3], a1[(c + 1) % 3], n, s.nrm[c]);
         // S = A^T A, d2 = det S
         square(s.a0x, s.a0y, s.a0z, n, s.s00);
         square(s.a1x, s.a1y, s.a1z, n, s.s11);
@@ -141,37 +145,22 @@ final class ShapeMatcher {
         // R = A (sqrt S)^-1 with sqrt S = (S + delta I) / tau, delta = sqrt det S, tau = sqrt(tr S + 2 delta); k = 1 / (delta tau)
         roots(n, s);
         // w (sqrt S)^-1 = (S + delta I) k w with S's diagonal swapped and off-diagonal negated
-        float[] w = s.w, m01 = s.m01;
         sumTimes(s.s11, s.delta, s.k, w, n, s.m00);
         offDiagonal(n, s);
         sumTimes(s.s00, s.delta, s.k, w, n, s.m11);
         // w R = A w (sqrt S)^-1, columns c0, c1
-        lin(s.a0x, s.m00, s.a1x, m01, n, s.c0x);
-        lin(s.a0y, s.m00, s.a1y, m01, n, s.c0y);
-        lin(s.a0z, s.m00, s.a1z, m01, n, s.c0z);
-        lin(s.a0x, m01, s.a1x, s.m11, n, s.c1x);
-        lin(s.a0y, m01, s.a1y, s.m11, n, s.c1y);
-        lin(s.a0z, m01, s.a1z, s.m11, n, s.c1z);
+        for (int c = 0; c < 3; c++) lin(a0[c], s.m00, a1[c], s.m01, n, c0[c]);
+        for (int c = 0; c < 3; c++) lin(a0[c], s.m01, a1[c], s.m11, n, c1[c]);
         // pulls w (R r_k - q_k) of corners 1 and 2, with q_k = e_k - g / w, g = (e_1 + e_2) w / 3
-        sumTimes(s.e1x, s.e2x, w, THIRD, n, s.gx);
-        sumTimes(s.e1y, s.e2y, w, THIRD, n, s.gy);
-        sumTimes(s.e1z, s.e2z, w, THIRD, n, s.gz);
-        lin(s.c0x, s.r1x, s.c1x, s.r1y, n, s.ux);
-        lin(s.c0y, s.r1x, s.c1y, s.r1y, n, s.uy);
-        lin(s.c0z, s.r1x, s.c1z, s.r1y, n, s.uz);
-        lin(s.c0x, s.r2x, s.c1x, s.r2y, n, s.vx);
-        lin(s.c0y, s.r2x, s.c1y, s.r2y, n, s.vy);
-        lin(s.c0z, s.r2x, s.c1z, s.r2y, n, s.vz);
-        subAdd(w, s.e1x, s.gx, n, s.ux);
-        subAdd(w, s.e1y, s.gy, n, s.uy);
-        subAdd(w, s.e1z, s.gz, n, s.uz);
-        subAdd(w, s.e2x, s.gx, n, s.vx);
-        subAdd(w, s.e2y, s.gy, n, s.vy);
-        subAdd(w, s.e2z, s.gz, n, s.vz);
+        for (int c = 0; c < 3; c++) sumTimes(e1[c], e2[c], w, THIRD, n, g[c]);
+        for (int c = 0; c < 3; c++) lin(c0[c], s.r1x, c1[c], s.r1y, n, u[c]);
+        for (int c = 0; c < 3; c++) lin(c0[c], s.r2x, c1[c], s.r2y, n, v[c]);
+        for (int c = 0; c < 3; c++) subAdd(w, e1[c], g[c], n, u[c]);
+        for (int c = 0; c < 3; c++) subAdd(w, e2[c], g[c], n, v[c]);
     }
 
-    // the loops of fit that are not a Lanes shape, as methods of their own: fit has no loop, so the JIT
-    // compiles it once instead of also at each loop entry (on-stack replacement) while warming up
+    // the loops of fit that are not a Lanes shape, as methods of their own: fit's own loops run 3 times a
+    // call, so the JIT compiles fit once instead of also at a loop entry (on-stack replacement) while warming up
 
     private static void traceAndMargin(int n, Scratch s) {
         float[] s00 = s.s00, s11 = s.s11, d2 = s.d2, tr = s.tr, margin = s.margin;

@@ -21,7 +21,8 @@ import java.util.concurrent.CancellationException;
 /**
  * The Wrap operation (PAPER.md Technique 1 and A1): mesh the pattern, place the triangles under each
  * pattern stroke along its body stroke, grow the rest of the garment from the placed cloth while
- * relaxing it, then relax it under gravity.
+ * relaxing it, then relax it under gravity, smooth out the knots left where seams meet, and mend the
+ * creases.
  */
 public final class Wrapper {
     /** Half-width of the band of triangles placed under a stroke, in edge lengths. */
@@ -32,6 +33,14 @@ public final class Wrapper {
     public static final int MEND_ROUNDS = 10;
     /** Relaxation iterations after each of those rounds. */
     public static final int MEND_ITERATIONS = 3;
+    /** Rounds of smoothing the knots left after the relaxation ({@link KnotSmoother}), at most. */
+    public static final int KNOT_ROUNDS = 3;
+    /** Rings of neighbours smoothed around a knot's strained edges. */
+    public static final int KNOT_RINGS = 3;
+    /** Smoothing sweeps per knot round. */
+    public static final int KNOT_SWEEPS = 50;
+    /** Relaxation iterations after each knot round. */
+    public static final int KNOT_ITERATIONS = 50;
     /** Refinement rounds at most when a request refines ({@link WrapRequest#refine()}). */
     public static final int REFINE_ROUNDS = 2;
     /** Relaxation iterations after each ring of growth. */
@@ -110,10 +119,39 @@ public final class Wrapper {
             relaxer = new Relaxer(model, body, request.bones(), request.params());
             relax(relaxer, state, before, iterations, iterations, listener);
         }
-        // folds facing the body and edges through it, left in creases: mended, relaxing after each round
-        CreaseMender.mend(model, state, body, relaxer, request.params().clothOffset(), MEND_ROUNDS, MEND_ITERATIONS);
-        ClothQuality quality = ClothQuality.measure(model, state.pos, body, request.bones());
+        ClothQuality quality = finish(model, state, body, request, relaxer);
         return new WrapResult(mesh, model, state, quality, (System.nanoTime() - start) / 1_000_000, triPiece, cornerUv);
+    }
+
+    /**
+     * Smooths the knots (cloth crumpled into itself where seams meet) and mends the creases (folds facing
+     * the body, edges through it), relaxing after each round. Smoothing can trade a knot for a fold the
+     * mending cannot undo, so where there were knots the garment mended without smoothing is kept
+     * instead when its quality is better.
+     *
+     * @return the quality of the garment as it is left
+     */
+    private static ClothQuality finish(ClothModel model, ClothState state, Body body, WrapRequest request, Relaxer relaxer) {
+        float offset = request.params().clothOffset();
+        ClothState plain = KnotSmoother.strainedEdges(model, state.pos) > 0 ? state.copy() : null;
+        if (plain != null) KnotSmoother.smooth(model, state, body, relaxer, offset, KNOT_RINGS, KNOT_ROUNDS, KNOT_SWEEPS, KNOT_ITERATIONS);
+        CreaseMender.mend(model, state, body, relaxer, offset, MEND_ROUNDS, MEND_ITERATIONS);
+        ClothQuality quality = ClothQuality.measure(model, state.pos, body, request.bones());
+        if (plain == null) return quality;
+        CreaseMender.mend(model, plain, body, relaxer, offset, MEND_ROUNDS, MEND_ITERATIONS);
+        ClothQuality unsmoothed = ClothQuality.measure(model, plain.pos, body, request.bones());
+        if (worse(quality, unsmoothed)) {
+            state.copyFrom(plain);
+            return unsmoothed;
+        }
+        return quality;
+    }
+
+    /** Whether a has more defects (flipped, crossing, penetrating, NaN) than b, or as many and a larger strain. */
+    private static boolean worse(ClothQuality a, ClothQuality b) {
+        int da = a.flippedTriangles() + a.crossingEdges() + a.penetratingVertices() + a.nanVertices() + a.boneCrossingEdges();
+        int db = b.flippedTriangles() + b.crossingEdges() + b.penetratingVertices() + b.nanVertices() + b.boneCrossingEdges();
+        return da != db ? da > db : a.edgeStrainMax() > b.edgeStrainMax();
     }
 
     /** Relaxation iterations from..to of total, telling the listener every 10. */

@@ -7,11 +7,11 @@ import org.junit.jupiter.api.Test;
 /** Fig. 8 and 9: growth from the cloth against growth along the body. */
 class GrowthFigureTest {
     @Test
-    void growingFromTheClothFoldsFewerEdgesOverButCrossesTheBodyMoreThanGrowingAlongIt() throws Exception {
+    void growingFromTheClothFoldsFewerEdgesOverAndCrossesTheBodyNoMoreThanGrowingAlongIt() throws Exception {
         FigureReport r = new GrowthFigure().run(QuickLab.get());
         assertThat(r.number("fromClothFoldedEdges")).isLessThan(r.number("alongBodyFoldedEdges"));
         assertThat(r.asPaper()).isTrue();
-        // measured, not the paper's way (and what README says of the flat growth): more edges through the body
-        assertThat(r.number("fromClothCrossingEdges")).isGreaterThan(r.number("alongBodyCrossingEdges"));
+        // with the knots where the flat sheets meet smoothed out, the flat growth crosses the body no more than growing along it
+        assertThat(r.number("fromClothCrossingEdges")).isLessThanOrEqualTo(r.number("alongBodyCrossingEdges"));
     }
 }

@@ -43,8 +43,8 @@ import org.junit.jupiter.params.provider.ValueSource;
  * Asserted: exit 0, both files, every metrics field, no NaN, no cloth vertex inside the body, a garment.obj
  * that matches the metrics. The other quality bars (0 crossing edges, 0 flipped triangles, strain max 10 %
  * and mean 2 %) are asserted where they hold now ({@link #HOLDING}: every bar for the FreeSewing T-shirt on
- * both bodies); the others do not hold yet (the GarmentCode shirt's armpits) and are printed. The fixtures
- * use 2 cm edges and 300 relaxation iterations, to keep the test a few seconds per scenario.
+ * both bodies, no crossing edges for the GarmentCode shirt on the A-pose body); the others do not hold yet
+ * (the GarmentCode shirt's armpits) and are printed. The fixtures use 2 cm edges and 300 relaxation iterations, to keep the test a few seconds per scenario.
  */
 class SharedScenariosTest {
     static final Path REPO = Path.of(System.getProperty("user.dir"));
@@ -55,7 +55,8 @@ class SharedScenariosTest {
     /** The quality bars beyond NaN and penetration that hold now, by scenario: these are asserted. */
     static final Set<String> HOLDING = Set.of("default-scene:crossingEdges", "default-scene:flippedTriangles", "default-scene:meanStrain",
             "apose-teagan:crossingEdges", "apose-teagan:flippedTriangles", "apose-teagan:maxStrain", "apose-teagan:meanStrain",
-            "hm08-teagan:crossingEdges", "hm08-teagan:flippedTriangles", "hm08-teagan:maxStrain", "hm08-teagan:meanStrain");
+            "hm08-teagan:crossingEdges", "hm08-teagan:flippedTriangles", "hm08-teagan:maxStrain", "hm08-teagan:meanStrain",
+            "apose-garmentcode:crossingEdges");
     private static final ObjectMapper JSON = new ObjectMapper();
 
     @TempDir

@@ -52,6 +52,21 @@ class WrapperTest {
         assertThat(body.mesh().bounds(bounds)[4]).isGreaterThan(1.5f);
     }
 
+    /**
+     * The default T-shirt as the GUI wraps it (2 cm edges, 200 iterations): the knot at the armpits, where
+     * the sleeve's underside, its cap and the side seam meet, is smoothed out (13 flipped triangles and 25 %
+     * strain before the knots were smoothed).
+     */
+    @Test
+    void theDefaultTshirtsArmpitsAreNotKnotted() {
+        WrapRequest req = WrapRequest.of(body, BoneSet.fit(body), scene.pattern(), scene.bodyStrokes(), 0.02);
+        WrapResult r = Wrapper.wrap(req, WrapListener.NONE);
+        assertThat(r.quality().flippedTriangles()).as(r.quality().toString()).isZero();
+        assertThat(r.quality().crossingEdges()).as(r.quality().toString()).isZero();
+        assertThat(r.quality().edgeStrainMax()).as(r.quality().toString()).isLessThan(0.16);
+        assertThat(r.quality().edgeStrainMean()).as(r.quality().toString()).isLessThanOrEqualTo(0.02);
+    }
+
     @Test
     void aFlippedPieceWrapsToo() {
         Pattern p = scene.pattern().withPiece(1, scene.pattern().pieces().get(1).withFlipped(true));

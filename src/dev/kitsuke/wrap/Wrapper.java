@@ -34,7 +34,7 @@ public final class Wrapper {
     /** Relaxation iterations after each of those rounds. */
     public static final int MEND_ITERATIONS = 3;
     /** Rounds of smoothing the knots left after the relaxation ({@link KnotSmoother}), at most. */
-    public static final int KNOT_ROUNDS = 3;
+    public static final int KNOT_ROUNDS = 4;
     /** Rings of neighbours smoothed around a knot's strained edges. */
     public static final int KNOT_RINGS = 3;
     /** Smoothing sweeps per knot round. */

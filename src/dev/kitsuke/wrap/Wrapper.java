@@ -119,7 +119,7 @@ public final class Wrapper {
             relaxer = new Relaxer(model, body, request.bones(), request.params());
             relax(relaxer, state, before, iterations, iterations, listener);
         }
-        ClothQuality quality = finish(model, state, body, request, relaxer);
+        ClothQuality quality = finish(model, state, body, request, relaxer, listener);
         return new WrapResult(mesh, model, state, quality, (System.nanoTime() - start) / 1_000_000, triPiece, cornerUv);
     }
 
@@ -127,17 +127,23 @@ public final class Wrapper {
      * Smooths the knots (cloth crumpled into itself where seams meet) and mends the creases (folds facing
      * the body, edges through it), relaxing after each round. Smoothing can trade a knot for a fold the
      * mending cannot undo, so where there were knots the garment mended without smoothing is kept
-     * instead when its quality is better.
+     * instead when its quality is better. The listener hears of each step (and may cancel between them).
      *
      * @return the quality of the garment as it is left
      */
-    private static ClothQuality finish(ClothModel model, ClothState state, Body body, WrapRequest request, Relaxer relaxer) {
+    private static ClothQuality finish(ClothModel model, ClothState state, Body body, WrapRequest request, Relaxer relaxer,
+                                       WrapListener listener) {
         float offset = request.params().clothOffset();
         ClothState plain = KnotSmoother.strainedEdges(model, state.pos) > 0 ? state.copy() : null;
-        if (plain != null) KnotSmoother.smooth(model, state, body, relaxer, offset, KNOT_RINGS, KNOT_ROUNDS, KNOT_SWEEPS, KNOT_ITERATIONS);
+        if (plain != null) {
+            finishing(listener, "smoothing knots", state);
+            KnotSmoother.smooth(model, state, body, relaxer, offset, KNOT_RINGS, KNOT_ROUNDS, KNOT_SWEEPS, KNOT_ITERATIONS);
+        }
+        finishing(listener, "mending creases", state);
         CreaseMender.mend(model, state, body, relaxer, offset, MEND_ROUNDS, MEND_ITERATIONS);
         ClothQuality quality = ClothQuality.measure(model, state.pos, body, request.bones());
         if (plain == null) return quality;
+        finishing(listener, "mending creases", state);
         CreaseMender.mend(model, plain, body, relaxer, offset, MEND_ROUNDS, MEND_ITERATIONS);
         ClothQuality unsmoothed = ClothQuality.measure(model, plain.pos, body, request.bones());
         if (worse(quality, unsmoothed)) {
@@ -145,6 +151,11 @@ public final class Wrapper {
             return unsmoothed;
         }
         return quality;
+    }
+
+    /** Tells the listener of a finishing step (the relaxation is done: fraction 1); a cancel there stops the wrap. */
+    private static void finishing(WrapListener listener, String phase, ClothState state) {
+        if (!listener.progress(phase, 1.0, state.pos, null)) throw new CancellationException();
     }
 
     /** Whether a has more defects (flipped, crossing, penetrating, NaN) than b, or as many and a larger strain. */

@@ -39,7 +39,10 @@ class WrapperTest {
             if (phases.isEmpty() || !phases.get(phases.size() - 1).equals(phase)) phases.add(phase);
             return true;
         });
-        assertThat(phases).containsExactly("placing", "growing", "relaxing");
+        // then the finishing steps: the knots smoothed (when there are any), the creases mended
+        assertThat(phases.subList(0, 3)).containsExactly("placing", "growing", "relaxing");
+        assertThat(phases.subList(3, phases.size())).isSubsetOf("smoothing knots", "mending creases").contains("mending creases");
+        assertThat(phases.get(phases.size() - 1)).isEqualTo("mending creases");
         assertThat(r.quality().nanVertices()).isZero();
         assertThat(r.quality().penetratingVertices()).isZero();
         assertThat(r.model().vertexCount).isEqualTo(r.mesh().vertexCount());
@@ -112,6 +115,12 @@ class WrapperTest {
     @Test
     void cancellingStopsTheWrap() {
         assertThatThrownBy(() -> Wrapper.wrap(request(scene.pattern(), scene.bodyStrokes()), (phase, f, pos, placed) -> !phase.equals("growing")))
+                .isInstanceOf(CancellationException.class);
+    }
+
+    @Test
+    void aCancelWhileTheCreasesAreMendedStopsTheWrap() {
+        assertThatThrownBy(() -> Wrapper.wrap(request(scene.pattern(), scene.bodyStrokes()), (phase, f, pos, placed) -> !phase.equals("mending creases")))
                 .isInstanceOf(CancellationException.class);
     }
 

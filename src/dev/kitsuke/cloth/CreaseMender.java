@@ -15,6 +15,10 @@ import dev.kitsuke.body.SurfacePoint;
  * parts within two rings of what they moved; it stops when two rounds in a row leave no fewer to mend.
  */
 public final class CreaseMender {
+    /** Rounds at most that Wrap and the end of a drag give the mending. */
+    public static final int ROUNDS = 10;
+    /** Relaxation iterations after each of those rounds. */
+    public static final int ITERATIONS = 3;
     private static final double FLIP_COS = -Math.sin(Math.toRadians(ClothQuality.FLIP_TOLERANCE_DEGREES));
 
     private CreaseMender() {

@@ -303,15 +303,10 @@ public final class Relaxer {
             int a = edges[e], b = edges[e + 1];
             // an edge to a held, unplaced vertex (outside the active part) means nothing yet
             if (activeVertex != null && !(activeVertex[a] && activeVertex[b])) continue;
-            boolean take = far[a] || far[b];
-            if (!take) {
-                float dx = p[3 * b] - p[3 * a], dy = p[3 * b + 1] - p[3 * a + 1], dz = p[3 * b + 2] - p[3 * a + 2];
-                take = dx * dx + dy * dy + dz * dz > cull2;
-            }
-            if (take) {
+            float dx = p[3 * b] - p[3 * a], dy = p[3 * b + 1] - p[3 * a + 1], dz = p[3 * b + 2] - p[3 * a + 2];
+            boolean longEdge = dx * dx + dy * dy + dz * dz > cull2;
+            if (far[a] || far[b] || longEdge) {
                 // a short edge can reach only a bone within boneCull of both its ends; a long one, any
-                float dx = p[3 * b] - p[3 * a], dy = p[3 * b + 1] - p[3 * a + 1], dz = p[3 * b + 2] - p[3 * a + 2];
-                boolean longEdge = dx * dx + dy * dy + dz * dz > cull2;
                 boneEdges[2 * count] = a;
                 boneEdges[2 * count + 1] = b;
                 boneEdgeMask[count] = longEdge || boneSeg.length > 8 * 32 ? -1 : boneNear[a] | boneNear[b];

@@ -4,6 +4,7 @@ import dev.kitsuke.body.Body;
 import dev.kitsuke.cloth.ClothModel;
 import dev.kitsuke.cloth.ClothState;
 import dev.kitsuke.cloth.CreaseMender;
+import dev.kitsuke.cloth.EdgeGraph;
 import dev.kitsuke.cloth.Relaxer;
 
 /**
@@ -33,10 +34,6 @@ public final class Dragger {
      * while friction keeps the rest where the drag put it.
      */
     public static final int LET_GO_ITERATIONS = 30;
-    /** Rounds of {@link CreaseMender} after settling, at most. */
-    public static final int MEND_ROUNDS = 10;
-    /** Relaxation iterations after each mending round. */
-    public static final int MEND_ITERATIONS = 3;
 
     private final ClothModel model;
     private final Relaxer relaxer;
@@ -134,7 +131,7 @@ public final class Dragger {
             relaxer.relax(s, LET_GO_ITERATIONS);
             // folds and cuts the drag left in creases
             Body body = relaxer.body();
-            if (body != null) CreaseMender.mend(model, s, body, relaxer, relaxer.params().clothOffset(), MEND_ROUNDS, MEND_ITERATIONS);
+            if (body != null) CreaseMender.mend(model, s, body, relaxer, relaxer.params().clothOffset(), CreaseMender.ROUNDS, CreaseMender.ITERATIONS);
         }
         release();
     }

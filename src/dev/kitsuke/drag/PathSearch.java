@@ -1,5 +1,6 @@
 package dev.kitsuke.drag;
 
+import dev.kitsuke.cloth.EdgeGraph;
 import java.util.Arrays;
 
 /**

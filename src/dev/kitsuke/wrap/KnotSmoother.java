@@ -4,6 +4,7 @@ import dev.kitsuke.body.Body;
 import dev.kitsuke.body.SurfacePoint;
 import dev.kitsuke.cloth.ClothModel;
 import dev.kitsuke.cloth.ClothState;
+import dev.kitsuke.cloth.EdgeGraph;
 import dev.kitsuke.cloth.Relaxer;
 import java.util.Arrays;
 
@@ -44,14 +45,8 @@ final class KnotSmoother {
         int nv = model.vertexCount, ne = model.edgeCount();
         int[] e = model.edges;
         // neighbours of each vertex: nbr[start[v] .. start[v+1])
-        int[] start = new int[nv + 1];
-        for (int i = 0; i < 2 * ne; i++) start[e[i] + 1]++;
-        for (int v = 0; v < nv; v++) start[v + 1] += start[v];
-        int[] nbr = new int[2 * ne], fill = Arrays.copyOf(start, nv);
-        for (int i = 0; i < ne; i++) {
-            nbr[fill[e[2 * i]]++] = e[2 * i + 1];
-            nbr[fill[e[2 * i + 1]]++] = e[2 * i];
-        }
+        EdgeGraph graph = EdgeGraph.of(model);
+        int[] start = graph.start, nbr = graph.neighbor;
         // vertices on the cloth's free edges stay out of the smoothing: averaged, an edge would pull in
         boolean[] rim = new boolean[nv];
         for (int i = 0; i < ne; i++) {

@@ -29,10 +29,6 @@ public final class Wrapper {
     public static final double BAND_EDGES = 1.5;
     /** Rest distance the growth front advances between two relaxations, in edge lengths. */
     public static final double RING_EDGES = 3;
-    /** Rounds of mending the folds and cuts left in creases after the relaxation ({@link CreaseMender}), at most. */
-    public static final int MEND_ROUNDS = 10;
-    /** Relaxation iterations after each of those rounds. */
-    public static final int MEND_ITERATIONS = 3;
     /** Rounds of smoothing the knots left after the relaxation ({@link KnotSmoother}), at most. */
     public static final int KNOT_ROUNDS = 4;
     /** Rings of neighbours smoothed around a knot's strained edges. */
@@ -140,11 +136,11 @@ public final class Wrapper {
             KnotSmoother.smooth(model, state, body, relaxer, offset, KNOT_RINGS, KNOT_ROUNDS, KNOT_SWEEPS, KNOT_ITERATIONS);
         }
         finishing(listener, "mending creases", state);
-        CreaseMender.mend(model, state, body, relaxer, offset, MEND_ROUNDS, MEND_ITERATIONS);
+        CreaseMender.mend(model, state, body, relaxer, offset, CreaseMender.ROUNDS, CreaseMender.ITERATIONS);
         ClothQuality quality = ClothQuality.measure(model, state.pos, body, request.bones());
         if (plain == null) return quality;
         finishing(listener, "mending creases", state);
-        CreaseMender.mend(model, plain, body, relaxer, offset, MEND_ROUNDS, MEND_ITERATIONS);
+        CreaseMender.mend(model, plain, body, relaxer, offset, CreaseMender.ROUNDS, CreaseMender.ITERATIONS);
         ClothQuality unsmoothed = ClothQuality.measure(model, plain.pos, body, request.bones());
         if (worse(quality, unsmoothed)) {
             state.copyFrom(plain);

@@ -3,6 +3,7 @@ package dev.kitsuke.drag;
 import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.api.Assertions.within;
 
+import dev.kitsuke.cloth.EdgeGraph;
 import dev.kitsuke.cloth.GridCloth;
 import org.junit.jupiter.api.Test;
 

@@ -1,6 +1,4 @@
-package dev.kitsuke.drag;
-
-import dev.kitsuke.cloth.ClothModel;
+package dev.kitsuke.cloth;
 
 /**
  * The cloth's edges as a vertex adjacency list (CSR), built once per {@link ClothModel}. Immutable.

@@ -53,6 +53,9 @@ public final class ProjectActions {
     final Action open = action("Open\u2026", "Open a project (.kitsuke)",
             KeyStroke.getKeyStroke(KeyEvent.VK_O, InputEvent.CTRL_DOWN_MASK | InputEvent.SHIFT_DOWN_MASK), this::chooseOpen);
     final Action save = action("Save", "Save the project", KeyStroke.getKeyStroke(KeyEvent.VK_S, InputEvent.CTRL_DOWN_MASK), this::save);
+    final Action importPattern = action("Import pattern\u2026",
+            "Start a project on this body from a sewing pattern: a FreeSewing SVG, a GarmentCode JSON or another project's pattern",
+            KeyStroke.getKeyStroke(KeyEvent.VK_I, InputEvent.CTRL_DOWN_MASK), this::chooseImport);
     final Action saveAs = action("Save As\u2026", "Save the project to another file",
             KeyStroke.getKeyStroke(KeyEvent.VK_S, InputEvent.CTRL_DOWN_MASK | InputEvent.SHIFT_DOWN_MASK), this::saveAs);
 
@@ -104,7 +107,8 @@ public final class ProjectActions {
 
     /** @return the menu items, in order (null: a separator) */
     List<JMenuItem> menuItems() {
-        List<JMenuItem> out = new ArrayList<>(List.of(new JMenuItem(newProject), new JMenuItem(open), recent.menu(), new JMenuItem(save), new JMenuItem(saveAs)));
+        List<JMenuItem> out = new ArrayList<>(List.of(new JMenuItem(newProject), new JMenuItem(open), recent.menu(), new JMenuItem(importPattern),
+                new JMenuItem(save), new JMenuItem(saveAs)));
         out.add(null);
         return out;
     }
@@ -233,6 +237,39 @@ public final class ProjectActions {
         DefaultScene scene = DefaultScene.create();
         Project p = new Project(BodyRef.defaultBody(), scene.pattern(), StrokeSet.ofBody(scene.bodyStrokes()), null, null, null, Settings.defaults());
         show(p, null, null, null, false);
+    }
+
+    private void chooseImport() {
+        if (!confirmDiscard()) return;
+        Path f = dialogs.choosePattern();
+        if (f != null) importPattern(f);
+    }
+
+    /**
+     * Starts a new, unsaved project on the body shown, its settings and view kept, with the pattern of a
+     * file in place of the current one ({@link PatternImport}). A bad file is one line in the status bar
+     * and a dialog, and changes nothing. No "Save changes?": ask first.
+     *
+     * @param f a FreeSewing SVG, a GarmentCode JSON or a project file
+     * @return the task, done when the project is shown or the error reported (null when the body file cannot be read)
+     */
+    public SwingWorker<?, ?> importPattern(Path f) {
+        frame.status().show("Importing " + f.getFileName() + "\u2026");
+        Path untitled = userDirectory.resolve("untitled" + Project.EXTENSION).toAbsolutePath();
+        Project now;
+        try {
+            now = state.gather(frame, untitled);
+        } catch (IOException e) {
+            frame.status().error("cannot read the body file for the new project: " + e.getMessage());
+            return null;
+        }
+        return PatternImport.start(f, now, untitled, (l, line) -> {
+            shown(l, null, null, true);
+            frame.status().show(line);
+        }, line -> {
+            frame.status().error(line);
+            dialogs.error("Cannot import pattern", line);
+        });
     }
 
     private void chooseOpen() {

@@ -33,6 +33,11 @@ interface ProjectDialogs {
     /** @return the project file to open, or null when cancelled */
     Path chooseOpen();
 
+    /** @return the pattern file to import (SVG, GarmentCode JSON or project), or null when cancelled */
+    default Path choosePattern() {
+        return null;
+    }
+
     /**
      * @param suggested the file to suggest (its folder and name)
      * @return the file to save to, or null when cancelled
@@ -88,6 +93,13 @@ interface ProjectDialogs {
             @Override
             public Path chooseOpen() {
                 JFileChooser c = chooser("Open project");
+                return chosen(c, c.showOpenDialog(parent));
+            }
+
+            @Override
+            public Path choosePattern() {
+                JFileChooser c = chooser("Import pattern");
+                c.setFileFilter(new FileNameExtensionFilter("Sewing pattern (*.svg, GarmentCode *.json, *.kitsuke)", "svg", "json", "kitsuke"));
                 return chosen(c, c.showOpenDialog(parent));
             }
 

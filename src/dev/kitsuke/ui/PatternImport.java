@@ -1,0 +1,74 @@
+package dev.kitsuke.ui;
+
+import dev.kitsuke.io.BadInputException;
+import dev.kitsuke.pattern.Pattern;
+import dev.kitsuke.pattern.io.PatternFiles;
+import dev.kitsuke.project.Project;
+import dev.kitsuke.wrap.StrokeSet;
+import java.nio.file.Path;
+import java.util.List;
+import java.util.concurrent.ExecutionException;
+import java.util.function.BiConsumer;
+import java.util.function.Consumer;
+import javax.swing.SwingWorker;
+
+/**
+ * File &gt; Import pattern: a new project on the body shown, with its settings, bones and view, and the
+ * pattern of a sewing pattern file (FreeSewing SVG, GarmentCode JSON, or another project's) in place of
+ * the current one. The garment and the strokes do not come along: they belong to the old pattern.
+ */
+final class PatternImport {
+    private PatternImport() {
+    }
+
+    /**
+     * Reads the file and loads the new project in the background.
+     *
+     * @param f        the pattern file
+     * @param now      the project as the window holds it (its body, bones, view and settings are kept)
+     * @param untitled the file the new project's body path is relative to
+     * @param shown    on the event thread: the project to show and the status line that tells what came in
+     * @param failed   on the event thread: the one line that says why the file cannot be imported
+     * @return the task
+     */
+    static SwingWorker<ProjectState.Loaded, Void> start(Path f, Project now, Path untitled, BiConsumer<ProjectState.Loaded, String> shown,
+                                                       Consumer<String> failed) {
+        SwingWorker<ProjectState.Loaded, Void> w = new SwingWorker<>() {
+            @Override
+            protected ProjectState.Loaded doInBackground() {
+                Pattern pattern = PatternFiles.readImported(f, true).pattern();
+                Project p = new Project(now.body(), pattern, StrokeSet.ofBody(List.of()), now.bones(), null, now.camera(), now.settings());
+                return ProjectState.load(p, untitled, null);
+            }
+
+            @Override
+            protected void done() {
+                try {
+                    ProjectState.Loaded l = get();
+                    shown.accept(l, importedLine(f, l.project().pattern()));
+                } catch (ExecutionException e) {
+                    Throwable cause = e.getCause();
+                    failed.accept(cause instanceof BadInputException ? cause.getMessage()
+                            : f + ": cannot import (" + cause.getClass().getSimpleName() + ": " + cause.getMessage() + ")");
+                } catch (InterruptedException e) {
+                    Thread.currentThread().interrupt();
+                }
+            }
+        };
+        w.execute();
+        return w;
+    }
+
+    /**
+     * @param f the file imported
+     * @param p its pattern
+     * @return what came in, and what is left to do before Wrap
+     */
+    static String importedLine(Path f, Pattern p) {
+        int n = p.pieces().size(), seams = p.seams().size();
+        String pieces = n + (n == 1 ? " piece, " : " pieces, ");
+        // SVG holds no seams: without them each piece would dress on its own
+        String sewn = seams == 0 ? "no seams: sew them (W), then" : seams + (seams == 1 ? " seam:" : " seams:");
+        return "Imported " + f.getFileName() + ": " + pieces + sewn + " draw strokes (K) on the pattern and the body";
+    }
+}

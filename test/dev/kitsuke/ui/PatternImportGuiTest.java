@@ -1,0 +1,138 @@
+package dev.kitsuke.ui;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import dev.kitsuke.body.BodyLoader;
+import dev.kitsuke.pattern.DefaultScene;
+import dev.kitsuke.pattern.Pattern;
+import dev.kitsuke.pattern.io.SvgPatternWriter;
+import java.awt.GraphicsEnvironment;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.concurrent.ExecutionException;
+import java.util.concurrent.Future;
+import java.util.prefs.Preferences;
+import javax.swing.SwingUtilities;
+import org.junit.jupiter.api.AfterAll;
+import org.junit.jupiter.api.Assumptions;
+import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.Tag;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+/** File &gt; Import pattern in the real window: a new project on the body shown, and a bad file changes nothing. */
+@Tag("gui")
+class PatternImportGuiTest {
+    private static MainFrame frame;
+    private static Preferences prefs;
+    private static final List<String> ERRORS = new ArrayList<>();
+
+    @TempDir
+    static Path dir;
+
+    /** Dialogs that go on without saving and note the errors they are shown. */
+    private static final ProjectDialogs SCRIPTED = new ProjectDialogs() {
+        @Override
+        public Answer askSave(String name) {
+            return Answer.DISCARD;
+        }
+
+        @Override
+        public Path chooseOpen() {
+            return null;
+        }
+
+        @Override
+        public Path chooseSave(Path suggested) {
+            return null;
+        }
+
+        @Override
+        public Path locateBody(Path expected) {
+            return null;
+        }
+
+        @Override
+        public boolean offerRecovery(String what) {
+            return false;
+        }
+
+        @Override
+        public void error(String title, String line) {
+            ERRORS.add(title + ": " + line);
+        }
+    };
+
+    @BeforeAll
+    static void open() throws Exception {
+        Assumptions.assumeFalse(GraphicsEnvironment.isHeadless(), "no display");
+        List<String> warnings = new ArrayList<>();
+        DefaultScene scene = DefaultScene.create();
+        frame = MainFrame.launch(BodyLoader.loadDefault(warnings), "default character", scene.pattern(), scene.bodyStrokes(), warnings);
+        prefs = Preferences.userRoot().node("kitsuke-test-import-" + ProcessHandle.current().pid());
+        SwingUtilities.invokeAndWait(() -> frame.projects().useSurroundings(SCRIPTED, prefs, dir.resolve("user")));
+    }
+
+    @AfterAll
+    static void close() throws Exception {
+        GuiFrames.close(frame);
+        if (prefs != null) prefs.removeNode();
+    }
+
+    private static void await(Future<?> task) throws Exception {
+        try {
+            task.get();
+        } catch (ExecutionException e) {
+            // a bad file: the window reports it (asserted below)
+        }
+        // the worker shows its result on the event thread after the result is in
+        for (int i = 0; i < 200 && Edt.call(() -> frame.status().message()).startsWith("Importing"); i++) Thread.sleep(50);
+    }
+
+    @Test
+    void aPatternFileStartsAnUnsavedProjectWithoutStrokesOrGarmentAndABadFileChangesNothing() throws Exception {
+        Pattern before = Edt.call(() -> frame.editor().document().pattern());
+        Path svg = dir.resolve("shirt.svg");
+        SvgPatternWriter.write(DefaultScene.create().pattern(), svg);
+
+        await(Edt.call(() -> frame.projects().importPattern(svg)));
+        Pattern imported = Edt.call(() -> frame.editor().document().pattern());
+        // SVG keeps no seams (the written seam lines are drawings), and the status bar says what that means
+        assertThat(imported.pieces()).hasSameSizeAs(before.pieces());
+        assertThat(before.seams()).hasSize(10);
+        assertThat(imported.seams()).isEmpty();
+        assertThat(Edt.call(() -> frame.status().message())).isEqualTo("Imported shirt.svg: 4 pieces, no seams: sew them (W), then draw strokes (K) on the pattern and the body");
+        assertThat(Edt.call(() -> frame.dressing().scene().garment())).isNull();
+        assertThat(Edt.call(() -> frame.dressing().scene().strokes().size())).isZero();
+        assertThat(Edt.call(frame::getTitle)).endsWith(ProjectActions.DIRTY_MARK);
+        assertThat(ERRORS).isEmpty();
+
+        // a real FreeSewing pattern
+        Path teagan = Path.of("../shared/patterns/freesewing-teagan-tshirt.svg");
+        if (Files.isRegularFile(teagan)) {
+            await(Edt.call(() -> frame.projects().importPattern(teagan)));
+            imported = Edt.call(() -> frame.editor().document().pattern());
+            assertThat(imported.seams()).isEmpty();
+            assertThat(Edt.call(() -> frame.status().message())).startsWith("Imported freesewing-teagan-tshirt.svg: 4 pieces, no seams: sew them (W)");
+            assertThat(ERRORS).isEmpty();
+            // a GarmentCode specification brings its stitches as seams
+            await(Edt.call(() -> frame.projects().importPattern(teagan.resolveSibling("garmentcode-shirt_specification.json"))));
+            imported = Edt.call(() -> frame.editor().document().pattern());
+            assertThat(imported.seams()).isNotEmpty();
+            assertThat(Edt.call(() -> frame.status().message())).isEqualTo("Imported garmentcode-shirt_specification.json: " + imported.pieces().size()
+                    + " pieces, " + imported.seams().size() + " seams: draw strokes (K) on the pattern and the body");
+            assertThat(ERRORS).isEmpty();
+        }
+
+        Path bad = dir.resolve("bad.svg");
+        Files.writeString(bad, "this is not SVG", StandardCharsets.UTF_8);
+        await(Edt.call(() -> frame.projects().importPattern(bad)));
+        assertThat(ERRORS).singleElement().asString().startsWith("Cannot import pattern: ").contains("bad.svg");
+        assertThat(Edt.call(() -> frame.status().message())).contains("bad.svg");
+        Pattern kept = imported;
+        assertThat(Edt.call(() -> frame.editor().document().pattern())).isEqualTo(kept);
+    }
+}

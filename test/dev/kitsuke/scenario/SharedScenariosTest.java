@@ -16,6 +16,11 @@ import dev.kitsuke.pattern.Stroke2D;
 import dev.kitsuke.pattern.io.ImportedPattern;
 import dev.kitsuke.pattern.io.PatternFiles;
 import dev.kitsuke.pattern.io.SvgPatternWriter;
+import dev.kitsuke.project.BodyRef;
+import dev.kitsuke.project.Project;
+import dev.kitsuke.project.ProjectWriter;
+import dev.kitsuke.project.Settings;
+import dev.kitsuke.wrap.StrokeSet;
 import java.io.IOException;
 import java.io.InputStream;
 import java.io.PrintWriter;
@@ -42,9 +47,11 @@ import org.junit.jupiter.params.provider.ValueSource;
  * <p>
  * Asserted: exit 0, both files, every metrics field, no NaN, no cloth vertex inside the body, a garment.obj
  * that matches the metrics. The other quality bars (0 crossing edges, 0 flipped triangles, strain max 10 %
- * and mean 2 %) are asserted where they hold now ({@link #HOLDING}: every bar for the FreeSewing T-shirt on
- * both bodies, no crossing edges for the GarmentCode shirt on the A-pose body); the others do not hold yet
- * (the GarmentCode shirt's armpits) and are printed. The fixtures use 2 cm edges and 300 relaxation iterations, to keep the test a few seconds per scenario.
+ * and mean 2 %) are asserted where they hold now ({@link #HOLDING}: every bar for the FreeSewing T-shirt's
+ * four pieces on both bodies, which its SVG leaves unsewn; no crossing edges and mean strain within the bar
+ * for the same T-shirt sewn, and no flipped triangles on the hm08 body; no crossing edges for the GarmentCode
+ * shirt on the A-pose body); the others do not hold yet (the armpits, where a sleeve meets the sides) and
+ * are printed. The fixtures use 2 cm edges and 300 relaxation iterations, to keep the test a few seconds per scenario.
  */
 class SharedScenariosTest {
     static final Path REPO = Path.of(System.getProperty("user.dir"));
@@ -56,7 +63,9 @@ class SharedScenariosTest {
     static final Set<String> HOLDING = Set.of("default-scene:crossingEdges", "default-scene:flippedTriangles", "default-scene:meanStrain",
             "apose-teagan:crossingEdges", "apose-teagan:flippedTriangles", "apose-teagan:maxStrain", "apose-teagan:meanStrain",
             "hm08-teagan:crossingEdges", "hm08-teagan:flippedTriangles", "hm08-teagan:maxStrain", "hm08-teagan:meanStrain",
-            "apose-garmentcode:crossingEdges");
+            "apose-garmentcode:crossingEdges",
+            "apose-teagan-sewn:crossingEdges", "apose-teagan-sewn:meanStrain",
+            "hm08-teagan-sewn:crossingEdges", "hm08-teagan-sewn:flippedTriangles", "hm08-teagan-sewn:meanStrain");
     private static final ObjectMapper JSON = new ObjectMapper();
 
     @TempDir
@@ -107,6 +116,48 @@ class SharedScenariosTest {
         }
         root.put("relaxIterations", 100);
         check("default-scene", keep("default-scene", JSON.writerWithDefaultPrettyPrinter().writeValueAsString(root)));
+    }
+
+    /**
+     * The FreeSewing T-shirt sewn ({@link TeaganSeams}: its SVG carries no seams, so the other Teagan
+     * scenarios dress its four pieces each on its own), as a project file made here, with the strokes of
+     * the unsewn scenario on each body.
+     */
+    @ParameterizedTest
+    @ValueSource(strings = {"apose-teagan", "hm08-teagan"})
+    void sewnFreeSewingTShirt(String unsewn) throws IOException {
+        Assumptions.assumeTrue(Files.isDirectory(SHARED.resolve("models")) && Files.isDirectory(SHARED.resolve("patterns")), "no ../shared");
+        ImportedPattern svg = PatternFiles.readImported(SHARED.resolve("patterns/freesewing-teagan-tshirt.svg"), true);
+        Path project = REPO.resolve("target/scenarios/teagan-sewn" + Project.EXTENSION);
+        Files.createDirectories(project.getParent());
+        Pattern withSeams = TeaganSeams.sew(svg.pattern());
+        ProjectWriter.write(new Project(BodyRef.defaultBody(), withSeams, StrokeSet.EMPTY, null, null, null, Settings.defaults()), project);
+        ImportedPattern sewn = PatternFiles.readImported(project, true);
+        assertThat(sewn.pattern().seams()).isEqualTo(withSeams.seams());
+        for (var seam : withSeams.seams()) assertThat(seam.lengthsDiffer(withSeams)).as("%s", seam).isFalse();
+        ObjectNode root;
+        try (InputStream in = SharedScenariosTest.class.getResourceAsStream(unsewn + ".json")) {
+            root = (ObjectNode) JSON.readTree(new String(in.readAllBytes(), StandardCharsets.UTF_8).replace("@shared/", SHARED.toString().replace('\\', '/') + "/"));
+        }
+        root.put("pattern", project.toString());
+        // the strokes' pattern points from the SVG's coordinates to the project's (its layout)
+        // a stroke names its piece in full or by the last part (FreeSewing's "teagan.front" answers to "front")
+        List<String> names = svg.pattern().pieces().stream().map(Piece::name).toList();
+        double[] xy = new double[2];
+        for (JsonNode st : root.get("strokes")) {
+            String want = st.get("piece").asText();
+            int piece = names.indexOf(want);
+            if (piece < 0) piece = names.indexOf("teagan." + want);
+            assertThat(piece).as(want).isNotNegative();
+            for (JsonNode pt : st.get("pattern")) {
+                svg.toPiece(piece, pt.get(0).asDouble(), pt.get(1).asDouble(), xy);
+                sewn.toFile(piece, xy[0], xy[1], xy);
+                ((ArrayNode) pt).set(0, xy[0]);
+                ((ArrayNode) pt).set(1, xy[1]);
+            }
+        }
+        String name = unsewn + "-sewn";
+        check(name, keep(name, JSON.writerWithDefaultPrettyPrinter().writeValueAsString(root)));
     }
 
     /**

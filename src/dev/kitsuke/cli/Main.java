@@ -61,7 +61,8 @@ public final class Main implements Callable<Integer> {
             return EXIT_INTERNAL_ERROR;
         });
         cl.setParameterExceptionHandler((ex, a) -> {
-            ex.getCommandLine().getErr().println(ex.getMessage());
+            // one line, and where to look
+            ex.getCommandLine().getErr().println(ex.getMessage() + " (see '" + ex.getCommandLine().getCommandSpec().qualifiedName() + " --help')");
             return EXIT_BAD_INPUT;
         });
         return cl.execute(args);

@@ -38,6 +38,8 @@ import javax.swing.KeyStroke;
  */
 public final class DressingPane extends JPanel {
     private static final long serialVersionUID = 1L;
+    /** The status line while the relaxation runs. */
+    private static final String RELAXING = "Relaxing the garment";
 
     private final View3DPanel view;
     private final StatusBar status;
@@ -464,12 +466,16 @@ public final class DressingPane extends JPanel {
     }
 
     private void setRelaxing(boolean on) {
-        shown.stopRelaxing();
-        if (!on || garment == null) return;
+        boolean was = shown.stopRelaxing();
+        if (!on || garment == null) {
+            // the message that it runs would stay behind
+            if (was && status.message().startsWith(RELAXING)) status.show("Relaxation stopped");
+            return;
+        }
         shown.startRelaxing(garment, () -> {
             if (strokes().count(Surface.CLOTH) > 0) editing.show(strokes(), null);
         }, this::showQuality);
-        status.show("Relaxing the garment (Ctrl+Space stops)");
+        status.show(RELAXING + " (Ctrl+Space stops)");
     }
 
     /** Stops the relaxation and a running wrap (the window closes). */

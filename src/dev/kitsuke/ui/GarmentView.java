@@ -120,9 +120,15 @@ final class GarmentView {
         }
     }
 
-    /** Stops relaxing and waits for the burst under way; the run goes to the recorder. */
-    void stopRelaxing() {
+    /**
+     * Stops relaxing and waits for the burst under way; the run goes to the recorder.
+     *
+     * @return whether it was relaxing
+     */
+    boolean stopRelaxing() {
+        boolean was = loop.running();
         loop.stop();
+        return was;
     }
 
     /**

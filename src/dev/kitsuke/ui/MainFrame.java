@@ -272,8 +272,8 @@ public final class MainFrame extends JFrame {
         TriMesh mesh = loaded.mesh();
         view3d.setBody(mesh);
         float[] b = mesh.bounds(new float[6]);
-        status.info(String.format(Locale.ROOT, "%s: %,d vertices, %,d triangles, %.2f m tall", name,
-                mesh.vertexCount(), mesh.triangleCount(), b[4] - b[1]));
+        status.info(String.format(Locale.ROOT, "%s, %.2f m tall", name, b[4] - b[1]),
+                String.format(Locale.ROOT, "%s: %,d vertices, %,d triangles, %.2f m tall", name, mesh.vertexCount(), mesh.triangleCount(), b[4] - b[1]));
         if (!warnings.isEmpty()) {
             status.show(warnings.get(0) + (warnings.size() > 1 ? " (+" + (warnings.size() - 1) + " more)" : ""));
         }

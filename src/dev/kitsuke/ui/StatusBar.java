@@ -131,7 +131,16 @@ public final class StatusBar extends JPanel {
 
     /** @param text facts about the scene (right side) */
     public void info(String text) {
+        info(text, null);
+    }
+
+    /**
+     * @param text    facts about the scene (right side), short: the message beside them needs the room
+     * @param details more of them, shown as the tooltip (null for none)
+     */
+    public void info(String text, String details) {
         info.setText(text);
+        info.setToolTipText(details);
     }
 
     /** @return the scene facts shown now */

@@ -147,7 +147,7 @@ final class WrapRunner {
                 DressingPane.Scene from = host.scene();
                 // another body was opened meanwhile: this garment belongs to the old one
                 if (from.body() != b) return;
-                dressed(new Garment(r, p, b, bones.bonesFor(b, file), RelaxParams.defaults()), again, from);
+                dressed(new Garment(r, p, b, bones.bonesFor(b, file), RelaxParams.defaults()), again, from, settings.refine());
             }
 
             @Override
@@ -194,12 +194,15 @@ final class WrapRunner {
         say.run();
     }
 
-    private void dressed(Garment g, boolean again, DressingPane.Scene from) {
+    private void dressed(Garment g, boolean again, DressingPane.Scene from, boolean refine) {
         // cloth strokes name triangles of the garment they were drawn on: a new garment drops them
         host.put(g, from.strokes().without(Surface.CLOTH));
         history.scene(again ? "Wrap again" : "Wrap", from, host.scene(), host::show);
         ClothQuality q = g.quality();
-        status.show(String.format(Locale.ROOT, "%s in %.2f s: %,d cloth triangles%s", again ? "Wrapped again" : "Wrapped",
-                g.result().millis() / 1000.0, q.triangles(), q.meetsBars() ? ", within the quality bars" : ""));
+        int split = q.triangles() - g.result().mesh().triangleCount();
+        // Refine only splits where an edge may cut into the body: at fine edge lengths that can be nowhere
+        String refined = !refine ? "" : split > 0 ? String.format(Locale.ROOT, " (+%,d from refining)", split) : ", none refined (no edge can cut into the body)";
+        status.show(String.format(Locale.ROOT, "%s in %.2f s: %,d cloth triangles%s%s", again ? "Wrapped again" : "Wrapped",
+                g.result().millis() / 1000.0, q.triangles(), refined, q.meetsBars() ? ", within the quality bars" : ""));
     }
 }

@@ -25,9 +25,16 @@ package dev.kitsuke.cloth;
  *                       it lengthened to that (one Gauss-Seidel pass in edge order, as in Provot 1995), so
  *                       that gravity and collision pushes cannot stretch the cloth, or squeeze it flat
  *                       instead of letting it buckle into wrinkles; default 0.05
+ * @param slackGravity   whether gravity moves only slack cloth: a vertex with an edge longer than its rest
+ *                       length at the end of the last iteration is taut, its weight carried by the cloth to
+ *                       what holds it, and gravity leaves it where it is. Without it, a garment hanging from
+ *                       the shoulders creeps down a little every iteration, stretching as it goes (the default
+ *                       T-shirt: 1.6 cm and 0 to 46 triangles folded over in 1000 iterations; with it 0.2 cm
+ *                       and 8), which matters where the relaxation runs on and on (Relax in the window).
+ *                       Default false: Wrap and the drags relax as they were measured
  */
 public record RelaxParams(float stiffness, float bending, float friction, float gravityStep, float clothOffset,
-                          float contactSlack, float boneMargin, float unflipDistance, float strainLimit) {
+                          float contactSlack, float boneMargin, float unflipDistance, float strainLimit, boolean slackGravity) {
     /**
      * Checks the ranges.
      *
@@ -55,7 +62,18 @@ public record RelaxParams(float stiffness, float bending, float friction, float 
 
     /** @return the documented defaults */
     public static RelaxParams defaults() {
-        return new RelaxParams(1.0f, 0.05f, 0.9f, 0.0001f, 0.0025f, 0.001f, 0.0025f, 0.05f, 0.05f);
+        return new RelaxParams(1.0f, 0.05f, 0.9f, 0.0001f, 0.0025f, 0.001f, 0.0025f, 0.05f, 0.05f, false);
+    }
+
+    /**
+     * The weights for a dressed garment whose relaxation runs on (Relax in the window, the drags and the
+     * steps of a scenario after its wrap): the defaults with {@link #slackGravity}, so the garment settles
+     * where it is instead of creeping down the body.
+     *
+     * @return the defaults with slack gravity
+     */
+    public static RelaxParams resting() {
+        return defaults().withSlackGravity(true);
     }
 
     /**
@@ -63,7 +81,7 @@ public record RelaxParams(float stiffness, float bending, float friction, float 
      * @return a copy with that gravity step
      */
     public RelaxParams withGravityStep(float step) {
-        return new RelaxParams(stiffness, bending, friction, step, clothOffset, contactSlack, boneMargin, unflipDistance, strainLimit);
+        return new RelaxParams(stiffness, bending, friction, step, clothOffset, contactSlack, boneMargin, unflipDistance, strainLimit, slackGravity);
     }
 
     /**
@@ -71,7 +89,7 @@ public record RelaxParams(float stiffness, float bending, float friction, float 
      * @return a copy with that stiffness
      */
     public RelaxParams withStiffness(float value) {
-        return new RelaxParams(value, bending, friction, gravityStep, clothOffset, contactSlack, boneMargin, unflipDistance, strainLimit);
+        return new RelaxParams(value, bending, friction, gravityStep, clothOffset, contactSlack, boneMargin, unflipDistance, strainLimit, slackGravity);
     }
 
     /**
@@ -79,7 +97,7 @@ public record RelaxParams(float stiffness, float bending, float friction, float 
      * @return a copy with that bending weight
      */
     public RelaxParams withBending(float value) {
-        return new RelaxParams(stiffness, value, friction, gravityStep, clothOffset, contactSlack, boneMargin, unflipDistance, strainLimit);
+        return new RelaxParams(stiffness, value, friction, gravityStep, clothOffset, contactSlack, boneMargin, unflipDistance, strainLimit, slackGravity);
     }
 
     /**
@@ -87,7 +105,7 @@ public record RelaxParams(float stiffness, float bending, float friction, float 
      * @return a copy with that strain limit
      */
     public RelaxParams withStrainLimit(float value) {
-        return new RelaxParams(stiffness, bending, friction, gravityStep, clothOffset, contactSlack, boneMargin, unflipDistance, value);
+        return new RelaxParams(stiffness, bending, friction, gravityStep, clothOffset, contactSlack, boneMargin, unflipDistance, value, slackGravity);
     }
 
     /**
@@ -95,6 +113,14 @@ public record RelaxParams(float stiffness, float bending, float friction, float 
      * @return a copy with that friction
      */
     public RelaxParams withFriction(float value) {
-        return new RelaxParams(stiffness, bending, value, gravityStep, clothOffset, contactSlack, boneMargin, unflipDistance, strainLimit);
+        return new RelaxParams(stiffness, bending, value, gravityStep, clothOffset, contactSlack, boneMargin, unflipDistance, strainLimit, slackGravity);
+    }
+
+    /**
+     * @param on whether gravity moves only slack cloth
+     * @return a copy with that
+     */
+    public RelaxParams withSlackGravity(boolean on) {
+        return new RelaxParams(stiffness, bending, friction, gravityStep, clothOffset, contactSlack, boneMargin, unflipDistance, strainLimit, on);
     }
 }

@@ -57,6 +57,8 @@ public final class Relaxer {
     private final float[] boneClear;
     /** #V*3 where each vertex was when its clearance was measured. */
     private final float[] boneAt;
+    /** #V whether each vertex had an edge longer than its rest length at the end of the last iteration (with slackGravity). */
+    private final boolean[] taut;
     /** Edges handed to the bone test in the last iteration. */
     private int lastBoneEdges;
     /** #F triangles taking part, or null for all. */
@@ -106,6 +108,7 @@ public final class Relaxer {
             boneNearReach2[b] = reach * reach;
         }
         travel = new float[model.vertexCount];
+        taut = new boolean[params.slackGravity() ? model.vertexCount : 0];
     }
 
     /** @return how many edges the last iteration handed to the bone test (the others cannot reach a bone) */
@@ -168,8 +171,10 @@ public final class Relaxer {
         float[] p = s.pos;
         boolean onBody = tracker != null;
         if (onBody && !s.tracked()) track(s);
-        // gravity: every free vertex steps toward the ground; friction keeps touching ones from sliding; pins are noted
-        VertexMover.gravity(p, s.pinned, onBody ? s.contact : null, s.normal, n, params.gravityStep(), params.friction(), held);
+        // gravity: every free vertex steps toward the ground (with slackGravity, the slack ones only); friction
+        // keeps touching ones from sliding; pins are noted
+        VertexMover.gravity(p, s.pinned, onBody ? s.contact : null, s.normal, n, params.gravityStep(), params.friction(), held,
+                params.slackGravity() ? taut : null);
         // stretch: each triangle pulls toward its best-fit rest shape, turned front-out where flipped
         ShapeMatcher.match(model, activeTri, p, onBody ? s.closest : null, s.normal, params.unflipDistance(), acc, triNormal, lanes);
         // bending: the two wings of each interior edge turn toward a flat (180°) hinge
@@ -179,6 +184,8 @@ public final class Relaxer {
         // strain limit: no edge stays stretched or squeezed beyond the limit
         // (with bones, noting how far each vertex moves, for the bone test's bound on edge lengths)
         StrainLimiter.limit(model.edges, model.restLength, params.strainLimit(), activeVertex, p, s.pinned, boneSeg.length > 0 ? travel : null);
+        // with slackGravity: which vertices are taut for the next iteration's gravity
+        if (params.slackGravity()) StrainLimiter.markTaut(model.edges, model.restLength, activeVertex, p, taut);
         float pushed = 0;
         if (onBody) {
             // Skin-style tracking of each vertex's nearest body point (not for far ones), then collision:

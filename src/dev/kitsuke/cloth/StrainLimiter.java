@@ -46,4 +46,24 @@ final class StrainLimiter {
             p[ib + 2] -= kb * dz;
         }
     }
+
+    /**
+     * Marks the ends of every edge longer than its rest length as taut ({@link RelaxParams#slackGravity}).
+     *
+     * @param active #V vertices taking part (an edge with any other is skipped), or null for all
+     * @param taut   #V receives whether a vertex has such an edge
+     */
+    static void markTaut(int[] edges, float[] rest, boolean[] active, float[] p, boolean[] taut) {
+        java.util.Arrays.fill(taut, false);
+        for (int e = 0; e < rest.length; e++) {
+            int a = edges[2 * e], b = edges[2 * e + 1];
+            if (active != null && !(active[a] && active[b])) continue;
+            int ia = 3 * a, ib = 3 * b;
+            float dx = p[ib] - p[ia], dy = p[ib + 1] - p[ia + 1], dz = p[ib + 2] - p[ia + 2];
+            if (dx * dx + dy * dy + dz * dz > rest[e] * rest[e]) {
+                taut[a] = true;
+                taut[b] = true;
+            }
+        }
+    }
 }

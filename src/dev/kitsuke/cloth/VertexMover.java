@@ -18,8 +18,10 @@ final class VertexMover {
      * @param contact #V touching flags, or null without a body
      * @param normal  #V*3 body normals at the tracked points (read where contact is true)
      * @param held    #V*3 receives the positions of the pinned vertices (the others are left alone)
+     * @param taut    #V vertices gravity leaves alone (their weight is carried by the cloth), or null for none
      */
-    static void gravity(float[] p, boolean[] pinned, boolean[] contact, float[] normal, int n, float step, float friction, float[] held) {
+    static void gravity(float[] p, boolean[] pinned, boolean[] contact, float[] normal, int n, float step, float friction, float[] held,
+                        boolean[] taut) {
         for (int v = 0; v < n; v++) {
             int i = 3 * v;
             if (pinned[v]) {
@@ -28,6 +30,7 @@ final class VertexMover {
                 held[i + 2] = p[i + 2];
                 continue;
             }
+            if (taut != null && taut[v]) continue;
             if (contact != null && contact[v]) {
                 // g = -step*Y; keep g_n + (1 - friction) g_t, i.e. add friction*step*(Y - ny*n)
                 float ny = normal[i + 1], k = friction * step;

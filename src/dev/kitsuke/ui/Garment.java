@@ -25,6 +25,8 @@ final class Garment {
     private final BoneSet bones;
     private final ClothState state;
     private final Relaxer relaxer;
+    /** The relaxer of {@link #relax}: the same weights with gravity moving slack cloth only, made on first use. */
+    private Relaxer resting;
     private ClothQuality quality;
 
     /**
@@ -75,14 +77,17 @@ final class Garment {
     }
 
     /**
-     * Relaxes it.
+     * Relaxes it as Relax in the window does ({@link RelaxParams#slackGravity}: a garment left relaxing
+     * settles instead of creeping down the body).
      *
      * @param iterations how many
      * @param dest       #V*3, receives the positions after
      * @return dest
      */
     synchronized float[] relax(int iterations, float[] dest) {
-        relaxer.relax(state, iterations);
+        // relaxed on and on, the garment rests: taut cloth carries its weight instead of creeping down
+        if (resting == null) resting = new Relaxer(result.model(), body, bones, relaxer.params().withSlackGravity(true));
+        resting.relax(state, iterations);
         System.arraycopy(state.pos, 0, dest, 0, dest.length);
         return dest;
     }

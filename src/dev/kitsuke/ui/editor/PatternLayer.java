@@ -48,7 +48,8 @@ public final class PatternLayer implements CanvasLayer {
         if (mesh.showsPattern(p)) mesh.paint(g, view);
         for (int i = 0; i < p.pieces().size(); i++) paintOutline(g, view, p.pieces().get(i), sel.hasPiece(i), invalid && sel.hasPiece(i));
         if (sel.pieces().size() == 1) paintEdgeNumbers(g, view, p.pieces().get(sel.pieces().get(0)));
-        for (int s = 0; s < p.seams().size(); s++) paintSeam(g, view, p, s, s == sel.seam());
+        LabelPlacer labels = new LabelPlacer();
+        for (int s = 0; s < p.seams().size(); s++) paintSeam(g, view, p, s, s == sel.seam(), labels);
         for (int s = 0; s < p.strokes().size(); s++) paintStroke(g, view, p, p.strokes().get(s), s == sel.stroke());
         for (Piece pc : p.pieces()) paintName(g, view, pc);
     }
@@ -104,7 +105,7 @@ public final class PatternLayer implements CanvasLayer {
         EditorStyle.paintLabel(g, pc.flipped() ? pc.name() + "  \u00b7  back side up" : pc.name(), s.getX(), s.getY(), EditorStyle.LABEL, EditorStyle.BOLD);
     }
 
-    private static void paintSeam(Graphics2D g, ViewTransform view, Pattern p, int index, boolean selected) {
+    private static void paintSeam(Graphics2D g, ViewTransform view, Pattern p, int index, boolean selected, LabelPlacer labels) {
         Seam m = p.seams().get(index);
         Color c = selected ? EditorStyle.SELECTION : m.lengthsDiffer(p) ? EditorStyle.WARNING : EditorStyle.SEAM;
         g.setColor(EditorStyle.alpha(c, 200));
@@ -121,10 +122,10 @@ public final class PatternLayer implements CanvasLayer {
                 m.lengthsDiffer(p) ? String.format("  \u26a0 %.1f%%", m.mismatch(p) * 100) : "");
         Color fg = m.lengthsDiffer(p) ? EditorStyle.WARNING : selected ? EditorStyle.SELECTION : EditorStyle.LABEL;
         if (far) {
-            EditorStyle.paintLabel(g, text, sa.getX(), sa.getY(), fg, EditorStyle.FONT);
-            EditorStyle.paintLabel(g, Integer.toString(index + 1), sb.getX(), sb.getY(), fg, EditorStyle.FONT);
+            labels.paint(g, text, sa.getX(), sa.getY(), fg, EditorStyle.FONT);
+            labels.paint(g, Integer.toString(index + 1), sb.getX(), sb.getY(), fg, EditorStyle.FONT);
         } else {
-            EditorStyle.paintLabel(g, text, 0.5 * (sa.getX() + sb.getX()), 0.5 * (sa.getY() + sb.getY()), fg, EditorStyle.FONT);
+            labels.paint(g, text, 0.5 * (sa.getX() + sb.getX()), 0.5 * (sa.getY() + sb.getY()), fg, EditorStyle.FONT);
         }
     }
 

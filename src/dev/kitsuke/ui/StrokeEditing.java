@@ -195,8 +195,10 @@ final class StrokeEditing {
             return;
         }
         SurfaceStroke s = strokes().strokes().get(i);
-        int n = strokes().count(s.surface());
-        String answer = JOptionPane.showInputDialog(view, "Number for this stroke (1 to " + n + "):", s.order());
+        List<SurfaceStroke> ranked = strokes().sorted(s.surface());
+        int n = ranked.size();
+        // numbers may have gaps (a stroke deleted): the dialog offers the stroke's place, which it keeps when unchanged
+        String answer = JOptionPane.showInputDialog(view, "Number for this stroke (1 to " + n + "):", ranked.indexOf(s) + 1);
         if (answer == null) return;
         try {
             edit("Set stroke number", strokes().withNumber(i, Integer.parseInt(answer.trim())), name(s) + " is now number " + answer.trim());

@@ -130,6 +130,11 @@ final class WrapRunner {
             refused(e.getMessage());
             return null;
         }
+        String unpaired = again ? null : unpaired(p, set);
+        if (unpaired != null) {
+            refused(unpaired);
+            return null;
+        }
         Body b = at.body();
         Path file = at.bodyFile();
         List<float[]> onBody = set.bodyPoints();
@@ -182,6 +187,25 @@ final class WrapRunner {
     private void refused(String message) {
         status.error("Cannot wrap: " + message);
         JOptionPane.showMessageDialog(SwingUtilities.getWindowAncestor(parent), message, "Cannot wrap", JOptionPane.WARNING_MESSAGE);
+    }
+
+    /**
+     * Pattern stroke k pairs with body stroke k by rank; when both sides have as many strokes but their
+     * numbers differ (a body stroke deleted and another drawn: 1, 2, 4, 5), the labels would pair other
+     * strokes than the wrap does, so it is refused with the numbers of both.
+     *
+     * @return the message, or null when the numbers pair up (or the counts differ: the wrap says so itself)
+     */
+    static String unpaired(Pattern p, StrokeSet set) {
+        List<Integer> onPattern = p.strokes().stream().map(s -> s.order()).sorted().toList();
+        List<Integer> onBody = set.sorted(Surface.BODY).stream().map(s -> s.order()).toList();
+        if (onPattern.size() != onBody.size() || onPattern.equals(onBody)) return null;
+        return "Stroke numbers do not pair up: the pattern has " + numbers(onPattern) + ", the body " + numbers(onBody)
+                + " (Renumber strokes, Ctrl+R in either pane, closes the gaps; N sets a stroke's number)";
+    }
+
+    private static String numbers(List<Integer> n) {
+        return n.stream().map(String::valueOf).collect(java.util.stream.Collectors.joining(", "));
     }
 
     /** A wrap on body b ended without a garment: shows the garment before it again, and says why (no edit). */

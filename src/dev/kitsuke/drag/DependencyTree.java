@@ -12,7 +12,8 @@ import java.util.Arrays;
  * <li>{@code parent}: #V the previous vertex on the path from g (-1 at g and at unreached vertices)</li>
  * <li>{@code attenuation}: #V the factor the drag vector is scaled by at each vertex: with
  *     {@link PinMode#ATTENUATED}, min(1, p(v) / p(g)), p the path distance to the nearest pin (1 when
- *     no pin is reachable); with {@link PinMode#NAIVE}, 1; 0 at pins and unreached vertices</li>
+ *     no pin is reachable), and never more than at its parent, so a row of pins with gaps holds what lies
+ *     behind it as a wall would; with {@link PinMode#NAIVE}, 1; 0 at pins and unreached vertices</li>
  * </ul>
  * With {@link PinMode#ATTENUATED} the paths do not pass through pins, so vertices cut off from g by a
  * row of pins are not reached and do not move.
@@ -76,7 +77,9 @@ public final class DependencyTree {
         for (int i = 0; i < count; i++) {
             int v = order[i];
             if (pinned[v]) continue;
-            att[v] = attenuated && pg < Float.POSITIVE_INFINITY && pg > 0 ? Math.min(1f, pinDist[v] / pg) : 1f;
+            float a = attenuated && pg < Float.POSITIVE_INFINITY && pg > 0 ? Math.min(1f, pinDist[v] / pg) : 1f;
+            // no more than on the way there: past the gap between two pins the drag stays as faint as in it
+            att[v] = attenuated && parent[v] >= 0 ? Math.min(a, att[parent[v]]) : a;
         }
         return new DependencyTree(root, order, count, parent, att, pg);
     }

@@ -71,6 +71,26 @@ class DependencyTreeTest {
     }
 
     @Test
+    void aRowOfPinsWithGapsHoldsWhatIsBehindItAsFirmlyAsTheGaps() {
+        // every other vertex of column 6 pinned: paths reach the far side through the gaps
+        boolean[] pinned = new boolean[N * N];
+        for (int j = 0; j < N; j += 2) pinned[at(6, j)] = true;
+        DependencyTree t = DependencyTree.build(search, sheet.pos(), pinned, at(2, 5), PinMode.ATTENUATED);
+        assertThat(t.count).isEqualTo(N * N - (N + 1) / 2);
+        float gaps = 0;
+        for (int j = 1; j < N; j += 2) gaps = Math.max(gaps, t.attenuation[at(6, j)]);
+        // in a gap the drag is about a quarter of the grabbed point's (one spacing from a pin, the grab about four)
+        assertThat(gaps).isBetween(0.15f, 0.35f);
+        for (int j = 0; j < N; j++) {
+            for (int i = 7; i < N; i++) {
+                assertThat(t.attenuation[at(i, j)]).as("(%d, %d)", i, j).isPositive().isLessThanOrEqualTo(gaps);
+            }
+        }
+        // on the grabbed side, away from the row, it is the grabbed point's
+        assertThat(t.attenuation[at(0, 5)]).isEqualTo(1f);
+    }
+
+    @Test
     void aPinnedGrabMovesNothing() {
         boolean[] pinned = new boolean[N * N];
         pinned[at(3, 3)] = true;

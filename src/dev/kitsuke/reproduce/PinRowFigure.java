@@ -81,8 +81,8 @@ public final class PinRowFigure implements Figure {
                 100 * frontX, 100 * backX, turns ? "so the garment turns about the body" : "so it does not turn about the body",
                 Pins.count(pinned.pinned), 100 * rightHeld, 100 * rightFree, 100 * backHeld, 100 * backFree,
                 asPaper ? "As the paper says."
-                        : turns ? "The row holds the back by it but not the whole sleeve: the drag fades by min(1, p(v)/p(g)) only "
-                        + "near the pins, and it reaches the sleeve around the front."
+                        : turns ? "The row holds the back behind it but not the whole sleeve: the drag fades toward the pins "
+                        + "and stays faint past them, but it reaches the sleeve around the front, where there are none."
                         : "Not the paper's way; see the numbers.");
         List<String> pictures = new ArrayList<>();
         if (lab.draws()) {

@@ -29,8 +29,8 @@ package dev.kitsuke.cloth;
  *                       length at the end of the last iteration is taut, its weight carried by the cloth to
  *                       what holds it, and gravity leaves it where it is. Without it, a garment hanging from
  *                       the shoulders creeps down a little every iteration, stretching as it goes (the default
- *                       T-shirt: 1.6 cm and 0 to 46 triangles folded over in 1000 iterations; with it 0.2 cm
- *                       and 8), which matters where the relaxation runs on and on (Relax in the window).
+ *                       T-shirt after 1000 iterations: 1.6 cm lower, strain max 36 %; with it 0.2 cm and 19 %),
+ *                       which matters where the relaxation runs on and on (Relax in the window).
  *                       Default false: Wrap and the drags relax as they were measured
  */
 public record RelaxParams(float stiffness, float bending, float friction, float gravityStep, float clothOffset,
@@ -63,17 +63,6 @@ public record RelaxParams(float stiffness, float bending, float friction, float 
     /** @return the documented defaults */
     public static RelaxParams defaults() {
         return new RelaxParams(1.0f, 0.05f, 0.9f, 0.0001f, 0.0025f, 0.001f, 0.0025f, 0.05f, 0.05f, false);
-    }
-
-    /**
-     * The weights for a dressed garment whose relaxation runs on (Relax in the window, the drags and the
-     * steps of a scenario after its wrap): the defaults with {@link #slackGravity}, so the garment settles
-     * where it is instead of creeping down the body.
-     *
-     * @return the defaults with slack gravity
-     */
-    public static RelaxParams resting() {
-        return defaults().withSlackGravity(true);
     }
 
     /**

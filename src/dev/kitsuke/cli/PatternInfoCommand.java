@@ -40,7 +40,8 @@ public final class PatternInfoCommand implements Callable<Integer> {
     @Override
     public Integer call() throws IOException {
         if (!(edgeLength >= PatternMesher.MIN_EDGE_LENGTH && edgeLength <= 1)) {
-            throw new BadInputException("--edge-length", "must be " + PatternMesher.MIN_EDGE_LENGTH + "..1 m, got " + edgeLength);
+            throw new BadInputException("--edge-length", "must be " + java.math.BigDecimal.valueOf(PatternMesher.MIN_EDGE_LENGTH).toPlainString()
+                    + "..1 m, got " + edgeLength);
         }
         Pattern p = PatternFiles.read(file);
         PatternMesh m = PatternMesher.mesh(p, edgeLength);

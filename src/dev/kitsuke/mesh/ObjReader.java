@@ -91,7 +91,7 @@ public final class ObjReader {
             parseLine(text.substring(start, end), lineNo);
             start = end + 1;
         }
-        if (nv == 0) throw new BadInputException(name, "empty mesh (no vertices)");
+        if (nv == 0) throw new BadInputException(name, "empty mesh (no vertices): no 'v' lines, so not a Wavefront OBJ mesh");
         if (nt == 0) throw new BadInputException(name, "empty mesh (no faces)");
         int[] t = Arrays.copyOf(tri, nt * 3);
         TriMesh mesh = new TriMesh(Arrays.copyOf(v, nv * 3), t, perVertexUv(t));

@@ -36,8 +36,8 @@ class ObjReaderTest {
                 Arguments.of("v 0 0 0\nv 1 0 zero\n", "t.obj:2: bad number 'zero'"),
                 Arguments.of("v 0 0 0\nv 1 0 0\nf 1 2\n", "t.obj:3: face needs at least 3 vertices, has 2"),
                 Arguments.of("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 x 3\n", "t.obj:4: bad vertex index 'x'"),
-                Arguments.of("# nothing but a comment\n", "t.obj: empty mesh (no vertices)"),
-                Arguments.of("", "t.obj: empty mesh (no vertices)"),
+                Arguments.of("# nothing but a comment\n", "t.obj: empty mesh (no vertices): no 'v' lines, so not a Wavefront OBJ mesh"),
+                Arguments.of("", "t.obj: empty mesh (no vertices): no 'v' lines, so not a Wavefront OBJ mesh"),
                 Arguments.of("v 0 0 0\nv 1 0 0\nv 0 1 0\n", "t.obj: empty mesh (no faces)"));
     }
 

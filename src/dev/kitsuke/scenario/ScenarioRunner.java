@@ -117,14 +117,20 @@ public final class ScenarioRunner {
      * @param listener progress and cancel
      * @return the dressed garment
      * @throws BadInputException when the strokes cannot give a wrap; the message names the scenario
-     *                           file and the stroke (stroke k is {@code strokes[k-1]})
+     *                           file and the stroke as the file counts it ({@code strokes[k-1]} for the wrap's stroke k)
      */
     public static WrapResult wrap(ScenarioInputs inputs, WrapListener listener) {
         try {
             return Wrapper.wrap(inputs.request(), listener);
         } catch (BadInputException e) {
-            throw new BadInputException(inputs.scenario().file() + ": " + e.where(), e.reason());
+            throw new BadInputException(inputs.scenario().file() + ": " + inFileTerms(e.where()), e.reason());
         }
+    }
+
+    /** "stroke k" (the wrap counts from 1) as the scenario file's {@code strokes[k-1]}; anything else as it is. */
+    static String inFileTerms(String where) {
+        java.util.regex.Matcher m = java.util.regex.Pattern.compile("stroke (\\d+)").matcher(where);
+        return m.matches() ? "strokes[" + (Integer.parseInt(m.group(1)) - 1) + "]" : where;
     }
 
     /** The bones sidecar beside a body file: {@code name.obj} gives {@code name.bones.json}. */

@@ -142,8 +142,8 @@ class WrapCommandTest {
         "malformed OBJ     | BAD     | 'panel' | [[200, 100], [200, 500]] | " + FRONT + " | coordinate is nan",
         "unknown piece     | BODY    | 'sleeve' | [[200, 100], [200, 500]] | " + FRONT + " | strokes[0].piece: no piece named 'sleeve' (pieces: 0 'panel')",
         "index out of range | BODY   | 3       | [[200, 100], [200, 500]] | " + FRONT + " | piece index 3 is out of range",
-        "off the piece     | BODY    | 0       | [[200, 100], [200, 700]] | " + FRONT + " | stroke 1: point 2 lies 10.0 cm outside piece 'panel'",
-        "off the body      | BODY    | 'panel' | [[200, 100], [200, 500]] | [[0, 1.30, 0.4], [0, 0.92, 0.117]] | stroke 1: body point 1 is",
+        "off the piece     | BODY    | 0       | [[200, 100], [200, 700]] | " + FRONT + " | strokes[0]: point 2 lies 10.0 cm outside piece 'panel'",
+        "off the body      | BODY    | 'panel' | [[200, 100], [200, 500]] | [[0, 1.30, 0.4], [0, 0.92, 0.117]] | strokes[0]: body point 1 is",
         "no body stroke    | BODY    | 'panel' | [[200, 100], [200, 500]] | 'none' | strokes[0].body: needs an array of points",
         "lengths differ    | BODY    | 'panel' | [[200, 290], [200, 310]] | " + FRONT + " | differ",
     })

@@ -327,9 +327,25 @@ final class DragControls {
                 before = null;
                 host.record("Drag cloth", from);
                 host.measured(q);
-                status.show("Dragged (" + modeName() + ")");
+                status.show(draggedLine(modeName(), from.quality(), q));
             });
         });
+    }
+
+    /**
+     * What the status bar says after a drag: with a warning when the drag left the cloth stretched past
+     * the quality bar (10 %) and further than before it, or cut through the body where it did not (a fitted
+     * garment cannot slide far down a body that holds it at the shoulders: it stretches instead).
+     */
+    static String draggedLine(String mode, ClothQuality before, ClothQuality after) {
+        java.util.List<String> found = new java.util.ArrayList<>();
+        if (after.edgeStrainMax() > 0.10 && after.edgeStrainMax() > before.edgeStrainMax() + 0.05) {
+            found.add(String.format(java.util.Locale.ROOT, "the cloth is stretched to %.0f %% in places (the strain map shows where)", 100 * after.edgeStrainMax()));
+        }
+        int cut = after.crossingEdges() - before.crossingEdges();
+        if (cut > 0) found.add(cut + (cut == 1 ? " more edge crosses" : " more edges cross") + " the body");
+        String line = "Dragged (" + mode + ")";
+        return found.isEmpty() ? line : line + ": " + String.join(", and ", found) + "; Ctrl+Z undoes the drag";
     }
 
     private void togglePin(int vertex) {

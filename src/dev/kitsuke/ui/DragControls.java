@@ -340,12 +340,12 @@ final class DragControls {
     static String draggedLine(String mode, ClothQuality before, ClothQuality after) {
         java.util.List<String> found = new java.util.ArrayList<>();
         if (after.edgeStrainMax() > 0.10 && after.edgeStrainMax() > before.edgeStrainMax() + 0.05) {
-            found.add(String.format(java.util.Locale.ROOT, "the cloth is stretched to %.0f %% in places (the strain map shows where)", 100 * after.edgeStrainMax()));
+            found.add(String.format(java.util.Locale.ROOT, "stretched the cloth to %.0f %%", 100 * after.edgeStrainMax()));
         }
         int cut = after.crossingEdges() - before.crossingEdges();
-        if (cut > 0) found.add(cut + (cut == 1 ? " more edge crosses" : " more edges cross") + " the body");
-        String line = "Dragged (" + mode + ")";
-        return found.isEmpty() ? line : line + ": " + String.join(", and ", found) + "; Ctrl+Z undoes the drag";
+        if (cut > 0) found.add("cut " + cut + (cut == 1 ? " more edge" : " more edges") + " into the body");
+        // short: the figures beside it take most of the status bar (the strain map shows where)
+        return found.isEmpty() ? "Dragged (" + mode + ")" : "The drag " + String.join(" and ", found) + "; Ctrl+Z undoes it";
     }
 
     private void togglePin(int vertex) {

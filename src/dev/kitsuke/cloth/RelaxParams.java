@@ -25,13 +25,13 @@ package dev.kitsuke.cloth;
  *                       it lengthened to that (one Gauss-Seidel pass in edge order, as in Provot 1995), so
  *                       that gravity and collision pushes cannot stretch the cloth, or squeeze it flat
  *                       instead of letting it buckle into wrinkles; default 0.05
- * @param slackGravity   whether gravity moves only slack cloth: a vertex with an edge longer than its rest
- *                       length at the end of the last iteration is taut, its weight carried by the cloth to
- *                       what holds it, and gravity leaves it where it is. Without it, a garment hanging from
- *                       the shoulders creeps down a little every iteration, stretching as it goes (the default
- *                       T-shirt after 1000 iterations: 1.6 cm lower, strain max 36 %; with it 0.2 cm and 19 %),
- *                       which matters where the relaxation runs on and on (Relax in the window).
- *                       Default false: Wrap and the drags relax as they were measured
+ * @param slackGravity   whether gravity leaves alone the cloth that hangs: a vertex below an edge stretched by
+ *                       more than a fifth of the strain limit (1 %) is carried by that edge toward what holds
+ *                       it, and gravity does not move it; loose cloth still falls as it would. Without it a
+ *                       garment hanging from the shoulders creeps down a little every iteration, stretching as
+ *                       it goes (the default T-shirt after 1000 iterations: 1.6 cm lower, strain max 36 %,
+ *                       mean 2.0 %; with it 0.5 cm, 19.5 %, 1.5 %), which matters where the relaxation runs on
+ *                       and on (Relax in the window). Default false: Wrap and the drags relax as they were measured
  */
 public record RelaxParams(float stiffness, float bending, float friction, float gravityStep, float clothOffset,
                           float contactSlack, float boneMargin, float unflipDistance, float strainLimit, boolean slackGravity) {
@@ -106,7 +106,7 @@ public record RelaxParams(float stiffness, float bending, float friction, float 
     }
 
     /**
-     * @param on whether gravity moves only slack cloth
+     * @param on whether gravity leaves hanging cloth alone ({@link #slackGravity})
      * @return a copy with that
      */
     public RelaxParams withSlackGravity(boolean on) {

@@ -57,7 +57,12 @@ public final class Relaxer {
     private final float[] boneClear;
     /** #V*3 where each vertex was when its clearance was measured. */
     private final float[] boneAt;
-    /** #V whether each vertex had an edge longer than its rest length at the end of the last iteration (with slackGravity). */
+    /**
+     * With slackGravity, the strain, as a fraction of the strain limit, beyond which an edge carries the
+     * vertex below it (1 % at the default limit): above rounding and the cloth's own give, below the limit.
+     */
+    static final float TAUT = 0.2f;
+    /** #V whether each vertex hung from a stretched edge after the last iteration's strain limit (with slackGravity). */
     private final boolean[] taut;
     /** Edges handed to the bone test in the last iteration. */
     private int lastBoneEdges;
@@ -185,7 +190,7 @@ public final class Relaxer {
         // (with bones, noting how far each vertex moves, for the bone test's bound on edge lengths)
         StrainLimiter.limit(model.edges, model.restLength, params.strainLimit(), activeVertex, p, s.pinned, boneSeg.length > 0 ? travel : null);
         // with slackGravity: which vertices are taut for the next iteration's gravity
-        if (params.slackGravity()) StrainLimiter.markTaut(model.edges, model.restLength, activeVertex, p, taut);
+        if (params.slackGravity()) StrainLimiter.markTaut(model.edges, model.restLength, activeVertex, p, TAUT * params.strainLimit(), taut);
         float pushed = 0;
         if (onBody) {
             // Skin-style tracking of each vertex's nearest body point (not for far ones), then collision:

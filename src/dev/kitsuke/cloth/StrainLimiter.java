@@ -48,22 +48,24 @@ final class StrainLimiter {
     }
 
     /**
-     * Marks the ends of every edge longer than its rest length as taut ({@link RelaxParams#slackGravity}).
+     * Marks as taut ({@link RelaxParams#slackGravity}) the lower end of every edge stretched beyond
+     * (1 + tolerance) times its rest length: that edge pulls the vertex up toward what holds it, so the
+     * cloth carries its weight. An edge at its rest length (give or take rounding), or squeezed, carries
+     * nothing, so loose cloth still falls.
      *
-     * @param active #V vertices taking part (an edge with any other is skipped), or null for all
-     * @param taut   #V receives whether a vertex has such an edge
+     * @param active    #V vertices taking part (an edge with any other is skipped), or null for all
+     * @param tolerance strain an edge may have without carrying weight, e.g. half the strain limit
+     * @param taut      #V receives whether a vertex hangs from such an edge
      */
-    static void markTaut(int[] edges, float[] rest, boolean[] active, float[] p, boolean[] taut) {
+    static void markTaut(int[] edges, float[] rest, boolean[] active, float[] p, float tolerance, boolean[] taut) {
         java.util.Arrays.fill(taut, false);
+        float k = (1 + tolerance) * (1 + tolerance);
         for (int e = 0; e < rest.length; e++) {
             int a = edges[2 * e], b = edges[2 * e + 1];
             if (active != null && !(active[a] && active[b])) continue;
             int ia = 3 * a, ib = 3 * b;
             float dx = p[ib] - p[ia], dy = p[ib + 1] - p[ia + 1], dz = p[ib + 2] - p[ia + 2];
-            if (dx * dx + dy * dy + dz * dz > rest[e] * rest[e]) {
-                taut[a] = true;
-                taut[b] = true;
-            }
+            if (dx * dx + dy * dy + dz * dz > k * rest[e] * rest[e]) taut[dy > 0 ? a : b] = true;
         }
     }
 }

@@ -77,8 +77,7 @@ public final class StepRunner {
     public static List<StepResult> run(List<Step> steps, Body body, BoneSet bones, ClothModel model, ClothState state, RelaxParams params) {
         Relaxer relaxer = new Relaxer(model, body, bones, params);
         Dragger dragger = new Dragger(model, relaxer);
-        // a relax step lets the garment rest as Relax in the window does: gravity moves slack cloth only
-        Relaxer resting = new Relaxer(model, body, bones, params.withSlackGravity(true));
+        Relaxer resting = null;
         List<StepResult> out = new ArrayList<>();
         float[] before = new float[state.pos.length];
         boolean[] wasPinned = new boolean[state.vertexCount()];
@@ -103,6 +102,8 @@ public final class StepRunner {
                         at + ".drag.from", "cloth vertex");
                 DragStroke.perform(dragger, state, body, v, d.to(), d.mode(), PinMode.ATTENUATED, d.moves());
             } else if (step instanceof Step.Relax r) {
+                // a relax step lets the garment rest as Relax in the window does: slack gravity, hanging cloth carried
+                if (resting == null) resting = new Relaxer(model, body, bones, params.withSlackGravity(true));
                 resting.relax(state, r.iterations());
             }
             out.add(measure(i, step, model, state, before, wasPinned, body, bones));

@@ -25,7 +25,7 @@ final class Garment {
     private final BoneSet bones;
     private final ClothState state;
     private final Relaxer relaxer;
-    /** The relaxer of {@link #relax}: the same weights with gravity moving slack cloth only, made on first use. */
+    /** The relaxer of {@link #relax}: the same weights with slack gravity (hanging cloth carried), made on first use. */
     private Relaxer resting;
     private ClothQuality quality;
 

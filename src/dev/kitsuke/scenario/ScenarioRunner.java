@@ -20,6 +20,7 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
+import java.util.regex.Matcher;
 
 /**
  * Runs a scenario headless: {@link #load} reads and checks its body, bones, pattern and strokes into a
@@ -37,6 +38,8 @@ import java.util.Locale;
  * </ul>
  */
 public final class ScenarioRunner {
+    /** How the wrap names a stroke pair, or the body stroke of one, in its messages. */
+    private static final java.util.regex.Pattern WRAP_STROKE = java.util.regex.Pattern.compile("(body )?stroke (\\d+)");
     private ScenarioRunner() {
     }
 
@@ -127,10 +130,14 @@ public final class ScenarioRunner {
         }
     }
 
-    /** "stroke k" (the wrap counts from 1) as the scenario file's {@code strokes[k-1]}; anything else as it is. */
+    /**
+     * "stroke k" and "body stroke k" (the wrap counts from 1) as the scenario file's {@code strokes[k-1]}
+     * and {@code strokes[k-1].body}; anything else as it is.
+     */
     static String inFileTerms(String where) {
-        java.util.regex.Matcher m = java.util.regex.Pattern.compile("stroke (\\d+)").matcher(where);
-        return m.matches() ? "strokes[" + (Integer.parseInt(m.group(1)) - 1) + "]" : where;
+        Matcher m = WRAP_STROKE.matcher(where);
+        if (!m.matches()) return where;
+        return "strokes[" + (Integer.parseInt(m.group(2)) - 1) + "]" + (m.group(1) != null ? ".body" : "");
     }
 
     /** The bones sidecar beside a body file: {@code name.obj} gives {@code name.bones.json}. */

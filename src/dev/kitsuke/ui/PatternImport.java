@@ -15,7 +15,8 @@ import javax.swing.SwingWorker;
 /**
  * File &gt; Import pattern: a new project on the body shown, with its settings, bones and view, and the
  * pattern of a sewing pattern file (FreeSewing SVG, GarmentCode JSON, or another project's) in place of
- * the current one. The garment and the strokes do not come along: they belong to the old pattern.
+ * the current one. The garment and the strokes on the body do not come along: they belong to the old
+ * pattern. Strokes the file draws on the pattern (a project's) do.
  */
 final class PatternImport {
     private PatternImport() {
@@ -69,6 +70,9 @@ final class PatternImport {
         String pieces = n + (n == 1 ? " piece, " : " pieces, ");
         // SVG holds no seams: without them each piece would dress on its own
         String sewn = seams == 0 ? "no seams: sew them (W), then" : seams + (seams == 1 ? " seam:" : " seams:");
-        return "Imported " + f.getFileName() + ": " + pieces + sewn + " draw strokes (K) on the pattern and the body";
+        int k = p.strokes().size();
+        String strokes = k == 0 ? " draw strokes (K) on the pattern and the body"
+                : " draw the partners of its " + k + (k == 1 ? " pattern stroke" : " pattern strokes") + " on the body (K)";
+        return "Imported " + f.getFileName() + ": " + pieces + sewn + strokes;
     }
 }

@@ -130,7 +130,8 @@ final class WrapRunner {
             refused(e.getMessage());
             return null;
         }
-        String unpaired = again ? null : unpaired(p, set);
+        // a wrap again pairs the cloth strokes (now the pattern's) with the body strokes by rank as well
+        String unpaired = unpaired(p, set);
         if (unpaired != null) {
             refused(unpaired);
             return null;

@@ -93,7 +93,7 @@ class PatternImportGuiTest {
     }
 
     @Test
-    void aPatternFileStartsAnUnsavedProjectWithoutStrokesOrGarmentAndABadFileChangesNothing() throws Exception {
+    void aPatternFileStartsAnUnsavedProjectOnTheBodyShownAndABadFileChangesNothing() throws Exception {
         Pattern before = Edt.call(() -> frame.editor().document().pattern());
         Path svg = dir.resolve("shirt.svg");
         SvgPatternWriter.write(DefaultScene.create().pattern(), svg);
@@ -127,6 +127,22 @@ class PatternImportGuiTest {
             assertThat(ERRORS).isEmpty();
         }
 
+        // a project's pattern brings its seams and pattern strokes; the body shown stays
+        String body = Edt.call(() -> frame.status().infoText());
+        int bodyVertices = Edt.call(() -> frame.dressing().scene().body().mesh().vertexCount());
+        Path project = dir.resolve("shirt" + dev.kitsuke.project.Project.EXTENSION);
+        dev.kitsuke.project.ProjectWriter.write(new dev.kitsuke.project.Project(dev.kitsuke.project.BodyRef.defaultBody(), before,
+                dev.kitsuke.wrap.StrokeSet.EMPTY, null, null, null, dev.kitsuke.project.Settings.defaults()), project);
+        await(Edt.call(() -> frame.projects().importPattern(project)));
+        imported = Edt.call(() -> frame.editor().document().pattern());
+        assertThat(imported.seams()).isEqualTo(before.seams());
+        assertThat(imported.strokes()).hasSameSizeAs(before.strokes()).isNotEmpty();
+        assertThat(Edt.call(() -> frame.status().message()))
+                .isEqualTo("Imported shirt.kitsuke: 4 pieces, 10 seams: draw the partners of its 4 pattern strokes on the body (K)");
+        assertThat(Edt.call(() -> frame.status().infoText())).isEqualTo(body);
+        assertThat(Edt.call(() -> frame.dressing().scene().body().mesh().vertexCount())).isEqualTo(bodyVertices);
+        assertThat(ERRORS).isEmpty();
+
         Path bad = dir.resolve("bad.svg");
         Files.writeString(bad, "this is not SVG", StandardCharsets.UTF_8);
         await(Edt.call(() -> frame.projects().importPattern(bad)));
@@ -134,5 +150,6 @@ class PatternImportGuiTest {
         assertThat(Edt.call(() -> frame.status().message())).contains("bad.svg");
         Pattern kept = imported;
         assertThat(Edt.call(() -> frame.editor().document().pattern())).isEqualTo(kept);
+        assertThat(Edt.call(frame::getTitle)).endsWith(ProjectActions.DIRTY_MARK);
     }
 }

@@ -12,6 +12,7 @@ import dev.kitsuke.pattern.Piece;
 import dev.kitsuke.pattern.Seam;
 import dev.kitsuke.pattern.io.PatternFiles;
 import java.io.IOException;
+import java.math.BigDecimal;
 import java.nio.file.Path;
 import java.util.concurrent.Callable;
 import picocli.CommandLine.Command;
@@ -40,8 +41,8 @@ public final class PatternInfoCommand implements Callable<Integer> {
     @Override
     public Integer call() throws IOException {
         if (!(edgeLength >= PatternMesher.MIN_EDGE_LENGTH && edgeLength <= 1)) {
-            throw new BadInputException("--edge-length", "must be " + java.math.BigDecimal.valueOf(PatternMesher.MIN_EDGE_LENGTH).toPlainString()
-                    + "..1 m, got " + edgeLength);
+            throw new BadInputException("--edge-length", "must be " + BigDecimal.valueOf(PatternMesher.MIN_EDGE_LENGTH).toPlainString()
+                    + "..1 m, got " + BigDecimal.valueOf(edgeLength).toPlainString());
         }
         Pattern p = PatternFiles.read(file);
         PatternMesh m = PatternMesher.mesh(p, edgeLength);

@@ -37,6 +37,10 @@ import dev.kitsuke.body.SurfacePoint;
 public record ClothQuality(int vertices, int triangles, int edges, int nanVertices, int flippedTriangles,
                            double edgeStrainMax, double edgeStrainMean, double areaStrainMax, double areaStrainMean,
                            int penetratingVertices, int crossingEdges, int boneCrossingEdges) {
+    /** The quality bar for the largest edge strain. */
+    public static final double MAX_EDGE_STRAIN = 0.10;
+    /** The quality bar for the mean edge strain. */
+    public static final double MAX_MEAN_EDGE_STRAIN = 0.02;
     /** Triangles farther than this (metres) from the body are not checked for flips. */
     public static final float FLIP_CHECK_DISTANCE = 0.05f;
     /** How far past perpendicular to the body a front normal must point to count as flipped, degrees. */
@@ -114,6 +118,6 @@ public record ClothQuality(int vertices, int triangles, int edges, int nanVertic
     /** @return whether the figures meet the quality bars: no NaN, flip, penetrating vertex or crossing edge; edge strain max ≤ 10 %, mean ≤ 2 % */
     public boolean meetsBars() {
         return nanVertices == 0 && flippedTriangles == 0 && penetratingVertices == 0 && crossingEdges == 0
-                && edgeStrainMax <= 0.10 && edgeStrainMean <= 0.02;
+                && edgeStrainMax <= MAX_EDGE_STRAIN && edgeStrainMean <= MAX_MEAN_EDGE_STRAIN;
     }
 }

@@ -12,7 +12,9 @@ import dev.kitsuke.ui.view3d.StrokeTool3D;
 import dev.kitsuke.ui.view3d.View3DPanel;
 import java.awt.event.InputEvent;
 import java.awt.event.KeyEvent;
+import java.util.ArrayList;
 import java.util.List;
+import java.util.Locale;
 import javax.swing.Action;
 import javax.swing.InputMap;
 import javax.swing.JButton;
@@ -332,15 +334,25 @@ final class DragControls {
         });
     }
 
+    /** How much more strain than before the drag (beyond the bar) is worth a warning: less is the relaxation's own give. */
+    static final double STRETCH_WARNING = 0.05;
+
     /**
      * What the status bar says after a drag: with a warning when the drag left the cloth stretched past
-     * the quality bar (10 %) and further than before it, or cut through the body where it did not (a fitted
-     * garment cannot slide far down a body that holds it at the shoulders: it stretches instead).
+     * the quality bar (10 %) and by {@value #STRETCH_WARNING} more than before it, or cut through the body
+     * where it did not (a fitted garment cannot slide far down a body that holds it at the shoulders: it
+     * stretches instead).
+     *
+     * @param mode   the drag mode's name
+     * @param before the garment's figures before the drag
+     * @param after  after it
+     * @return the line
      */
     static String draggedLine(String mode, ClothQuality before, ClothQuality after) {
-        java.util.List<String> found = new java.util.ArrayList<>();
-        if (after.edgeStrainMax() > 0.10 && after.edgeStrainMax() > before.edgeStrainMax() + 0.05) {
-            found.add(String.format(java.util.Locale.ROOT, "stretched the cloth to %.0f %%", 100 * after.edgeStrainMax()));
+        List<String> found = new ArrayList<>();
+        double strain = after.edgeStrainMax();
+        if (strain > ClothQuality.MAX_EDGE_STRAIN && strain > before.edgeStrainMax() + STRETCH_WARNING) {
+            found.add(String.format(Locale.ROOT, "stretched the cloth to %.0f %%", 100 * strain));
         }
         int cut = after.crossingEdges() - before.crossingEdges();
         if (cut > 0) found.add("cut " + cut + (cut == 1 ? " more edge" : " more edges") + " into the body");

@@ -5,6 +5,7 @@ import dev.kitsuke.pattern.Pattern;
 import dev.kitsuke.pattern.io.PatternFiles;
 import dev.kitsuke.project.Project;
 import dev.kitsuke.wrap.StrokeSet;
+import java.io.IOException;
 import java.nio.file.Path;
 import java.util.List;
 import java.util.concurrent.ExecutionException;
@@ -22,18 +23,38 @@ final class PatternImport {
     private PatternImport() {
     }
 
+    /** The window's project as it is now, with body paths relative to a file. */
+    interface Gatherer {
+        /**
+         * @param target the file body paths are relative to
+         * @return the project
+         * @throws IOException when the body file cannot be read
+         */
+        Project gather(Path target) throws IOException;
+    }
+
     /**
      * Reads the file and loads the new project in the background.
      *
-     * @param f        the pattern file
-     * @param now      the project as the window holds it (its body, bones, view and settings are kept)
-     * @param untitled the file the new project's body path is relative to
-     * @param shown    on the event thread: the project to show and the status line that tells what came in
-     * @param failed   on the event thread: the one line that says why the file cannot be imported
-     * @return the task
+     * @param status    where "Importing…" shows meanwhile
+     * @param f         the pattern file
+     * @param directory where the new, unsaved project would be (its body path is relative to it)
+     * @param gatherer  the project as the window holds it (its body, bones, view and settings are kept)
+     * @param shown     on the event thread: the project to show and the status line that tells what came in
+     * @param failed    on the event thread: the one line that says why the file cannot be imported
+     * @return the task, or null when the window's body file cannot be read (failed has been told)
      */
-    static SwingWorker<ProjectState.Loaded, Void> start(Path f, Project now, Path untitled, BiConsumer<ProjectState.Loaded, String> shown,
-                                                       Consumer<String> failed) {
+    static SwingWorker<ProjectState.Loaded, Void> start(StatusBar status, Path f, Path directory, Gatherer gatherer,
+                                                       BiConsumer<ProjectState.Loaded, String> shown, Consumer<String> failed) {
+        status.show("Importing " + f.getFileName() + "\u2026");
+        Path untitled = directory.resolve("untitled" + Project.EXTENSION).toAbsolutePath();
+        Project now;
+        try {
+            now = gatherer.gather(untitled);
+        } catch (IOException e) {
+            failed.accept("Cannot import " + f.getFileName() + ": the body file cannot be read (" + e.getMessage() + ")");
+            return null;
+        }
         SwingWorker<ProjectState.Loaded, Void> w = new SwingWorker<>() {
             @Override
             protected ProjectState.Loaded doInBackground() {

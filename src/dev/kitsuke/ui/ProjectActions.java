@@ -254,16 +254,7 @@ public final class ProjectActions {
      * @return the task, done when the project is shown or the error reported (null when the body file cannot be read)
      */
     public SwingWorker<?, ?> importPattern(Path f) {
-        frame.status().show("Importing " + f.getFileName() + "\u2026");
-        Path untitled = userDirectory.resolve("untitled" + Project.EXTENSION).toAbsolutePath();
-        Project now;
-        try {
-            now = state.gather(frame, untitled);
-        } catch (IOException e) {
-            frame.status().error("cannot read the body file for the new project: " + e.getMessage());
-            return null;
-        }
-        return PatternImport.start(f, now, untitled, (l, line) -> {
+        return PatternImport.start(frame.status(), f, userDirectory, target -> state.gather(frame, target), (l, line) -> {
             shown(l, null, null, true);
             frame.status().show(line);
         }, line -> {

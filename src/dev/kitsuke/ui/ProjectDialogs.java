@@ -34,9 +34,7 @@ interface ProjectDialogs {
     Path chooseOpen();
 
     /** @return the pattern file to import (SVG, GarmentCode JSON or project), or null when cancelled */
-    default Path choosePattern() {
-        return null;
-    }
+    Path choosePattern();
 
     /**
      * @param suggested the file to suggest (its folder and name)

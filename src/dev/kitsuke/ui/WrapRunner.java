@@ -16,6 +16,7 @@ import java.awt.Component;
 import java.nio.file.Path;
 import java.util.List;
 import java.util.Locale;
+import java.util.stream.Collectors;
 import javax.swing.JOptionPane;
 import javax.swing.SwingUtilities;
 import javax.swing.SwingWorker;
@@ -206,7 +207,7 @@ final class WrapRunner {
     }
 
     private static String numbers(List<Integer> n) {
-        return n.stream().map(String::valueOf).collect(java.util.stream.Collectors.joining(", "));
+        return n.stream().map(String::valueOf).collect(Collectors.joining(", "));
     }
 
     /** A wrap on body b ended without a garment: shows the garment before it again, and says why (no edit). */

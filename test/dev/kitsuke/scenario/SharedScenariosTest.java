@@ -11,6 +11,7 @@ import dev.kitsuke.mesh.ObjFile;
 import dev.kitsuke.mesh.ObjReader;
 import dev.kitsuke.pattern.DefaultScene;
 import dev.kitsuke.pattern.Pattern;
+import dev.kitsuke.pattern.PatternMesher;
 import dev.kitsuke.pattern.Piece;
 import dev.kitsuke.pattern.Stroke2D;
 import dev.kitsuke.pattern.io.ImportedPattern;
@@ -157,7 +158,12 @@ class SharedScenariosTest {
             }
         }
         String name = unsewn + "-sewn";
-        check(name, keep(name, JSON.writerWithDefaultPrettyPrinter().writeValueAsString(root)));
+        JsonNode m = check(name, keep(name, JSON.writerWithDefaultPrettyPrinter().writeValueAsString(root)));
+        // the seams are sewn: their vertices welded, one garment of fewer vertices than the four pieces apart
+        double edge = root.get("edgeLength").asDouble();
+        int welded = PatternMesher.mesh(withSeams, edge).vertexCount(), apart = PatternMesher.mesh(svg.pattern(), edge).vertexCount();
+        assertThat(welded).isLessThan(apart - 100);
+        assertThat(m.get("clothVertices").asInt()).isEqualTo(welded);
     }
 
     /**

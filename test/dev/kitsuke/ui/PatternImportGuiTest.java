@@ -46,6 +46,11 @@ class PatternImportGuiTest {
         }
 
         @Override
+        public Path choosePattern() {
+            return null;
+        }
+
+        @Override
         public Path chooseSave(Path suggested) {
             return null;
         }

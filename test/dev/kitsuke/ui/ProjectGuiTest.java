@@ -49,6 +49,11 @@ class ProjectGuiTest {
         }
 
         @Override
+        public Path choosePattern() {
+            return null;
+        }
+
+        @Override
         public Path chooseSave(Path suggested) {
             return null;
         }

@@ -20,8 +20,8 @@ final class LabelPlacer {
     private final List<Rectangle2D> placed = new ArrayList<>();
 
     /**
-     * Paints a label ({@link EditorStyle#paintLabel}) centred at (sx, sy), or the nearest free place above
-     * or below it.
+     * Paints a label ({@link EditorStyle#paintLabel}) centred at (sx, sy), or the nearest free place below
+     * or above it.
      *
      * @return the screen y it was painted at
      */

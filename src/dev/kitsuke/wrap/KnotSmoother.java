@@ -118,13 +118,7 @@ final class KnotSmoother {
 
     /** Puts vertex v at the offset from the body when it lies inside or closer, and seeds its tracking there. */
     private static void pushOut(Body body, ClothState state, int v, float offset, SurfacePoint sp) {
-        float[] p = state.pos;
-        float x = p[3 * v], y = p[3 * v + 1], z = p[3 * v + 2];
-        body.nearest(x, y, z, sp);
+        SeamSewer.pushOut(body, state.pos, v, offset, sp);
         state.bodyTri[v] = sp.tri;
-        if (sp.outside(x, y, z) && sp.distance >= offset) return;
-        p[3 * v] = sp.x + offset * sp.nx;
-        p[3 * v + 1] = sp.y + offset * sp.ny;
-        p[3 * v + 2] = sp.z + offset * sp.nz;
     }
 }

@@ -66,8 +66,11 @@ final class SeamSewer {
         relaxer.setActive(null, null);
     }
 
-    /** Puts copy c at the offset from the body when it lies inside or closer (a mean of two outside points may lie inside). */
-    private static void pushOut(Body body, float[] p, int c, float offset, SurfacePoint sp) {
+    /**
+     * Puts point c at the offset from the body when it lies inside or closer (a mean of two outside points
+     * may lie inside); sp is left at its nearest body point.
+     */
+    static void pushOut(Body body, float[] p, int c, float offset, SurfacePoint sp) {
         float x = p[3 * c], y = p[3 * c + 1], z = p[3 * c + 2];
         body.nearest(x, y, z, sp);
         if (sp.outside(x, y, z) && sp.distance >= offset) return;

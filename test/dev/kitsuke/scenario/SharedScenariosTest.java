@@ -142,14 +142,9 @@ class SharedScenariosTest {
         }
         root.put("pattern", project.toString());
         // the strokes' pattern points from the SVG's coordinates to the project's (its layout)
-        // a stroke names its piece in full or by the last part (FreeSewing's "teagan.front" answers to "front")
-        List<String> names = svg.pattern().pieces().stream().map(Piece::name).toList();
         double[] xy = new double[2];
         for (JsonNode st : root.get("strokes")) {
-            String want = st.get("piece").asText();
-            int piece = names.indexOf(want);
-            if (piece < 0) piece = names.indexOf("teagan." + want);
-            assertThat(piece).as(want).isNotNegative();
+            int piece = PieceResolver.resolve(svg, st.get("piece").asText(), "strokes.piece");
             for (JsonNode pt : st.get("pattern")) {
                 svg.toPiece(piece, pt.get(0).asDouble(), pt.get(1).asDouble(), xy);
                 sewn.toFile(piece, xy[0], xy[1], xy);

@@ -28,48 +28,12 @@ import org.junit.jupiter.api.io.TempDir;
 class PatternImportGuiTest {
     private static MainFrame frame;
     private static Preferences prefs;
-    private static final List<String> ERRORS = new ArrayList<>();
 
     @TempDir
     static Path dir;
 
     /** Dialogs that go on without saving and note the errors they are shown. */
-    private static final ProjectDialogs SCRIPTED = new ProjectDialogs() {
-        @Override
-        public Answer askSave(String name) {
-            return Answer.DISCARD;
-        }
-
-        @Override
-        public Path chooseOpen() {
-            return null;
-        }
-
-        @Override
-        public Path choosePattern() {
-            return null;
-        }
-
-        @Override
-        public Path chooseSave(Path suggested) {
-            return null;
-        }
-
-        @Override
-        public Path locateBody(Path expected) {
-            return null;
-        }
-
-        @Override
-        public boolean offerRecovery(String what) {
-            return false;
-        }
-
-        @Override
-        public void error(String title, String line) {
-            ERRORS.add(title + ": " + line);
-        }
-    };
+    private static final ScriptedDialogs SCRIPTED = new ScriptedDialogs(ProjectDialogs.Answer.DISCARD, false);
 
     @BeforeAll
     static void open() throws Exception {
@@ -113,7 +77,7 @@ class PatternImportGuiTest {
         assertThat(Edt.call(() -> frame.dressing().scene().garment())).isNull();
         assertThat(Edt.call(() -> frame.dressing().scene().strokes().size())).isZero();
         assertThat(Edt.call(frame::getTitle)).endsWith(ProjectActions.DIRTY_MARK);
-        assertThat(ERRORS).isEmpty();
+        assertThat(SCRIPTED.errors).isEmpty();
 
         // a real FreeSewing pattern
         Path teagan = Path.of("../shared/patterns/freesewing-teagan-tshirt.svg");
@@ -122,14 +86,14 @@ class PatternImportGuiTest {
             imported = Edt.call(() -> frame.editor().document().pattern());
             assertThat(imported.seams()).isEmpty();
             assertThat(Edt.call(() -> frame.status().message())).startsWith("Imported freesewing-teagan-tshirt.svg: 4 pieces, no seams: sew them (W)");
-            assertThat(ERRORS).isEmpty();
+            assertThat(SCRIPTED.errors).isEmpty();
             // a GarmentCode specification brings its stitches as seams
             await(Edt.call(() -> frame.projects().importPattern(teagan.resolveSibling("garmentcode-shirt_specification.json"))));
             imported = Edt.call(() -> frame.editor().document().pattern());
             assertThat(imported.seams()).isNotEmpty();
             assertThat(Edt.call(() -> frame.status().message())).isEqualTo("Imported garmentcode-shirt_specification.json: " + imported.pieces().size()
                     + " pieces, " + imported.seams().size() + " seams: draw strokes (K) on the pattern and the body");
-            assertThat(ERRORS).isEmpty();
+            assertThat(SCRIPTED.errors).isEmpty();
         }
 
         // a project's pattern brings its seams and pattern strokes; the body shown stays
@@ -146,12 +110,12 @@ class PatternImportGuiTest {
                 .isEqualTo("Imported shirt.kitsuke: 4 pieces, 10 seams: draw the partners of its 4 pattern strokes on the body (K)");
         assertThat(Edt.call(() -> frame.status().infoText())).isEqualTo(body);
         assertThat(Edt.call(() -> frame.dressing().scene().body().mesh().vertexCount())).isEqualTo(bodyVertices);
-        assertThat(ERRORS).isEmpty();
+        assertThat(SCRIPTED.errors).isEmpty();
 
         Path bad = dir.resolve("bad.svg");
         Files.writeString(bad, "this is not SVG", StandardCharsets.UTF_8);
         await(Edt.call(() -> frame.projects().importPattern(bad)));
-        assertThat(ERRORS).singleElement().asString().startsWith("Cannot import pattern: ").contains("bad.svg");
+        assertThat(SCRIPTED.errors).singleElement().asString().startsWith("Cannot import pattern: ").contains("bad.svg");
         assertThat(Edt.call(() -> frame.status().message())).contains("bad.svg");
         Pattern kept = imported;
         assertThat(Edt.call(() -> frame.editor().document().pattern())).isEqualTo(kept);

@@ -10,8 +10,6 @@ import dev.kitsuke.project.RecoveryFiles;
 import java.awt.GraphicsEnvironment;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.util.ArrayDeque;
-import java.util.Deque;
 import java.util.prefs.Preferences;
 import javax.swing.SwingUtilities;
 import org.junit.jupiter.api.AfterAll;
@@ -30,49 +28,12 @@ import org.junit.jupiter.api.io.TempDir;
 class ProjectGuiTest {
     private static MainFrame frame;
     private static Preferences prefs;
-    private static final Deque<ProjectDialogs.Answer> ANSWERS = new ArrayDeque<>();
-    private static volatile Path movedBody;
 
     @TempDir
     static Path dir;
 
-    /** Dialogs that answer as the test says and never block. */
-    private static final ProjectDialogs SCRIPTED = new ProjectDialogs() {
-        @Override
-        public Answer askSave(String name) {
-            return ANSWERS.isEmpty() ? Answer.CANCEL : ANSWERS.pop();
-        }
-
-        @Override
-        public Path chooseOpen() {
-            return null;
-        }
-
-        @Override
-        public Path choosePattern() {
-            return null;
-        }
-
-        @Override
-        public Path chooseSave(Path suggested) {
-            return null;
-        }
-
-        @Override
-        public Path locateBody(Path expected) {
-            return movedBody;
-        }
-
-        @Override
-        public boolean offerRecovery(String what) {
-            return false;
-        }
-
-        @Override
-        public void error(String title, String line) {
-            throw new AssertionError(title + ": " + line);
-        }
-    };
+    /** Dialogs that answer as the test says and never block; an error dialog fails the test. */
+    private static final ScriptedDialogs SCRIPTED = new ScriptedDialogs(ProjectDialogs.Answer.CANCEL, true);
 
     @BeforeAll
     static void open() throws Exception {
@@ -129,7 +90,7 @@ class ProjectGuiTest {
         // open what was saved: same pattern, clean, and saving it again gives the same bytes
         edit("Move piece", 0.05);
         Pattern saved = ProjectReader.read(a).pattern();
-        ANSWERS.push(ProjectDialogs.Answer.DISCARD);
+        SCRIPTED.answers.push(ProjectDialogs.Answer.DISCARD);
         assertThat(Edt.call(projects::confirmDiscard)).isTrue();
         Edt.call(() -> projects.open(a)).get();
         // the worker shows the project on the event thread after its result is in
@@ -143,7 +104,7 @@ class ProjectGuiTest {
 
         // "Save changes?" on close: Cancel keeps the window, Don't save closes it
         edit("Move piece", 0.01);
-        ANSWERS.push(ProjectDialogs.Answer.CANCEL);
+        SCRIPTED.answers.push(ProjectDialogs.Answer.CANCEL);
         SwingUtilities.invokeAndWait(projects::closeWindow);
         assertThat(Edt.call(frame::isDisplayable)).isTrue();
     }
@@ -160,7 +121,7 @@ class ProjectGuiTest {
         Path body = Files.copy(Path.of("models/makehuman-default-apose.obj"), Files.createDirectories(dir.resolve("bodies")).resolve("me.obj"));
         // its bones sidecar: found, not fitted
         Files.copy(Path.of("models/makehuman-default-apose.bones.json"), dir.resolve("bodies/me.bones.json"));
-        ANSWERS.push(ProjectDialogs.Answer.DISCARD);
+        SCRIPTED.answers.push(ProjectDialogs.Answer.DISCARD);
         assertThat(Edt.call(projects::confirmDiscard)).isTrue();
         Edt.call(() -> frame.openBody(body)).get();
         for (int i = 0; i < 100 && Edt.call(() -> frame.dressing().scene().bodyFile()) == null; i++) Thread.sleep(100);
@@ -177,7 +138,7 @@ class ProjectGuiTest {
         assertThat(ProjectReader.read(c).body().file()).isEqualTo("../bodies/me.obj");
 
         // the body file moves: opening asks where it went, and the project then has unsaved changes
-        movedBody = Files.move(body, Files.createDirectories(dir.resolve("elsewhere")).resolve("me.obj"));
+        SCRIPTED.movedBody = Files.move(body, Files.createDirectories(dir.resolve("elsewhere")).resolve("me.obj"));
         try {
             Edt.call(() -> projects.open(c)).get();
         } catch (java.util.concurrent.ExecutionException e) {
@@ -186,7 +147,7 @@ class ProjectGuiTest {
         awaitTitle("Kitsuke \u2014 c.kitsuke \u2022");
         for (int i = 0; i < 100 && Edt.call(() -> frame.dressing().quality()) == null; i++) Thread.sleep(100);
         assertThat(Edt.call(() -> frame.dressing().scene().garment().positions())).containsExactly(saved);
-        assertThat(Edt.call(() -> frame.dressing().scene().bodyFile())).isEqualTo(movedBody);
+        assertThat(Edt.call(() -> frame.dressing().scene().bodyFile())).isEqualTo(SCRIPTED.movedBody);
         Path d = dir.resolve("work/d.kitsuke");
         assertThat(Edt.call(() -> projects.saveTo(d))).isTrue();
         assertThat(ProjectReader.read(d).body().file()).isEqualTo("../elsewhere/me.obj");

@@ -191,8 +191,40 @@ public final class Relaxer {
         StrainLimiter.limit(model.edges, model.restLength, params.strainLimit(), activeVertex, p, s.pinned, boneSeg.length > 0 ? travel : null);
         // with slackGravity: which vertices are taut for the next iteration's gravity
         if (params.slackGravity()) StrainLimiter.markTaut(model.edges, model.restLength, activeVertex, p, TAUT * params.strainLimit(), taut);
+        constrain(s, p, n);
+    }
+
+    /**
+     * Settles the strain: passes of the strain limit at {@code limit} alone, each followed by the
+     * collision, bones and pins of {@link #iterate} (no gravity, shape matching or bending), until a pass
+     * finds no edge beyond the limit or the passes are done. The relaxation's single Gauss-Seidel pass per
+     * iteration leaves edges beyond the limit where the other phases keep pulling (a knot where seams
+     * meet); run to convergence, the limit takes them back, the cloth giving way as cloth without bending
+     * stiffness would. Tracks the state first when it is not tracked yet.
+     *
+     * @param s      the state to settle (a state of this relaxer's model)
+     * @param limit  strain bound, e.g. 0.08 for at most 8 % either way
+     * @param passes passes at most
+     * @return the edges the last pass found beyond the limit (0 when settled before the last pass)
+     */
+    public int settle(ClothState s, float limit, int passes) {
+        if (s.vertexCount() != model.vertexCount) throw new IllegalArgumentException("state has " + s.vertexCount() + " vertices, model " + model.vertexCount);
+        int n = model.vertexCount, beyond = 0;
+        float[] p = s.pos;
+        if (tracker != null && !s.tracked()) track(s);
+        for (int pass = 0; pass < passes; pass++) {
+            VertexMover.notePins(p, s.pinned, n, held);
+            beyond = StrainLimiter.limit(model.edges, model.restLength, limit, activeVertex, p, s.pinned, boneSeg.length > 0 ? travel : null);
+            if (beyond == 0) break;
+            constrain(s, p, n);
+        }
+        return beyond;
+    }
+
+    /** The phases that keep the cloth where it may be: collision, bones, pins (the pinned positions are in held). */
+    private void constrain(ClothState s, float[] p, int n) {
         float pushed = 0;
-        if (onBody) {
+        if (tracker != null) {
             // Skin-style tracking of each vertex's nearest body point (not for far ones), then collision:
             // a vertex closer than the offset goes back to the offset along the normal
             pushed = trackAndCollide(tracker, s, params, far, n);

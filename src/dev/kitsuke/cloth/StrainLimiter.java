@@ -5,6 +5,9 @@ package dev.kitsuke.cloth;
  * a bound go back to it. No allocation.
  */
 final class StrainLimiter {
+    /** Fraction of the bound by which an edge may lie beyond it and still count as at it (float rounding). */
+    static final float ROUNDING = 1e-4f;
+
     private StrainLimiter() {
     }
 
@@ -15,10 +18,13 @@ final class StrainLimiter {
      *
      * @param active #V vertices taking part (an edge with any other is skipped), or null for all
      * @param travel #V, or null: each vertex's travel (the summed lengths of its corrections) is added to it
+     * @return how many edges with a free end were beyond the bound by more than {@link #ROUNDING} of it (and
+     *         were brought back to it); an edge just brought to the bound can read a rounding beyond it
      */
-    static void limit(int[] edges, float[] rest, float limit, boolean[] active, float[] p, boolean[] pinned, float[] travel) {
+    static int limit(int[] edges, float[] rest, float limit, boolean[] active, float[] p, boolean[] pinned, float[] travel) {
         int ne = rest.length;
         float hi = 1 + limit, lo = Math.max(0, 1 - limit);
+        int beyond = 0;
         for (int e = 0; e < ne; e++) {
             int a = edges[2 * e], b = edges[2 * e + 1];
             if (active != null && !(active[a] && active[b])) continue;
@@ -29,7 +35,8 @@ final class StrainLimiter {
             if (!(l2 > max * max) && !(l2 < min * min && l2 > 0)) continue;
             boolean pa = pinned[a], pb = pinned[b];
             if (pa && pb) continue;
-            float l = (float) Math.sqrt(l2), excess = l - (l2 > max * max ? max : min);
+            float l = (float) Math.sqrt(l2), bound = l2 > max * max ? max : min, excess = l - bound;
+            if (Math.abs(excess) > ROUNDING * bound) beyond++;
             float k = excess / l;
             float ka = pa ? 0 : pb ? k : 0.5f * k, kb = pb ? 0 : pa ? k : 0.5f * k;
             if (travel != null) {
@@ -45,6 +52,7 @@ final class StrainLimiter {
             p[ib + 1] -= kb * dy;
             p[ib + 2] -= kb * dz;
         }
+        return beyond;
     }
 
     /**

@@ -86,6 +86,13 @@ final class VertexMover {
         return 0;
     }
 
+    /** Notes the positions of the pinned vertices in {@code held} for {@link #holdPins} (as {@link #gravity} does). */
+    static void notePins(float[] p, boolean[] pinned, int n, float[] held) {
+        for (int v = 0; v < n; v++) {
+            if (pinned[v]) System.arraycopy(p, 3 * v, held, 3 * v, 3);
+        }
+    }
+
     /** Puts the pinned vertices back where {@link #gravity} found them. */
     static void holdPins(float[] p, float[] held, boolean[] pinned, int n) {
         for (int v = 0; v < n; v++) {

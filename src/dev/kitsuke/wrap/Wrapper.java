@@ -45,6 +45,13 @@ public final class Wrapper {
     public static final int SEW_STEPS = 8;
     /** Relaxation iterations after each sewing step. */
     public static final int SEW_ITERATIONS = 4;
+    /**
+     * Strain bound the finished garment is settled to ({@link Relaxer#settle}): below the quality bar's
+     * 10 %, so that what the collision gives back after the last pass stays within it.
+     */
+    public static final float SETTLE_STRAIN = 0.08f;
+    /** Passes of the strain limit at most when settling the finished garment. */
+    public static final int SETTLE_PASSES = 100;
 
     private Wrapper() {
     }
@@ -123,12 +130,33 @@ public final class Wrapper {
      * Smooths the knots (cloth crumpled into itself where seams meet) and mends the creases (folds facing
      * the body, edges through it), relaxing after each round. Smoothing can trade a knot for a fold the
      * mending cannot undo, so where there were knots the garment mended without smoothing is kept
-     * instead when its quality is better. The listener hears of each step (and may cancel between them).
+     * instead when its quality is better. Then, where edges are still strained beyond
+     * {@link #SETTLE_STRAIN}, the garment is settled ({@link Relaxer#settle}) and kept settled unless that
+     * left more defects (flipped, crossing, penetrating). The listener hears of each step (and may cancel
+     * between them).
      *
      * @return the quality of the garment as it is left
      */
     private static ClothQuality finish(ClothModel model, ClothState state, Body body, WrapRequest request, Relaxer relaxer,
                                        WrapListener listener) {
+        ClothQuality quality = mend(model, state, body, request, relaxer, listener);
+        if (quality.edgeStrainMax() <= SETTLE_STRAIN) return quality;
+        finishing(listener, "settling", state);
+        ClothState settled = state.copy();
+        relaxer.settle(settled, SETTLE_STRAIN, SETTLE_PASSES);
+        ClothQuality after = ClothQuality.measure(model, settled.pos, body, request.bones());
+        if (worse(after, quality)) return quality;
+        state.copyFrom(settled);
+        return after;
+    }
+
+    /**
+     * Smooths the knots and mends the creases ({@link #finish}).
+     *
+     * @return the quality of the garment as it is left
+     */
+    private static ClothQuality mend(ClothModel model, ClothState state, Body body, WrapRequest request, Relaxer relaxer,
+                                     WrapListener listener) {
         float offset = request.params().clothOffset();
         ClothState plain = KnotSmoother.strainedEdges(model, state.pos) > 0 ? state.copy() : null;
         if (plain != null) {

@@ -48,11 +48,11 @@ import org.junit.jupiter.params.provider.ValueSource;
  * <p>
  * Asserted: exit 0, both files, every metrics field, no NaN, no cloth vertex inside the body, a garment.obj
  * that matches the metrics. The other quality bars (0 crossing edges, 0 flipped triangles, strain max 10 %
- * and mean 2 %) are asserted where they hold now ({@link #HOLDING}: every bar for the FreeSewing T-shirt's
- * four pieces on both bodies, which its SVG leaves unsewn; no crossing edges and mean strain within the bar
- * for the same T-shirt sewn, and no flipped triangles on the hm08 body; no crossing edges for the GarmentCode
- * shirt on the A-pose body); the others do not hold yet (the armpits, where a sleeve meets the sides) and
- * are printed. The fixtures use 2 cm edges and 300 relaxation iterations, to keep the test a few seconds per scenario.
+ * and mean 2 %) are asserted where they hold now ({@link #HOLDING}: every bar for the default scene, for the
+ * FreeSewing T-shirt's four pieces on both bodies, which its SVG leaves unsewn, and for the same T-shirt sewn
+ * on the hm08 body; no crossing edges and mean strain within the bar for it sewn on the A-pose body; no
+ * crossing edges for the GarmentCode shirt on the A-pose body); the others do not hold yet (the armpits,
+ * where a sleeve meets the sides) and are printed. The fixtures use 2 cm edges and 300 relaxation iterations, to keep the test a few seconds per scenario.
  */
 class SharedScenariosTest {
     static final Path REPO = Path.of(System.getProperty("user.dir"));
@@ -61,12 +61,14 @@ class SharedScenariosTest {
             "crossingEdges", "flippedTriangles", "nanCount", "maxStrain", "meanStrain", "maxAreaStrain", "meanAreaStrain",
             "boneCrossingEdges", "meetsQualityBars", "bodyUnits", "bones", "pieces", "strokes", "edgeLength", "relaxIterations", "steps");
     /** The quality bars beyond NaN and penetration that hold now, by scenario: these are asserted. */
-    static final Set<String> HOLDING = Set.of("default-scene:crossingEdges", "default-scene:flippedTriangles", "default-scene:meanStrain",
+    static final Set<String> HOLDING = Set.of("default-scene:crossingEdges", "default-scene:flippedTriangles", "default-scene:maxStrain",
+            "default-scene:meanStrain",
             "apose-teagan:crossingEdges", "apose-teagan:flippedTriangles", "apose-teagan:maxStrain", "apose-teagan:meanStrain",
             "hm08-teagan:crossingEdges", "hm08-teagan:flippedTriangles", "hm08-teagan:maxStrain", "hm08-teagan:meanStrain",
             "apose-garmentcode:crossingEdges",
             "apose-teagan-sewn:crossingEdges", "apose-teagan-sewn:meanStrain",
-            "hm08-teagan-sewn:crossingEdges", "hm08-teagan-sewn:flippedTriangles", "hm08-teagan-sewn:meanStrain");
+            "hm08-teagan-sewn:crossingEdges", "hm08-teagan-sewn:flippedTriangles", "hm08-teagan-sewn:maxStrain",
+            "hm08-teagan-sewn:meanStrain");
     private static final ObjectMapper JSON = new ObjectMapper();
 
     @TempDir

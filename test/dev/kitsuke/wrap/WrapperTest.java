@@ -39,10 +39,11 @@ class WrapperTest {
             if (phases.isEmpty() || !phases.get(phases.size() - 1).equals(phase)) phases.add(phase);
             return true;
         });
-        // then the finishing steps: the knots smoothed (when there are any), the creases mended
+        // then the finishing steps: the knots smoothed (when there are any), the creases mended, the strain
+        // settled (when an edge is still beyond the settling bound)
         assertThat(phases.subList(0, 3)).containsExactly("placing", "growing", "relaxing");
-        assertThat(phases.subList(3, phases.size())).isSubsetOf("smoothing knots", "mending creases").contains("mending creases");
-        assertThat(phases.get(phases.size() - 1)).isEqualTo("mending creases");
+        assertThat(phases.subList(3, phases.size())).isSubsetOf("smoothing knots", "mending creases", "settling").contains("mending creases");
+        assertThat(phases.get(phases.size() - 1)).isIn("mending creases", "settling");
         assertThat(r.quality().nanVertices()).isZero();
         assertThat(r.quality().penetratingVertices()).isZero();
         assertThat(r.model().vertexCount).isEqualTo(r.mesh().vertexCount());

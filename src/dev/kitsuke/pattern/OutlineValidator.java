@@ -1,6 +1,7 @@
 package dev.kitsuke.pattern;
 
 import dev.kitsuke.io.BadInputException;
+import java.util.Locale;
 import java.util.Optional;
 import org.locationtech.jts.geom.GeometryFactory;
 import org.locationtech.jts.geom.Polygon;
@@ -15,6 +16,11 @@ import org.locationtech.jts.operation.valid.TopologyValidationError;
 public final class OutlineValidator {
     /** Smallest area a piece may have, square metres (1 mm^2). */
     public static final double MIN_AREA = 1e-6;
+    /**
+     * Longest perimeter a piece may have, metres: far beyond any garment, and the check itself walks the
+     * outline in millimetre steps (a damaged file's 10^7 m edge would need 10^10 of them).
+     */
+    public static final double MAX_PERIMETER = 100;
     private static final double CHECK_SEGMENT = 1e-3;
     private static final GeometryFactory FACTORY = new GeometryFactory();
 
@@ -26,6 +32,11 @@ public final class OutlineValidator {
      * @return what is wrong with it, in a few words, or empty when it is valid
      */
     public static Optional<String> problem(Outline outline) {
+        double perimeter = outline.perimeter();
+        if (!(perimeter <= MAX_PERIMETER)) {
+            return Optional.of(String.format(Locale.ROOT, "outline is %.3g m around, more than %.0f m: check the coordinates and units",
+                    perimeter, MAX_PERIMETER));
+        }
         double[] xy = outline.densify(CHECK_SEGMENT, 32);
         if (xy.length < 6) return Optional.of("outline has fewer than 3 distinct points");
         Polygon poly = Outline.ring(xy, FACTORY);

@@ -53,6 +53,14 @@ class PatternModelTest {
     }
 
     @Test
+    void validatorRefusesAnOutlineTooLargeForAGarmentWithoutWalkingIt() {
+        // a damaged coordinate: 10^7 m would be 10^10 steps of the millimetre walk
+        Outline huge = Outline.polygon(0, 0, 1e7, 0, 1e7, 1, 0, 1);
+        assertThat(OutlineValidator.problem(huge)).get().asString().contains("2.00e+07 m around, more than 100 m");
+        assertThat(OutlineValidator.isValid(square(20))).isTrue();
+    }
+
+    @Test
     void validatorSeesACurveCrossingAnEdge() {
         // a curve bulging out through the opposite side
         Outline o = new Outline(List.of(Edge.line(0, 0, 1, 0), Edge.line(1, 0, 1, 0.1),

@@ -14,9 +14,11 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.Arrays;
+import java.util.HashMap;
 import java.util.HashSet;
 import java.util.List;
 import java.util.Locale;
+import java.util.Map;
 import java.util.Set;
 import javax.xml.XMLConstants;
 import javax.xml.parsers.DocumentBuilder;
@@ -30,6 +32,7 @@ import org.joml.Matrix3x2d;
 import org.joml.Vector2d;
 import org.w3c.dom.Document;
 import org.w3c.dom.Element;
+import org.w3c.dom.NamedNodeMap;
 import org.w3c.dom.Node;
 import org.w3c.dom.NodeList;
 import org.xml.sax.SAXException;
@@ -51,7 +54,8 @@ import org.xml.sax.SAXParseException;
  *     second, mirrored piece unless asked not to. The grain line annotation becomes {@link Piece#grain()}.
  *     Pieces are laid out in a row.</li>
  * </ul>
- * Outlines are made counter-clockwise, fronts facing the viewer; SVG holds no seams.
+ * Outlines are made counter-clockwise, fronts facing the viewer. A plain SVG gives the strokes and seams
+ * marked as {@link SvgPatternWriter} marks them ({@link SvgMarkReader}); FreeSewing's holds no seams.
  * {@link #readImported} also gives each piece's path id and its map from document user units (the
  * root's {@code viewBox} coordinates, y down) to the piece's frame.
  */
@@ -75,6 +79,9 @@ public final class SvgPatternReader {
     private final List<Piece> pieces = new ArrayList<>();
     private final List<String> sources = new ArrayList<>();
     private final List<double[]> maps = new ArrayList<>();
+    /** For each piece, the data-name of its group (as SvgPatternWriter writes), or null. */
+    private final List<String> groups = new ArrayList<>();
+    private final List<SvgMarkReader.Mark> strokeMarks = new ArrayList<>(), seamMarks = new ArrayList<>();
     /** Document user units to metres, y up. */
     private Matrix3x2d doc;
     private int pathCount;
@@ -148,8 +155,10 @@ public final class SvgPatternReader {
         if (r.pieces.isEmpty()) {
             throw new BadInputException(name, freesewing ? "no FreeSewing part with a fabric path" : "no closed path");
         }
-        List<Piece> ps = freesewing ? inRow(r.pieces) : r.pieces;
-        return new ImportedPattern(new Pattern(ps), r.sources, r.maps);
+        if (freesewing) return new ImportedPattern(new Pattern(inRow(r.pieces)), r.sources, r.maps);
+        Pattern p = new Pattern(r.pieces, SvgMarkReader.seams(r.seamMarks, r.pieces, r.groups),
+                SvgMarkReader.strokes(r.strokeMarks, r.pieces, r.groups));
+        return new ImportedPattern(p, r.sources, r.maps);
     }
 
     private static Document parseXml(byte[] bytes, String name) {
@@ -221,6 +230,7 @@ public final class SvgPatternReader {
             } else if (("path".equals(tag) || "polygon".equals(tag) || "rect".equals(tag)) && !freesewing) {
                 try {
                     plainPath(c, m);
+                    mark(c, m);
                 } catch (IllegalArgumentException e) {
                     // a coordinate or transform so large that the geometry is no longer finite
                     throw new BadInputException(where(c), "coordinates out of range (" + e.getMessage() + ")");
@@ -245,9 +255,26 @@ public final class SvgPatternReader {
             // a group marked data-flipped (as SvgPatternWriter writes) shows the piece's back
             boolean flipped = path.getParentNode() instanceof Element && "true".equals(((Element) path.getParentNode()).getAttribute("data-flipped"));
             pieces.add(new Piece(pieceName, ccw(o, where(path))).withLayout(cx, cy, 0).withFlipped(flipped));
+            groups.add(path.getParentNode() instanceof Element g && g.hasAttribute("data-name") ? g.getAttribute("data-name") : null);
             sources.add(attr(path, "id"));
             maps.add(ImportedPattern.compose(new double[] {1, 0, -cx, 0, 1, -cy}, affine(doc)));
         }
+    }
+
+    /** Notes a stroke or a seam as SvgPatternWriter marks them ({@link SvgMarkReader}); old seam lines without their data are left out. */
+    private void mark(Element path, Matrix3x2d m) {
+        Set<String> cls = classes(path);
+        boolean stroke = cls.contains("stroke"), seam = cls.contains("seam") && path.hasAttribute("data-piece-a");
+        if (!stroke && !seam) return;
+        Map<String, String> data = new HashMap<>();
+        NamedNodeMap attrs = path.getAttributes();
+        for (int i = 0; i < attrs.getLength(); i++) {
+            String a = attrs.item(i).getNodeName();
+            if (a.startsWith("data-")) data.put(a.substring(5), attrs.item(i).getNodeValue());
+        }
+        String group = path.getParentNode() instanceof Element g && g.hasAttribute("data-name") ? g.getAttribute("data-name") : null;
+        SvgMarkReader.Mark k = new SvgMarkReader.Mark(stroke ? "stroke" : "seam", data, group, SvgMarkReader.points(parsePath(path), affine(m)), where(path));
+        (stroke ? strokeMarks : seamMarks).add(k);
     }
 
     private void freesewingPart(Element part, Matrix3x2d m) {

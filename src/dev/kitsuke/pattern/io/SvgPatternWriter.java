@@ -16,8 +16,9 @@ import java.util.Locale;
  * Writes a pattern as SVG in millimetres, laid out as in the editor (y turned to point down, as SVG
  * draws): one group per piece holding its outline as a closed path (id = the piece's name, so
  * {@link SvgPatternReader} reads the pieces back), its fold and grain lines, and its strokes with their
- * order numbers; then one line per seam between the middles of its two spans. The fill shows the side
- * facing the viewer: front or back.
+ * order numbers; then one line per seam between the middles of its two spans, its pieces, edges and spans
+ * in data attributes, so that the reader gets the strokes and seams back too ({@link SvgMarkReader}). The
+ * fill shows the side facing the viewer: front or back.
  */
 public final class SvgPatternWriter {
     /** Fill of a piece showing its front. */
@@ -97,8 +98,10 @@ public final class SvgPatternWriter {
             Edge ea = a.outline().edge(m.edgeA()), eb = c.outline().edge(m.edgeB());
             ea.point(ea.parameterAt(0.5 * (m.a0() + m.a1())), pa);
             eb.point(eb.parameterAt(0.5 * (m.b0() + m.b1())), pb);
-            s.append(String.format(Locale.ROOT, "<path class=\"seam\" data-seam=\"%d\" data-reversed=\"%b\" fill=\"none\" stroke=\"#2060c0\" "
-                    + "stroke-width=\"0.3\" stroke-dasharray=\"2,1\" d=\"M %s L %s\"/>%n", k, m.reversed(), page.pt(a, pa[0], pa[1]), page.pt(c, pb[0], pb[1])));
+            s.append(String.format(Locale.ROOT, "<path class=\"seam\" data-seam=\"%d\" data-piece-a=\"%s\" data-edge-a=\"%d\" data-span-a=\"%s %s\" "
+                            + "data-piece-b=\"%s\" data-edge-b=\"%d\" data-span-b=\"%s %s\" data-reversed=\"%b\" fill=\"none\" stroke=\"#2060c0\" "
+                            + "stroke-width=\"0.3\" stroke-dasharray=\"2,1\" d=\"M %s L %s\"/>%n", k, xml(a.name()), m.edgeA(), m.a0(), m.a1(),
+                    xml(c.name()), m.edgeB(), m.b0(), m.b1(), m.reversed(), page.pt(a, pa[0], pa[1]), page.pt(c, pb[0], pb[1])));
         }
         s.append("</svg>\n");
         return s.toString();

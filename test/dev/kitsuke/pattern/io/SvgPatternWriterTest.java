@@ -1,11 +1,16 @@
 package dev.kitsuke.pattern.io;
 
 import static org.assertj.core.api.Assertions.assertThat;
+import static org.assertj.core.api.Assertions.assertThatThrownBy;
 import static org.assertj.core.api.Assertions.within;
 
+import dev.kitsuke.io.BadInputException;
 import dev.kitsuke.pattern.DefaultPatterns;
 import dev.kitsuke.pattern.Pattern;
 import dev.kitsuke.pattern.Piece;
+import dev.kitsuke.pattern.Seam;
+import dev.kitsuke.pattern.Stroke2D;
+import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
@@ -32,6 +37,45 @@ class SvgPatternWriterTest {
         String svg = Files.readString(file);
         assertThat(svg).contains("class=\"stroke\" data-order=\"1\"").contains("class=\"seam\"").contains("class=\"grain\"");
         assertThat(svg.split("class=\"seam\"", -1)).hasSize(p.seams().size() + 1);
+    }
+
+    @Test
+    void strokesAndSeamsComeBackWithThePieces() {
+        Pattern p = DefaultPatterns.tshirt();
+        Pattern back = SvgPatternReader.read(SvgPatternWriter.toSvg(p).getBytes(StandardCharsets.UTF_8), "t.svg", SvgPatternReader.Options.DEFAULT);
+        assertThat(back.seams()).hasSize(p.seams().size());
+        for (int k = 0; k < p.seams().size(); k++) {
+            Seam a = p.seams().get(k), b = back.seams().get(k);
+            assertThat(List.of(b.pieceA(), b.edgeA(), b.pieceB(), b.edgeB())).isEqualTo(List.of(a.pieceA(), a.edgeA(), a.pieceB(), a.edgeB()));
+            assertThat(new double[] {b.a0(), b.a1(), b.b0(), b.b1()}).containsExactly(a.a0(), a.a1(), a.b0(), a.b1());
+            assertThat(b.reversed()).isEqualTo(a.reversed());
+            assertThat(b.lengthsDiffer(back)).isFalse();
+            assertThat(b.lengthA(back)).isCloseTo(a.lengthA(p), within(1e-6));
+        }
+        assertThat(back.strokes()).hasSize(p.strokes().size());
+        for (int k = 0; k < p.strokes().size(); k++) {
+            Stroke2D a = p.strokes().get(k), b = back.strokes().get(k);
+            assertThat(b.piece()).isEqualTo(a.piece());
+            assertThat(b.order()).isEqualTo(a.order());
+            assertThat(b.pointCount()).isEqualTo(a.pointCount());
+            // the frames differ (the reader centres each piece on its box): each point keeps its place on the piece
+            Piece pa = p.pieces().get(a.piece()), pb = back.pieces().get(b.piece());
+            for (int j = 0; j < a.pointCount(); j++) {
+                assertThat(b.x(j) - pb.outline().vertexX(0)).isCloseTo(a.x(j) - pa.outline().vertexX(0), within(1e-6));
+                assertThat(b.y(j) - pb.outline().vertexY(0)).isCloseTo(a.y(j) - pa.outline().vertexY(0), within(1e-6));
+            }
+        }
+    }
+
+    @Test
+    void aDamagedSeamMarkIsRefusedWithItsPlace() {
+        String svg = SvgPatternWriter.toSvg(DefaultPatterns.tshirt());
+        String noPiece = svg.replaceFirst("data-piece-b=\"back\"", "data-piece-b=\"bak\"");
+        assertThatThrownBy(() -> SvgPatternReader.read(noPiece.getBytes(StandardCharsets.UTF_8), "t.svg", SvgPatternReader.Options.DEFAULT))
+                .isInstanceOf(BadInputException.class).hasMessageContaining("t.svg: <path>").hasMessageContaining("names no piece: \"bak\"");
+        String badEdge = svg.replaceFirst("data-edge-a=\"1\"", "data-edge-a=\"99\"");
+        assertThatThrownBy(() -> SvgPatternReader.read(badEdge.getBytes(StandardCharsets.UTF_8), "t.svg", SvgPatternReader.Options.DEFAULT))
+                .isInstanceOf(BadInputException.class).hasMessageContaining("data-edge-a must be a whole number from 0 to 7");
     }
 
     @Test

@@ -7,6 +7,7 @@ import dev.kitsuke.mesh.TriMesh;
 import java.io.IOException;
 import java.io.InputStream;
 import java.nio.file.Path;
+import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 
@@ -51,16 +52,18 @@ public final class BodyLoader {
     }
 
     /**
-     * Loads the embedded default body (MakeHuman's default human, A-pose).
+     * Loads the embedded default body (MakeHuman's default human, A-pose). Its inner shells (eyes, a
+     * mouth cavity) are known and kept, as for any body; they are not reported, since nobody chose this
+     * body and nothing is to be done about them (the same OBJ opened as a file is reported).
      *
-     * @param warnings receives the warning lines
+     * @param warnings where warning lines go; the built-in body gives none
      * @return the body
      * @throws IllegalStateException when the jar lacks it (a build fault, not a user's)
      */
     public static Body loadDefault(List<String> warnings) {
         try (InputStream in = BodyLoader.class.getResourceAsStream(DEFAULT_RESOURCE)) {
             if (in == null) throw new IllegalStateException("resource " + DEFAULT_RESOURCE + " is missing");
-            return load(in.readAllBytes(), DEFAULT_RESOURCE.substring(1), LengthUnit.M, warnings);
+            return load(in.readAllBytes(), DEFAULT_RESOURCE.substring(1), LengthUnit.M, new ArrayList<>());
         } catch (IOException e) {
             throw new IllegalStateException("cannot read resource " + DEFAULT_RESOURCE, e);
         }

@@ -33,9 +33,12 @@ class BodyLoaderTest {
         // points in the eyes count as inside the body
         float[] b = body.bounds(new float[6]);
         assertThat(LengthUnit.height(body.mesh())).isEqualTo(b[4] - b[1], within(1e-6));
+        // the built-in copy is the same body, but its known shells are nothing to tell a user who never chose it
         List<String> again = new ArrayList<>();
-        assertThat(BodyLoader.loadDefault(again).mesh().triangleCount()).isEqualTo(27420);
-        assertThat(again).isEqualTo(warnings.stream().map(w -> w.replace(DEFAULT.toString(), "models/makehuman-default-apose.obj")).toList());
+        Body builtIn = BodyLoader.loadDefault(again);
+        assertThat(builtIn.mesh().triangleCount()).isEqualTo(27420);
+        assertThat(builtIn.shellCount()).isEqualTo(4);
+        assertThat(again).isEmpty();
     }
 
     @ParameterizedTest

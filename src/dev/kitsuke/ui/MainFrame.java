@@ -95,6 +95,8 @@ public final class MainFrame extends JFrame {
         editor = new PatternEditor(pattern);
         editor.useUndoManager(history);
         history.addReporter(status::show);
+        // an error or warning is about the scene before: once anything is edited it no longer holds
+        history.addChangeListener(e -> status.clearAlarm());
         dressing = new DressingPane(view3d, status, () -> editor.document().pattern(), () -> editor.meshOverlay().edgeLength(),
                 List.of(wireframe, bones), history);
         exports = new ExportActions(this, dressing, () -> editor.document().pattern(), status);

@@ -27,6 +27,8 @@ public final class StatusBar extends JPanel {
     private final JPanel busy = new JPanel(new FlowLayout(FlowLayout.RIGHT, 6, 0));
     private transient Runnable onCancel;
     private final Color normal;
+    /** Whether the message is an error or a warning (the next edit makes it stale). */
+    private boolean alarm;
 
     /** An empty status bar. */
     public StatusBar() {
@@ -116,15 +118,33 @@ public final class StatusBar extends JPanel {
 
     /** @param text what happened, one line */
     public void show(String text) {
-        message.setForeground(normal);
-        message.setText(text);
-        message.setToolTipText(text);
+        say(text, normal, false);
     }
 
     /** @param text what went wrong, one line (shown in the error colour) */
     public void error(String text) {
-        Color c = UIManager.getColor("Component.error.focusedBorderColor");
-        message.setForeground(c != null ? c : Color.RED);
+        say(text, UIManager.getColor("Component.error.focusedBorderColor"), true);
+    }
+
+    /** @param text what worked but not well, one line (shown in the warning colour) */
+    public void warning(String text) {
+        Color c = UIManager.getColor("Component.warning.focusedBorderColor");
+        say(text, c != null ? c : Color.ORANGE, true);
+    }
+
+    /** Clears an error or a warning (something was done since: it no longer describes the scene); a plain message stays. */
+    public void clearAlarm() {
+        if (alarm) say(" ", normal, false);
+    }
+
+    /** @return whether the message shown is an error or a warning */
+    public boolean alarmed() {
+        return alarm;
+    }
+
+    private void say(String text, Color colour, boolean alarm) {
+        this.alarm = alarm;
+        message.setForeground(colour != null ? colour : Color.RED);
         message.setText(text);
         message.setToolTipText(text);
     }

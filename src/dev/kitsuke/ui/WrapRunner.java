@@ -14,6 +14,7 @@ import dev.kitsuke.wrap.WrapRequest;
 import dev.kitsuke.wrap.WrapResult;
 import java.awt.Component;
 import java.nio.file.Path;
+import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import java.util.stream.Collectors;
@@ -228,7 +229,31 @@ final class WrapRunner {
         int split = q.triangles() - g.result().mesh().triangleCount();
         // Refine only splits where an edge may cut into the body: at fine edge lengths that can be nowhere
         String refined = !refine ? "" : split > 0 ? String.format(Locale.ROOT, " (+%,d from refining)", split) : ", none refined (no edge can cut into the body)";
-        status.show(String.format(Locale.ROOT, "%s in %.2f s: %,d cloth triangles%s%s", again ? "Wrapped again" : "Wrapped",
-                g.result().millis() / 1000.0, q.triangles(), refined, q.meetsBars() ? ", within the quality bars" : ""));
+        String line = wrapped(again ? "Wrapped again" : "Wrapped", g.result().millis(), q, refined);
+        if (q.meetsBars()) status.show(line);
+        else status.warning(line);
+    }
+
+    /**
+     * What the status bar says after a wrap: short when the garment meets the quality bars, else which
+     * bars it misses, first, as the command line's "(quality bars not met)" does.
+     *
+     * @param verb    "Wrapped" or "Wrapped again"
+     * @param millis  how long it took
+     * @param q       the garment's quality
+     * @param refined what refining added ("" when Refine is off)
+     * @return one line
+     */
+    static String wrapped(String verb, long millis, ClothQuality q, String refined) {
+        String head = String.format(Locale.ROOT, "%s in %.1f s", verb, millis / 1000.0);
+        if (q.meetsBars()) return String.format(Locale.ROOT, "%s: %,d cloth triangles%s, within the quality bars", head, q.triangles(), refined);
+        List<String> missed = new ArrayList<>();
+        if (q.nanVertices() > 0) missed.add(String.format(Locale.ROOT, "%,d vertices not numbers", q.nanVertices()));
+        if (q.penetratingVertices() > 0) missed.add(String.format(Locale.ROOT, "%,d vertices inside the body", q.penetratingVertices()));
+        if (q.crossingEdges() > 0) missed.add(String.format(Locale.ROOT, "%,d edges through the body", q.crossingEdges()));
+        if (q.flippedTriangles() > 0) missed.add(String.format(Locale.ROOT, "%,d flipped", q.flippedTriangles()));
+        if (q.edgeStrainMax() > ClothQuality.MAX_EDGE_STRAIN) missed.add(String.format(Locale.ROOT, "strain max %.0f %%", 100 * q.edgeStrainMax()));
+        if (q.edgeStrainMean() > ClothQuality.MAX_MEAN_EDGE_STRAIN) missed.add(String.format(Locale.ROOT, "strain mean %.1f %%", 100 * q.edgeStrainMean()));
+        return head + " \u2014 quality bars not met: " + String.join(", ", missed);
     }
 }

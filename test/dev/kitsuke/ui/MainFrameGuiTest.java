@@ -141,4 +141,22 @@ class MainFrameGuiTest {
         SwingUtilities.invokeLater(shown::dispose);
         assertThat(Edt.call(() -> frame.status().infoText())).isEqualTo(infoBefore);
     }
+
+    @Test
+    void anErrorOrWarningGoesOnceSomethingIsEditedAndAPlainMessageStays() throws Exception {
+        int[] state = {0};
+        for (String alarm : new String[] {"error", "warning"}) {
+            Edt.call(() -> {
+                if (alarm.equals("error")) frame.status().error("Cannot wrap: strokes: none drawn");
+                else frame.status().warning("Wrapped in 3.3 s \u2014 quality bars not met: 130 edges through the body");
+                return frame.history().addEdit(new dev.kitsuke.ui.undo.StateEdit<>("Sew", 0, 1, v -> state[0] = v));
+            });
+            assertThat(Edt.call(() -> frame.status().message().isBlank() && !frame.status().alarmed())).as(alarm).isTrue();
+        }
+        Edt.call(() -> {
+            frame.status().show("Sewn");
+            return frame.history().addEdit(new dev.kitsuke.ui.undo.StateEdit<>("Sew", 1, 2, v -> state[0] = v));
+        });
+        assertThat(Edt.call(() -> frame.status().message())).isEqualTo("Sewn");
+    }
 }

@@ -2,11 +2,12 @@ package dev.kitsuke.ui;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
+import dev.kitsuke.cloth.ClothQuality;
 import dev.kitsuke.pattern.DefaultScene;
 import dev.kitsuke.wrap.StrokeSet;
 import org.junit.jupiter.api.Test;
 
-/** Wrap pairs strokes by rank, so numbers that do not pair up are refused before it starts. */
+/** Wrap pairs strokes by rank, so numbers that do not pair up are refused before it starts; what a finished wrap says. */
 class WrapRunnerTest {
     @Test
     void bodyStrokeNumbersWithAGapAreRefusedWithTheNumbersOfBothSides() {
@@ -21,5 +22,20 @@ class WrapRunnerTest {
         // renumbered, they pair up again; a missing stroke is the wrap's own message
         assertThat(WrapRunner.unpaired(scene.pattern(), redrawn.withRenumbered())).isNull();
         assertThat(WrapRunner.unpaired(scene.pattern(), set.withRemoved(2))).isNull();
+    }
+
+    @Test
+    void aWrapThatMissesTheQualityBarsSaysWhichFirst() {
+        // the figures of a bad wrap: 130 crossing edges, 530 flipped, strain 901 %
+        ClothQuality bad = new ClothQuality(7600, 14670, 22000, 0, 530, 9.01, 0.1255, 3, 0.2, 0, 130, 0);
+        assertThat(WrapRunner.wrapped("Wrapped", 3260, bad, ""))
+                .isEqualTo("Wrapped in 3.3 s \u2014 quality bars not met: 130 edges through the body, 530 flipped, strain max 901 %, strain mean 12.6 %");
+        ClothQuality stretched = new ClothQuality(7600, 14670, 22000, 0, 0, 0.15, 0.01, 0.3, 0.02, 2, 0, 0);
+        assertThat(WrapRunner.wrapped("Wrapped again", 1000, stretched, ""))
+                .isEqualTo("Wrapped again in 1.0 s \u2014 quality bars not met: 2 vertices inside the body, strain max 15 %");
+        ClothQuality good = new ClothQuality(7600, 14670, 22000, 0, 0, 0.089, 0.0195, 0.3, 0.02, 0, 0, 0);
+        assertThat(good.meetsBars()).isTrue();
+        assertThat(WrapRunner.wrapped("Wrapped", 3260, good, " (+120 from refining)"))
+                .isEqualTo("Wrapped in 3.3 s: 14,670 cloth triangles (+120 from refining), within the quality bars");
     }
 }

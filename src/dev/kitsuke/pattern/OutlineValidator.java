@@ -28,30 +28,53 @@ public final class OutlineValidator {
     }
 
     /**
+     * What is wrong with an outline.
+     *
+     * @param what    in a few words, without a place ("outline crosses itself")
+     * @param located whether one place is at fault
+     * @param x       that place, metres, in the outline's frame (0 when not located)
+     * @param y       that place, metres
+     */
+    public record Problem(String what, boolean located, double x, double y) {
+        /** @return the problem in one line, the place in metres */
+        public String inMetres() {
+            return located ? String.format(Locale.ROOT, "%s near (%.4f, %.4f) m", what, x, y) : what;
+        }
+    }
+
+    /**
      * @param outline the outline
      * @return what is wrong with it, in a few words, or empty when it is valid
      */
     public static Optional<String> problem(Outline outline) {
+        return find(outline).map(Problem::inMetres);
+    }
+
+    /**
+     * @param outline the outline
+     * @return what is wrong with it and where, or empty when it is valid
+     */
+    public static Optional<Problem> find(Outline outline) {
         double perimeter = outline.perimeter();
         if (!(perimeter <= MAX_PERIMETER)) {
-            return Optional.of(String.format(Locale.ROOT, "outline is %.3g m around, more than %.0f m: check the coordinates and units",
-                    perimeter, MAX_PERIMETER));
+            return Optional.of(new Problem(String.format(Locale.ROOT, "outline is %.3g m around, more than %.0f m: check the coordinates and units",
+                    perimeter, MAX_PERIMETER), false, 0, 0));
         }
         double[] xy = outline.densify(CHECK_SEGMENT, 32);
-        if (xy.length < 6) return Optional.of("outline has fewer than 3 distinct points");
+        if (xy.length < 6) return Optional.of(new Problem("outline has fewer than 3 distinct points", false, 0, 0));
         Polygon poly = Outline.ring(xy, FACTORY);
         IsSimpleOp simple = new IsSimpleOp(poly.getExteriorRing());
         if (!simple.isSimple()) {
             var c = simple.getNonSimpleLocation();
-            return Optional.of(String.format("outline crosses itself near (%.4f, %.4f) m", c.x, c.y));
+            return Optional.of(new Problem("outline crosses itself", true, c.x, c.y));
         }
         IsValidOp valid = new IsValidOp(poly);
         if (!valid.isValid()) {
             TopologyValidationError e = valid.getValidationError();
             var c = e.getCoordinate();
-            return Optional.of(String.format("outline is invalid (%s) near (%.4f, %.4f) m", e.getMessage().toLowerCase(), c.x, c.y));
+            return Optional.of(new Problem("outline is invalid (" + e.getMessage().toLowerCase(Locale.ROOT) + ")", true, c.x, c.y));
         }
-        if (outline.area() < MIN_AREA) return Optional.of(String.format("outline has zero area (%.3g m^2)", outline.area()));
+        if (outline.area() < MIN_AREA) return Optional.of(new Problem("outline has zero area", false, 0, 0));
         return Optional.empty();
     }
 

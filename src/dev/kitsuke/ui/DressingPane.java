@@ -445,6 +445,11 @@ public final class DressingPane extends JPanel {
         if (garment != null) status.garment(qualityText(q, garment.result().millis()));
     }
 
+    /** @return whether the strain legend is drawn over the view (a strain map on, and a garment) */
+    boolean strainLegendShown() {
+        return shown.legendShown();
+    }
+
     /** @return the drag and pin tools */
     DragControls dragControls() {
         return controls;

@@ -43,6 +43,7 @@ final class GarmentView {
     /** @param g the garment to show, or null for none */
     void show(Garment g) {
         shown = g;
+        legend();
         if (view.renderer() != null) {
             if (g == null) {
                 view.renderer().clearCloth();
@@ -65,14 +66,24 @@ final class GarmentView {
     /** @param s what the colours show from now on */
     void setStrain(Strain s) {
         strain = s;
-        if (legend != null) view.removePainter(legend);
-        legend = null;
-        if (s != Strain.NONE) {
-            legend = new StrainMap(s == Strain.AREA ? "area strain |A / A\u2080 \u2212 1|" : "edge strain |l / l\u2080 \u2212 1|");
-            view.addPainter(legend);
-        }
+        legend();
         if (shown != null) colour(shown, shown.positions());
         view.requestFrame();
+    }
+
+    /** The strain legend shows while a strain map is on and there is a garment to colour. */
+    private void legend() {
+        if (legend != null) view.removePainter(legend);
+        legend = null;
+        if (strain != Strain.NONE && shown != null) {
+            legend = new StrainMap(strain == Strain.AREA ? "area strain |A / A\u2080 \u2212 1|" : "edge strain |l / l\u2080 \u2212 1|");
+            view.addPainter(legend);
+        }
+    }
+
+    /** @return whether the strain legend is drawn over the view */
+    boolean legendShown() {
+        return legend != null;
     }
 
     /**

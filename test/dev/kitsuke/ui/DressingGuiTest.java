@@ -98,7 +98,14 @@ class DressingGuiTest {
         click("Wireframe");
         assertThat(Edt.call(() -> GuiFrames.button(frame.dressing(), "Strain").isSelected())).isTrue();
         save(frame.dressing(), "gui-wrap-strain.png");
+        assertThat(Edt.call(() -> frame.dressing().strainLegendShown())).isTrue();
+        // without a garment there is nothing the legend's colours stand for
+        Edt.call(() -> frame.history().undoStep());
+        assertThat(Edt.call(() -> frame.dressing().garment() == null && !frame.dressing().strainLegendShown())).isTrue();
+        Edt.call(() -> frame.history().redoStep());
+        assertThat(Edt.call(() -> frame.dressing().garment() != null && frame.dressing().strainLegendShown())).isTrue();
         click("Strain");
+        assertThat(Edt.call(() -> frame.dressing().strainLegendShown())).isFalse();
         click("Wireframe");
         assertThat(Edt.call(() -> GuiFrames.button(frame.dressing(), "Wireframe").isSelected())).isFalse();
     }

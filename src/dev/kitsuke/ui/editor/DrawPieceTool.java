@@ -184,16 +184,20 @@ public final class DrawPieceTool extends PatternTool {
             }
         }
         Outline o = new Outline(edges);
-        Optional<String> why = OutlineValidator.problem(o);
-        if (why.isPresent()) {
-            ctx.refuse("Piece refused: " + why.get() + "; move or remove points (Backspace) and close again");
-            return false;
-        }
-        if (!o.isCounterClockwise()) o = o.reversed();
+        Optional<OutlineValidator.Problem> why = OutlineValidator.find(o);
         var p = ctx.document().pattern();
         int k = p.pieces().size() + 1;
         while (p.indexOf("piece " + k) >= 0) k++;
         Piece piece = new Piece("piece " + k, o).withLayout(cx, cy, 0);
+        if (why.isPresent()) {
+            // the cause first: the hint after it may be cut off (the whole line is the tooltip)
+            ctx.refuse("Piece refused: " + PatternDocument.inCm(piece, why.get()).replaceFirst("^outline ", "") + "; move or remove points (Backspace)");
+            return false;
+        }
+        if (!o.isCounterClockwise()) {
+            o = o.reversed();
+            piece = piece.withOutline(o);
+        }
         if (!commit("Draw piece", p.withPieceAdded(piece))) return false;
         nodes.clear();
         int index = ctx.document().pattern().pieces().size() - 1;

@@ -6,6 +6,7 @@ import dev.kitsuke.pattern.Pattern;
 import dev.kitsuke.pattern.Piece;
 import java.util.ArrayList;
 import java.util.List;
+import java.util.Locale;
 import java.util.Objects;
 import java.util.Optional;
 import java.util.function.Consumer;
@@ -67,17 +68,28 @@ public final class PatternDocument {
      *
      * @param before the pattern before an edit
      * @param after  the pattern after it
-     * @return "piece 'name': reason", or empty when every changed outline is valid
+     * @return "piece 'name' reason", the place in the editor's centimetres, or empty when every changed outline is valid
      */
     public static Optional<String> problem(Pattern before, Pattern after) {
         List<Piece> b = before.pieces(), a = after.pieces();
         for (int i = 0; i < a.size(); i++) {
             Piece p = a.get(i);
             if (i < b.size() && b.get(i).outline().equals(p.outline())) continue;
-            Optional<String> why = OutlineValidator.problem(p.outline());
-            if (why.isPresent()) return Optional.of("piece '" + p.name() + "' " + why.get());
+            Optional<OutlineValidator.Problem> why = OutlineValidator.find(p.outline());
+            if (why.isPresent()) return Optional.of("piece '" + p.name() + "' " + inCm(p, why.get()));
         }
         return Optional.empty();
+    }
+
+    /**
+     * @param piece the piece whose outline it is
+     * @param why   what is wrong with the outline
+     * @return the problem in one line, the place where the editor shows it, in centimetres as its rulers
+     */
+    static String inCm(Piece piece, OutlineValidator.Problem why) {
+        if (!why.located()) return why.what();
+        double[] at = piece.toLayout(why.x(), why.y(), new double[2]);
+        return String.format(Locale.ROOT, "%s at (%.1f, %.1f) cm", why.what(), 100 * at[0], 100 * at[1]);
     }
 
     /** @param l called with the new pattern after every change (edits, undo, redo, {@link #set}) */

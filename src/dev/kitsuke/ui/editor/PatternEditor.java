@@ -157,11 +157,7 @@ public final class PatternEditor extends JPanel implements EditorContext {
         wireButton.setFocusable(false);
         bar.add(snapButton);
         bar.add(wireButton);
-        JSpinner edge = new JSpinner(new SpinnerNumberModel(PatternMesher.DEFAULT_EDGE_LENGTH * 100, 0.2, 10.0, 0.1));
-        edge.setEditor(new JSpinner.NumberEditor(edge, "0.0"));
-        edge.setToolTipText("<html><b>Mesh edge length</b><br>Target triangle edge length of the cloth mesh, cm (default 1 cm).</html>");
-        edge.setMaximumSize(edge.getPreferredSize());
-        edge.addChangeListener(e -> mesh.setEdgeLength(((Number) edge.getValue()).doubleValue() / 100, document.pattern()));
+        JSpinner edge = EdgeLengthField.create(m -> mesh.setEdgeLength(m, document.pattern()), this::refuse);
         JLabel edgeLabel = new JLabel(" edge ");
         edgeLabel.setToolTipText(edge.getToolTipText());
         bar.add(edgeLabel);
@@ -464,12 +460,15 @@ public final class PatternEditor extends JPanel implements EditorContext {
     public void status(String text) {
         message.setForeground(UIManager.getColor("Label.foreground"));
         message.setText(text);
+        message.setToolTipText(text);
     }
 
     @Override
     public void refuse(String text) {
         message.setForeground(EditorStyle.WARNING);
         message.setText("\u26a0 " + text);
+        // a long line is cut at the pane's edge: the whole of it on hover
+        message.setToolTipText(text);
     }
 
     @Override

@@ -138,8 +138,8 @@ public final class PointTool extends PatternTool {
             o = pc.outline().withVertex(vertex, l[0], l[1]);
         }
         ctx.setPreview(pat.withPiece(piece, pc.withOutline(o)));
-        Optional<String> why = OutlineValidator.problem(o);
-        if (why.isPresent()) ctx.refuse("Invalid shape: " + why.get() + " (releasing here keeps the piece as it was)");
+        Optional<OutlineValidator.Problem> why = OutlineValidator.find(o);
+        if (why.isPresent()) ctx.refuse("Invalid shape: " + PatternDocument.inCm(pc, why.get()) + " (releasing here keeps the piece as it was)");
         else ctx.status(String.format("Area %.1f cm\u00b2, outline %.1f cm", o.area() * 1e4, o.perimeter() * 100));
         ctx.repaint();
     }

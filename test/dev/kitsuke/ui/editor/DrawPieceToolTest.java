@@ -69,7 +69,8 @@ class DrawPieceToolTest {
         double[][] bowtie = {{0, 0.5}, {0.2, 0.8}, {0.2, 0.5}, {0, 0.8}};
         for (double[] p : bowtie) ed.click(t, p[0], p[1]);
         assertThat(t.finish()).isFalse();
-        assertThat(ed.lastRefusal()).startsWith("Piece refused: outline crosses itself");
+        // where the editor's rulers put it (the middle of the bow tie), in their centimetres
+        assertThat(ed.lastRefusal()).isEqualTo("Piece refused: crosses itself at (10.0, 65.0) cm; move or remove points (Backspace)");
         assertThat(ed.current()).isEqualTo(Fixtures.twoRects());
         assertThat(t.pointCount()).isEqualTo(4);
         // Backspace drops the last point; the remaining triangle closes fine

@@ -50,8 +50,9 @@ class PatternDocumentTest {
         List<UndoableEdit> stream = new ArrayList<>();
         doc.addUndoableEditListener(e -> stream.add(e.getEdit()));
         Pattern bowtie = start.withPiece(0, start.pieces().get(0).withOutline(Outline.polygon(0, 0, 0.2, 0.3, 0.2, 0, 0, 0.3)));
+        // the crossing at (0.1, 0.15) in the piece, laid out at (0.1, 0.15): where the editor's rulers show it
         assertThatThrownBy(() -> doc.apply("Move point", bowtie)).isInstanceOf(BadInputException.class)
-                .hasMessage("Move point: piece 'front' outline crosses itself near (0.1000, 0.1500) m");
+                .hasMessage("Move point: piece 'front' outline crosses itself at (20.0, 30.0) cm");
         Pattern flat = start.withPiece(1, start.pieces().get(1).withOutline(Outline.polygon(0, 0, 0.1, 0, 0.2, 0)));
         assertThatThrownBy(() -> doc.apply("Scale", flat)).isInstanceOf(BadInputException.class).hasMessageContaining("piece 'back'");
         assertThat(doc.pattern()).isEqualTo(start);

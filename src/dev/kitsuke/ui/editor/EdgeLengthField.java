@@ -1,0 +1,81 @@
+package dev.kitsuke.ui.editor;
+
+import dev.kitsuke.pattern.PatternMesher;
+import java.awt.event.FocusAdapter;
+import java.awt.event.FocusEvent;
+import java.awt.event.KeyAdapter;
+import java.awt.event.KeyEvent;
+import java.text.NumberFormat;
+import java.text.ParsePosition;
+import java.util.Locale;
+import java.util.function.Consumer;
+import java.util.function.DoubleConsumer;
+import javax.swing.JFormattedTextField;
+import javax.swing.JSpinner;
+import javax.swing.SpinnerNumberModel;
+
+/**
+ * The editor's cloth edge length field, centimetres: a value typed outside the range is not taken (the
+ * field goes back to the value before, as a spinner does), and the refusal says the range.
+ */
+final class EdgeLengthField {
+    /** Shortest edge length the field takes, cm. */
+    static final double MIN_CM = 0.2;
+    /** Longest edge length the field takes, cm. */
+    static final double MAX_CM = 10.0;
+
+    private EdgeLengthField() {
+    }
+
+    /**
+     * @param changed told the new edge length, metres
+     * @param refuse  told why a typed value was not taken, one line
+     * @return the spinner
+     */
+    static JSpinner create(DoubleConsumer changed, Consumer<String> refuse) {
+        JSpinner edge = new JSpinner(new SpinnerNumberModel(PatternMesher.DEFAULT_EDGE_LENGTH * 100, MIN_CM, MAX_CM, 0.1));
+        edge.setEditor(new JSpinner.NumberEditor(edge, "0.0"));
+        edge.setToolTipText(String.format(Locale.ROOT, "<html><b>Mesh edge length</b><br>Target triangle edge length of the cloth mesh, "
+                + "%.1f to %.0f cm (default 1 cm).</html>", MIN_CM, MAX_CM));
+        edge.setMaximumSize(edge.getPreferredSize());
+        edge.addChangeListener(e -> changed.accept(((Number) edge.getValue()).doubleValue() / 100));
+        JFormattedTextField text = ((JSpinner.DefaultEditor) edge.getEditor()).getTextField();
+        // key and focus listeners run before the field's own Enter and focus-lost handling: the text is still as typed
+        Runnable check = () -> {
+            String why = refusal(text.getText(), ((JSpinner.NumberEditor) edge.getEditor()).getFormat(), ((Number) edge.getValue()).doubleValue());
+            if (why != null) refuse.accept(why);
+        };
+        text.addKeyListener(new KeyAdapter() {
+            @Override
+            public void keyPressed(KeyEvent e) {
+                if (e.getKeyCode() == KeyEvent.VK_ENTER) check.run();
+            }
+        });
+        text.addFocusListener(new FocusAdapter() {
+            @Override
+            public void focusLost(FocusEvent e) {
+                if (!e.isTemporary()) check.run();
+            }
+        });
+        return edge;
+    }
+
+    /**
+     * @param typed  what the field holds
+     * @param format the field's number format (the user's decimal separator)
+     * @param kept   the value it goes back to, cm
+     * @return why the typed text is not taken, or null when it is a length in range
+     */
+    static String refusal(String typed, NumberFormat format, double kept) {
+        String t = typed.trim();
+        ParsePosition at = new ParsePosition(0);
+        Number n = format.parse(t, at);
+        double v = n == null || at.getIndex() != t.length() ? Double.NaN : n.doubleValue();
+        if (Double.isNaN(v)) {
+            return String.format(Locale.ROOT, "Edge length must be a number, %.1f to %.0f cm; kept %.1f cm", MIN_CM, MAX_CM, kept);
+        }
+        if (v >= MIN_CM && v <= MAX_CM) return null;
+        // short: the pane is narrow, and the typed value is still in the field beside
+        return String.format(Locale.ROOT, "Edge length must be %.1f to %.0f cm; kept %.1f cm", MIN_CM, MAX_CM, kept);
+    }
+}

@@ -1,0 +1,25 @@
+package dev.kitsuke.ui.editor;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.text.DecimalFormat;
+import java.text.DecimalFormatSymbols;
+import java.util.Locale;
+import org.junit.jupiter.api.Test;
+
+/** A value typed outside the edge length's range is refused with the range, not silently put back. */
+class EdgeLengthFieldTest {
+    private static final DecimalFormat ROOT = new DecimalFormat("0.0", DecimalFormatSymbols.getInstance(Locale.ROOT));
+
+    @Test
+    void outOfRangeOrNotANumberSaysTheRangeAndWhatIsKept() {
+        assertThat(EdgeLengthField.refusal("0.01", ROOT, 1.0)).isEqualTo("Edge length must be 0.2 to 10 cm; kept 1.0 cm");
+        assertThat(EdgeLengthField.refusal("25", ROOT, 2.5)).isEqualTo("Edge length must be 0.2 to 10 cm; kept 2.5 cm");
+        assertThat(EdgeLengthField.refusal("1cm", ROOT, 1.0)).isEqualTo("Edge length must be a number, 0.2 to 10 cm; kept 1.0 cm");
+        assertThat(EdgeLengthField.refusal(" 0.2 ", ROOT, 1.0)).isNull();
+        assertThat(EdgeLengthField.refusal("10", ROOT, 1.0)).isNull();
+        // a comma where the user's numbers have one
+        DecimalFormat german = new DecimalFormat("0.0", DecimalFormatSymbols.getInstance(Locale.GERMANY));
+        assertThat(EdgeLengthField.refusal("0,5", german, 1.0)).isNull();
+    }
+}

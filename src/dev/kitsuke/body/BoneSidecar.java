@@ -1,6 +1,5 @@
 package dev.kitsuke.body;
 
-import com.fasterxml.jackson.core.JsonLocation;
 import com.fasterxml.jackson.core.JsonParser;
 import com.fasterxml.jackson.core.JsonProcessingException;
 import com.fasterxml.jackson.databind.DeserializationFeature;
@@ -12,8 +11,9 @@ import com.fasterxml.jackson.databind.node.ArrayNode;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 import dev.kitsuke.io.AtomicFiles;
 import dev.kitsuke.io.BadInputException;
+import dev.kitsuke.io.FileFaults;
+import dev.kitsuke.io.JsonFaults;
 import java.io.IOException;
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.HashSet;
@@ -56,13 +56,11 @@ final class BoneSidecar {
         String name = file.toString();
         JsonNode root;
         try {
-            root = JSON.readTree(Files.readAllBytes(file));
+            root = JSON.readTree(FileFaults.readAll(file));
         } catch (JsonProcessingException e) {
-            JsonLocation at = e.getLocation();
-            String where = at == null ? name : name + ":" + at.getLineNr() + ":" + at.getColumnNr();
-            throw new BadInputException(where, "not valid JSON (" + e.getOriginalMessage() + ")");
+            throw JsonFaults.of(name, e);
         } catch (IOException e) {
-            throw new BadInputException(name, "cannot read (" + e.getClass().getSimpleName() + ")");
+            throw FileFaults.reading(name, e);
         }
         if (root == null || !root.isObject()) throw new BadInputException(name, "not a JSON object with a \"bones\" array");
         known(name, root, "", FIELDS);

@@ -1,12 +1,11 @@
 package dev.kitsuke.mesh;
 
 import dev.kitsuke.io.BadInputException;
-import java.io.IOException;
+import dev.kitsuke.io.FileFaults;
 import java.nio.ByteBuffer;
 import java.nio.charset.CharacterCodingException;
 import java.nio.charset.CodingErrorAction;
 import java.nio.charset.StandardCharsets;
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.Arrays;
 import java.util.LinkedHashMap;
@@ -47,12 +46,7 @@ public final class ObjReader {
      * @throws BadInputException when the file cannot be read or is not a valid OBJ
      */
     public static ObjFile read(Path file) {
-        byte[] bytes;
-        try {
-            bytes = Files.readAllBytes(file);
-        } catch (IOException e) {
-            throw new BadInputException(file.toString(), "cannot read (" + e.getClass().getSimpleName() + ": " + e.getMessage() + ")");
-        }
+        byte[] bytes = FileFaults.readAll(file);
         return read(bytes, file.toString());
     }
 

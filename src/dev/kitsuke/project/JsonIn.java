@@ -12,6 +12,8 @@ import com.fasterxml.jackson.databind.node.JsonNodeFactory;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 import com.fasterxml.jackson.databind.node.POJONode;
 import dev.kitsuke.io.BadInputException;
+import dev.kitsuke.io.FileFaults;
+import dev.kitsuke.io.JsonFaults;
 import java.io.IOException;
 import java.util.Iterator;
 import java.util.Set;
@@ -46,14 +48,14 @@ final class JsonIn {
             if (p.nextToken() != null) throw at(p.currentLocation(), "more after the end of the document");
             return root;
         } catch (JsonProcessingException e) {
-            throw at(e.getLocation(), "not valid JSON (" + e.getOriginalMessage() + ")");
+            throw JsonFaults.of(file, e);
         } catch (IOException e) {
-            throw new BadInputException(file, "cannot read (" + e.getClass().getSimpleName() + ": " + e.getMessage() + ")");
+            throw FileFaults.reading(file, e);
         }
     }
 
     private BadInputException at(JsonLocation loc, String reason) {
-        return new BadInputException(loc == null ? file : file + ":" + loc.getLineNr() + ":" + loc.getColumnNr(), reason);
+        return new BadInputException(JsonFaults.where(file, loc), reason);
     }
 
     private JsonNode value(JsonParser p, JsonToken t) throws IOException {

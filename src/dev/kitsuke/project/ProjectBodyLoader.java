@@ -3,7 +3,7 @@ package dev.kitsuke.project;
 import dev.kitsuke.body.Body;
 import dev.kitsuke.body.BodyLoader;
 import dev.kitsuke.io.BadInputException;
-import java.io.IOException;
+import dev.kitsuke.io.FileFaults;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -64,12 +64,7 @@ public final class ProjectBodyLoader {
      * @throws BadInputException when the file cannot be read
      */
     public static Body loadFile(BodyRef ref, Path file, List<String> warnings) {
-        byte[] bytes;
-        try {
-            bytes = Files.readAllBytes(file);
-        } catch (IOException e) {
-            throw new BadInputException(file.toString(), "cannot read (" + e.getClass().getSimpleName() + ": " + e.getMessage() + ")");
-        }
+        byte[] bytes = FileFaults.readAll(file);
         if (ref.sha256() != null && !ref.sha256().equals(BodyRef.sha256(bytes))) {
             warnings.add(file + ": not the body file the project was saved with (its content changed); the garment may not fit it");
         }

@@ -5,15 +5,13 @@ import dev.kitsuke.body.Bone;
 import dev.kitsuke.body.BoneSet;
 import dev.kitsuke.cloth.ClothModel;
 import dev.kitsuke.io.BadInputException;
+import dev.kitsuke.io.FileFaults;
 import dev.kitsuke.mesh.LengthUnit;
 import dev.kitsuke.pattern.Pattern;
 import dev.kitsuke.pattern.PatternMesh;
 import dev.kitsuke.wrap.GrowthMode;
 import dev.kitsuke.wrap.StrokeSet;
 import dev.kitsuke.wrap.SurfaceStroke;
-import java.io.IOException;
-import java.nio.file.Files;
-import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.Iterator;
@@ -48,14 +46,7 @@ public final class ProjectReader {
      * @throws BadInputException when the file is missing, unreadable, of a newer version, damaged or inconsistent
      */
     public static Project read(Path file) {
-        byte[] bytes;
-        try {
-            bytes = Files.readAllBytes(file);
-        } catch (NoSuchFileException e) {
-            throw new BadInputException(file.toString(), "no such file");
-        } catch (IOException e) {
-            throw new BadInputException(file.toString(), "cannot read (" + e.getClass().getSimpleName() + ": " + e.getMessage() + ")");
-        }
+        byte[] bytes = FileFaults.readAll(file);
         return read(bytes, file.toString());
     }
 

@@ -1,6 +1,5 @@
 package dev.kitsuke.scenario;
 
-import com.fasterxml.jackson.core.JsonLocation;
 import com.fasterxml.jackson.core.JsonParser;
 import com.fasterxml.jackson.core.JsonProcessingException;
 import com.fasterxml.jackson.databind.DeserializationFeature;
@@ -8,6 +7,8 @@ import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.ObjectMapper;
 import com.fasterxml.jackson.databind.json.JsonMapper;
 import dev.kitsuke.io.BadInputException;
+import dev.kitsuke.io.FileFaults;
+import dev.kitsuke.io.JsonFaults;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -58,22 +59,15 @@ public final class ScenarioReader {
      * @throws BadInputException when the file is missing or is not JSON
      */
     public static JsonNode tree(Path file) {
-        byte[] bytes;
-        try {
-            bytes = Files.readAllBytes(file);
-        } catch (IOException e) {
-            throw new BadInputException(file.toString(), "cannot read (" + e.getClass().getSimpleName() + ")");
-        }
+        byte[] bytes = FileFaults.readAll(file);
         try {
             JsonNode root = JSON.readTree(bytes);
             if (root == null || !root.isObject()) throw new BadInputException(file.toString(), "not a JSON object");
             return root;
         } catch (JsonProcessingException e) {
-            JsonLocation at = e.getLocation();
-            String where = at == null ? file.toString() : file + ":" + at.getLineNr() + ":" + at.getColumnNr();
-            throw new BadInputException(where, "not valid JSON (" + e.getOriginalMessage() + ")");
+            throw JsonFaults.of(file.toString(), e);
         } catch (IOException e) {
-            throw new BadInputException(file.toString(), "cannot read (" + e.getClass().getSimpleName() + ")");
+            throw FileFaults.reading(file.toString(), e);
         }
     }
 

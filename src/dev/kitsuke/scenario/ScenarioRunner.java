@@ -4,6 +4,7 @@ import dev.kitsuke.body.Body;
 import dev.kitsuke.body.BodyLoader;
 import dev.kitsuke.body.BoneSet;
 import dev.kitsuke.io.BadInputException;
+import dev.kitsuke.io.FileFaults;
 import dev.kitsuke.mesh.LengthUnit;
 import dev.kitsuke.mesh.ObjReader;
 import dev.kitsuke.pattern.Pattern;
@@ -14,7 +15,6 @@ import dev.kitsuke.wrap.WrapListener;
 import dev.kitsuke.wrap.WrapRequest;
 import dev.kitsuke.wrap.WrapResult;
 import dev.kitsuke.wrap.Wrapper;
-import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -59,13 +59,7 @@ public final class ScenarioRunner {
         }
         List<String> warnings = new ArrayList<>();
         LengthUnit unit = LengthUnit.parse(s.bodyUnits(), name + ": bodyUnits");
-        if (!Files.isRegularFile(s.body())) throw new BadInputException(s.body().toString(), "no such body file");
-        byte[] bytes;
-        try {
-            bytes = Files.readAllBytes(s.body());
-        } catch (IOException e) {
-            throw new BadInputException(s.body().toString(), "cannot read the body (" + e.getClass().getSimpleName() + ")");
-        }
+        byte[] bytes = FileFaults.readAll(s.body());
         String bodyName = s.body().toString();
         if (unit == LengthUnit.AUTO) {
             unit = LengthUnit.detect(ObjReader.read(bytes, bodyName).mesh());

@@ -130,7 +130,7 @@ class BoneSetTest {
 
     @Test
     void badSidecarsGiveClearMessages(@TempDir Path dir) throws IOException {
-        assertBad(dir, "{\"bones\": [ {\"name\": \"a\", ", "bad.bones.json:1:", "not valid JSON");
+        assertBad(dir, "{\"bones\": [ {\"name\": \"a\", ", "bad.bones.json: line 1, column 13", "the JSON ends before the object that starts there is closed");
         assertBad(dir, "[]", "bad.bones.json", "not a JSON object");
         assertBad(dir, "{\"bone\": []}", "bad.bones.json", "bone: unknown field");
         assertBad(dir, "{\"bones\": [{\"name\": \"a\", \"a\": [0, 1], \"b\": [0, 1, 0], \"radius\": 0.1}]}",
@@ -143,7 +143,7 @@ class BoneSetTest {
                 + " {\"name\": \"a\", \"a\": [0, 1, 0], \"b\": [0, 2, 0], \"radius\": 0.1}]}", "bad.bones.json", "bones[1].name: 'a' appears twice");
         assertBad(dir, "{\"bones\": [{\"a\": [0, 1, 0], \"b\": [0, 2, 0], \"radius\": 0.1}]}", "bad.bones.json", "bones[0].name: missing");
         assertThatThrownBy(() -> BoneSet.load(dir.resolve("missing.bones.json")))
-                .isInstanceOf(BadInputException.class).hasMessageContaining("missing.bones.json: cannot read");
+                .isInstanceOf(BadInputException.class).hasMessageEndingWith("missing.bones.json: no such file");
     }
 
     private static void assertBad(Path dir, String json, String where, String reason) throws IOException {

@@ -205,14 +205,14 @@ class ExportCommandTest {
     void refusesInputsThatAreNotScenarios() throws IOException {
         Path s = scenario();
         assertThat(run("export", dir.resolve("missing.json").toString(), "--glb", dir.resolve("a.glb").toString())).isEqualTo(Main.EXIT_BAD_INPUT);
-        assertThat(err.toString()).hasLineCount(1).contains("missing.json");
+        assertThat(err.toString().strip()).isEqualTo(dir.resolve("missing.json") + ": no such file");
         err.getBuffer().setLength(0);
         assertThat(run("export", dir.resolve("panel.svg").toString(), "--glb", dir.resolve("a.glb").toString())).isEqualTo(Main.EXIT_BAD_INPUT);
         assertThat(err.toString()).hasLineCount(1).contains("panel.svg").contains("not a project (.kitsuke) or a scenario");
         err.getBuffer().setLength(0);
         Path damaged = Files.writeString(dir.resolve("d.kitsuke"), "{\"format\": \"kitsuke\", \"version\": 1, \"bo");
         assertThat(run("export", damaged.toString(), "--glb", dir.resolve("a.glb").toString())).isEqualTo(Main.EXIT_BAD_INPUT);
-        assertThat(err.toString()).hasLineCount(1).contains("d.kitsuke");
+        assertThat(err.toString().strip()).isEqualTo(damaged + ": line 1, column 40: the JSON ends inside a string that is not closed");
         assertThat(Files.exists(dir.resolve("a.glb"))).isFalse();
         assertThat(s).exists();
     }

@@ -69,4 +69,19 @@ class PatternInfoCommandTest {
         assertThat(e2.toString().strip().lines()).hasSize(1);
         assertThat(e2.toString()).startsWith("--edge-length:");
     }
+
+    @Test
+    void truncatedOrMissingFilesAreNamedWithLineColumnAndAPlainReason(@TempDir Path dir) throws Exception {
+        Path trunc = Files.writeString(dir.resolve("trunc.json"), "{\"pattern\": {\"panels\": {\n");
+        assertThat(run("pattern-info", trunc.toString())).isEqualTo(2);
+        assertThat(err.toString()).isEqualTo("trunc.json: line 1, column 24: the JSON ends before the object that starts there is closed\n");
+        assertThat(out.toString()).isEmpty();
+        err.getBuffer().setLength(0);
+        assertThat(run("pattern-info", dir.resolve("nope.json").toString())).isEqualTo(2);
+        assertThat(err.toString().strip()).isEqualTo(dir.resolve("nope.json") + ": no such file");
+        err.getBuffer().setLength(0);
+        assertThat(run("pattern-info", dir.resolve("nope.svg").toString())).isEqualTo(2);
+        assertThat(err.toString().strip()).isEqualTo(dir.resolve("nope.svg") + ": no such file");
+        assertThat(out.toString()).isEmpty();
+    }
 }

@@ -39,7 +39,7 @@ class RenderCommandTest {
                 .isEqualTo(2);
         assertThat(err.toString()).contains("front, back or side");
         assertThat(run("render", "--body", dir.resolve("missing.obj").toString(), "--out", dir.resolve("x.png").toString())).isEqualTo(2);
-        assertThat(err.toString()).contains("missing.obj: cannot read");
+        assertThat(err.toString()).endsWith(dir.resolve("missing.obj") + ": no such file\n");
     }
 
     @Test

@@ -138,7 +138,7 @@ class WrapCommandTest {
 
     @ParameterizedTest(name = "{0}")
     @CsvSource(delimiter = '|', quoteCharacter = '"', value = {
-        "missing body      | MISSING | 'panel' | [[200, 100], [200, 500]] | " + FRONT + " | no such body file",
+        "missing body      | MISSING | 'panel' | [[200, 100], [200, 500]] | " + FRONT + " | missing.obj: no such file",
         "malformed OBJ     | BAD     | 'panel' | [[200, 100], [200, 500]] | " + FRONT + " | coordinate is nan",
         "unknown piece     | BODY    | 'sleeve' | [[200, 100], [200, 500]] | " + FRONT + " | strokes[0].piece: no piece named 'sleeve' (pieces: 0 'panel')",
         "index out of range | BODY   | 3       | [[200, 100], [200, 500]] | " + FRONT + " | piece index 3 is out of range",
@@ -183,6 +183,19 @@ class WrapCommandTest {
             else System.setProperty("kitsuke.gl", before);
         }
         assertThat(err.toString().strip()).startsWith("kitsuke wrap: no OpenGL for --png: ").doesNotContain("\n");
+        assertThat(o).doesNotExist();
+    }
+
+    @Test
+    void aTruncatedOrMissingScenarioIsNamedPlainly() throws IOException {
+        Path s = Files.writeString(dir.resolve("trunc.json"), "{\"body\": \"" + BODY + "\", \"strokes\": [ {\"piece\": 0,\n");
+        Path o = dir.resolve("o");
+        assertThat(run("wrap", s.toString(), "--out", o.toString())).isEqualTo(2);
+        assertThat(err.toString().strip()).isEqualTo(s + ": line 1, column " + (BODY.toString().length() + 27)
+                + ": the JSON ends before the object that starts there is closed");
+        err.getBuffer().setLength(0);
+        assertThat(run("wrap", dir.resolve("nope.json").toString(), "--out", o.toString())).isEqualTo(2);
+        assertThat(err.toString().strip()).isEqualTo(dir.resolve("nope.json") + ": no such file");
         assertThat(o).doesNotExist();
     }
 

@@ -62,7 +62,7 @@ class ObjReaderTest {
     @Test
     void aMissingFileIsNamed(@org.junit.jupiter.api.io.TempDir Path dir) {
         Path f = dir.resolve("none.obj");
-        assertThatThrownBy(() -> ObjReader.read(f)).isInstanceOf(BadInputException.class).hasMessageStartingWith(f + ": cannot read");
+        assertThatThrownBy(() -> ObjReader.read(f)).isInstanceOf(BadInputException.class).hasMessage(f + ": no such file");
     }
 
     @Test

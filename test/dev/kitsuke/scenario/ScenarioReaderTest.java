@@ -68,13 +68,13 @@ class ScenarioReaderTest {
         Path f = write("{\n  \"body\": \"b.obj\",\n  \"pattern\": }\n");
         assertThatThrownBy(() -> ScenarioReader.read(f))
                 .isInstanceOf(BadInputException.class)
-                .hasMessageStartingWith(f + ":3:")
-                .hasMessageContaining("not valid JSON");
+                .hasMessageStartingWith(f + ": line 3, column 14: not valid JSON: unexpected character ('}')")
+                .message().doesNotContain("Source").doesNotContain("\n");
     }
 
     @Test
     void missingFileIsReportedByName() {
         Path f = dir.resolve("nope.json");
-        assertThatThrownBy(() -> ScenarioReader.read(f)).isInstanceOf(BadInputException.class).hasMessageStartingWith(f + ": cannot read");
+        assertThatThrownBy(() -> ScenarioReader.read(f)).isInstanceOf(BadInputException.class).hasMessage(f + ": no such file");
     }
 }

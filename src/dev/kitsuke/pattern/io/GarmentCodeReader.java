@@ -4,6 +4,8 @@ import com.fasterxml.jackson.core.JsonProcessingException;
 import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.ObjectMapper;
 import dev.kitsuke.io.BadInputException;
+import dev.kitsuke.io.FileFaults;
+import dev.kitsuke.io.JsonFaults;
 import dev.kitsuke.pattern.Edge;
 import dev.kitsuke.pattern.Outline;
 import dev.kitsuke.pattern.OutlineValidator;
@@ -12,7 +14,6 @@ import dev.kitsuke.pattern.Piece;
 import dev.kitsuke.pattern.Placement3D;
 import dev.kitsuke.pattern.Seam;
 import java.io.IOException;
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.Arrays;
@@ -78,12 +79,7 @@ public final class GarmentCodeReader {
      * @throws BadInputException when the file cannot be read or used
      */
     public static ImportedPattern readImported(Path path) {
-        byte[] bytes;
-        try {
-            bytes = Files.readAllBytes(path);
-        } catch (IOException e) {
-            throw new BadInputException(path.toString(), "cannot read (" + e.getClass().getSimpleName() + ")");
-        }
+        byte[] bytes = FileFaults.readAll(path);
         return readImported(bytes, path.getFileName().toString());
     }
 
@@ -108,10 +104,9 @@ public final class GarmentCodeReader {
         try {
             root = JSON.readTree(bytes);
         } catch (JsonProcessingException e) {
-            long line = e.getLocation() == null ? 0 : e.getLocation().getLineNr();
-            throw new BadInputException(name + (line > 0 ? ":" + line : ""), "not valid JSON (" + e.getOriginalMessage() + ")");
+            throw JsonFaults.of(name, e);
         } catch (IOException e) {
-            throw new BadInputException(name, "cannot read (" + e.getClass().getSimpleName() + ")");
+            throw FileFaults.reading(name, e);
         }
         return new GarmentCodeReader(name).pattern(root);
     }

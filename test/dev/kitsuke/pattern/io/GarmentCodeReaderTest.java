@@ -153,7 +153,9 @@ class GarmentCodeReaderTest {
 
     @Test
     void badSpecificationsNameTheElementAndTheReason() {
-        assertThatThrownBy(() -> gc("{'pattern': ")).isInstanceOf(BadInputException.class).hasMessageStartingWith("s.json:1: not valid JSON");
+        assertThatThrownBy(() -> gc("{'pattern': ")).isInstanceOf(BadInputException.class).hasMessage("s.json: line 1, column 1: the JSON ends before the object that starts there is closed");
+        assertThatThrownBy(() -> gc("{'pattern': {'panels': {'a': 1,, }}}")).isInstanceOf(BadInputException.class)
+                .hasMessage("s.json: line 1, column 32: not valid JSON: unexpected character (','): was expecting double-quote to start field name");
         assertThatThrownBy(() -> gc("[1]")).hasMessage("s.json: top level is not a JSON object");
         assertThatThrownBy(() -> gc("{'pattern': {'panels': {}}}")).hasMessage("s.json: pattern.panels: missing or empty");
         assertThatThrownBy(() -> gc("{'pattern': {'panels': {" + panel("a", ", 'curvature': {'type': 'bspline', 'params': []}", 0) + "}}}"))

@@ -1,0 +1,41 @@
+package dev.kitsuke.io;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import com.fasterxml.jackson.core.JsonProcessingException;
+import com.fasterxml.jackson.databind.ObjectMapper;
+import org.junit.jupiter.api.Test;
+
+/** Jackson's failures as one line in words, with the file, line and column. */
+class JsonFaultsTest {
+    private static String message(String json) {
+        try {
+            new ObjectMapper().readTree(json);
+        } catch (JsonProcessingException e) {
+            return JsonFaults.of("f.json", e).getMessage();
+        }
+        throw new AssertionError("valid JSON: " + json);
+    }
+
+    @Test
+    void truncatedObjectIsPlacedWhereItStarts() {
+        assertThat(message("{\"pattern\": {\"panels\": {\n"))
+                .isEqualTo("f.json: line 1, column 24: the JSON ends before the object that starts there is closed");
+        assertThat(message("{\"a\": [1,\n 2")).isEqualTo("f.json: line 1, column 7: the JSON ends before the array that starts there is closed");
+    }
+
+    @Test
+    void otherFaultsKeepJacksonsReasonWithoutItsInternals() {
+        String m = message("{\"a\": 1,, }");
+        assertThat(m).startsWith("f.json: line 1, column 9: not valid JSON: unexpected character (',')")
+                .doesNotContain("Source").doesNotContain("code 44").doesNotContain("\n");
+        assertThat(message("{\"a\": \"abc")).isEqualTo("f.json: line 1, column 11: the JSON ends inside a string that is not closed");
+    }
+
+    @Test
+    void nestedLocationsAreRemovedFromAnyMessage() {
+        assertThat(JsonFaults.plain("Unexpected end-of-input: expected close marker for Object (start marker at [Source: REDACTED "
+                + "(`StreamReadFeature.INCLUDE_SOURCE_IN_LOCATION` disabled); line: 1, column: 24])"))
+                .isEqualTo("not valid JSON: unexpected end-of-input: expected close marker for Object");
+    }
+}

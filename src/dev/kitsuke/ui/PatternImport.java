@@ -89,7 +89,7 @@ final class PatternImport {
     static String importedLine(Path f, Pattern p) {
         int n = p.pieces().size(), seams = p.seams().size();
         String pieces = n + (n == 1 ? " piece, " : " pieces, ");
-        // SVG holds no seams: without them each piece would dress on its own
+        // a FreeSewing SVG holds no seams: without them each piece would dress on its own
         String sewn = seams == 0 ? "no seams: sew them (W), then" : seams + (seams == 1 ? " seam:" : " seams:");
         int k = p.strokes().size();
         String strokes = k == 0 ? " draw strokes (K) on the pattern and the body"

@@ -23,6 +23,11 @@ public final class StrokeCheck {
     public static final double MAX_OFF_PIECE = 0.005;
     /** Largest ratio of the two lengths of a stroke pair. */
     public static final double MAX_LENGTH_RATIO = 2.0;
+    /**
+     * A stroke runs up or down when the vertical part of the line from its first point to its last is at
+     * least this fraction of that line's length (within 45 degrees of vertical).
+     */
+    public static final double VERTICAL = 0.7071;
 
     private static final GeometryFactory GEOMETRY = new GeometryFactory();
 
@@ -75,8 +80,31 @@ public final class StrokeCheck {
                         "the body stroke (%.1f cm) and the pattern stroke (%.1f cm) differ %.1f times in length (at most %.0f)",
                         l3 * 100, l2 * 100, ratio, MAX_LENGTH_RATIO));
             }
+            upsideDown(name, s, piece, bodyStrokes.get(k));
         }
         reachable(pattern);
+    }
+
+    /**
+     * Refuses a pair drawn in opposite directions, one running down and the other up: the piece would go on
+     * upside down (the pattern's up, as the editor shows the piece, and the body's +Y). A pair that does not
+     * clearly run up or down on both sides (a stroke around the body, or along an arm held out) is not
+     * checked.
+     */
+    private static void upsideDown(String name, Stroke2D s, Piece piece, BodyStroke body) {
+        int last = s.pointCount() - 1;
+        double dx = s.x(last) - s.x(0), dy = s.y(last) - s.y(0);
+        // as the editor shows it: the piece's layout turns its frame
+        double c = Math.cos(piece.rotation()), sn = Math.sin(piece.rotation());
+        double up = sn * dx + c * dy, len = Math.hypot(dx, dy);
+        float[] b = body.samples();
+        int n = b.length / 3 - 1;
+        double bx = b[3 * n] - b[0], by = b[3 * n + 1] - b[1], bz = b[3 * n + 2] - b[2];
+        double bodyLen = Math.sqrt(bx * bx + by * by + bz * bz);
+        if (!(Math.abs(up) >= VERTICAL * len && Math.abs(by) >= VERTICAL * bodyLen) || up * by > 0) return;
+        throw new BadInputException(name, String.format(Locale.ROOT,
+                "runs %s on piece '%s' but %s the body, which would put the piece on upside down: draw one of them the other way",
+                up < 0 ? "down" : "up", piece.name(), by < 0 ? "down" : "up"));
     }
 
     /** Every piece must have a stroke or a seam path to a piece that has one. */

@@ -22,6 +22,7 @@ import dev.kitsuke.project.Project;
 import dev.kitsuke.project.ProjectWriter;
 import dev.kitsuke.project.Settings;
 import dev.kitsuke.wrap.StrokeSet;
+import dev.kitsuke.wrap.WrapRequest;
 import java.io.IOException;
 import java.io.InputStream;
 import java.io.PrintWriter;
@@ -88,37 +89,34 @@ class SharedScenariosTest {
 
     @Test
     void defaultScene() throws IOException {
-        // the default T-shirt as an SVG file (SVG keeps no seams: each piece carries its own stroke)
+        // the default T-shirt, sewn, as a project file, wrapped as the window wraps it
         DefaultScene scene = DefaultScene.create();
-        Path svg = REPO.resolve("target/scenarios/default-tshirt.svg");
-        SvgPatternWriter.write(scene.pattern(), svg);
-        ImportedPattern read = PatternFiles.readImported(svg, true);
+        Path project = REPO.resolve("target/scenarios/default-tshirt" + Project.EXTENSION);
+        Files.createDirectories(project.getParent());
+        ProjectWriter.write(new Project(BodyRef.defaultBody(), scene.pattern(), StrokeSet.EMPTY, null, null, null, Settings.defaults()), project);
+        ImportedPattern read = PatternFiles.readImported(project, true);
+        assertThat(read.pattern()).isEqualTo(scene.pattern());
         ObjectNode root = JSON.createObjectNode();
         root.put("body", REPO.resolve(DefaultScene.BODY).toString());
-        root.put("pattern", svg.toString());
-        root.put("edgeLength", 0.02);
+        root.put("pattern", project.toString());
+        root.put("edgeLength", Settings.defaults().edgeLength());
         ArrayNode strokes = root.putArray("strokes");
-        Pattern p = scene.pattern();
         double[] xy = new double[2];
-        for (Stroke2D s : p.strokes()) {
-            Piece orig = p.pieces().get(s.piece());
-            Piece back = read.pattern().pieces().get(s.piece());
-            assertThat(back.name()).isEqualTo(orig.name());
-            // the reader centres a plain SVG piece's frame on its box: same outline, moved
-            double dx = back.outline().vertexX(0) - orig.outline().vertexX(0), dy = back.outline().vertexY(0) - orig.outline().vertexY(0);
+        for (Stroke2D s : scene.pattern().strokes()) {
             ObjectNode st = strokes.addObject();
-            st.put("piece", orig.name());
+            st.put("piece", scene.pattern().pieces().get(s.piece()).name());
             ArrayNode pat = st.putArray("pattern");
             for (int i = 0; i < s.pointCount(); i++) {
-                read.toFile(s.piece(), s.x(i) + dx, s.y(i) + dy, xy);
+                read.toFile(s.piece(), s.x(i), s.y(i), xy);
                 pat.addArray().add(xy[0]).add(xy[1]);
             }
             ArrayNode body = st.putArray("body");
             float[] b = scene.bodyStrokes().get(s.order() - 1);
             for (int i = 0; i < b.length; i += 3) body.addArray().add(b[i]).add(b[i + 1]).add(b[i + 2]);
         }
-        root.put("relaxIterations", 100);
-        check("default-scene", keep("default-scene", JSON.writerWithDefaultPrettyPrinter().writeValueAsString(root)));
+        root.put("relaxIterations", WrapRequest.DEFAULT_RELAX_ITERATIONS);
+        JsonNode m = check("default-scene", keep("default-scene", JSON.writerWithDefaultPrettyPrinter().writeValueAsString(root)));
+        assertThat(m.get("clothVertices").asInt()).isEqualTo(PatternMesher.mesh(scene.pattern(), Settings.defaults().edgeLength()).vertexCount());
     }
 
     /**

@@ -69,11 +69,12 @@ class PatternImportGuiTest {
 
         await(Edt.call(() -> frame.projects().importPattern(svg)));
         Pattern imported = Edt.call(() -> frame.editor().document().pattern());
-        // SVG keeps no seams (the written seam lines are drawings), and the status bar says what that means
+        // an SVG written by Kitsuke keeps the seams and strokes, and the status bar says what is left to do
         assertThat(imported.pieces()).hasSameSizeAs(before.pieces());
         assertThat(before.seams()).hasSize(10);
-        assertThat(imported.seams()).isEmpty();
-        assertThat(Edt.call(() -> frame.status().message())).isEqualTo("Imported shirt.svg: 4 pieces, no seams: sew them (W), then draw strokes (K) on the pattern and the body");
+        assertThat(imported.seams()).hasSize(10);
+        assertThat(imported.strokes()).hasSize(4);
+        assertThat(Edt.call(() -> frame.status().message())).isEqualTo("Imported shirt.svg: 4 pieces, 10 seams: draw the partners of its 4 pattern strokes on the body (K)");
         assertThat(Edt.call(() -> frame.dressing().scene().garment())).isNull();
         assertThat(Edt.call(() -> frame.dressing().scene().strokes().size())).isZero();
         assertThat(Edt.call(frame::getTitle)).endsWith(ProjectActions.DIRTY_MARK);

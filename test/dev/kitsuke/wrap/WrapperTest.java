@@ -11,6 +11,7 @@ import dev.kitsuke.io.BadInputException;
 import dev.kitsuke.pattern.DefaultScene;
 import dev.kitsuke.pattern.Pattern;
 import dev.kitsuke.pattern.PatternMesh;
+import dev.kitsuke.pattern.Piece;
 import dev.kitsuke.pattern.Stroke2D;
 import java.util.ArrayList;
 import java.util.List;
@@ -168,5 +169,23 @@ class WrapperTest {
         assertThatThrownBy(() -> Wrapper.wrap(request(p, scene.bodyStrokes().subList(0, 2)), WrapListener.NONE))
                 .isInstanceOf(BadInputException.class)
                 .hasMessageStartingWith("piece 'left sleeve': has no stroke and no seam path");
+    }
+
+    @Test
+    void aPairDrawnInOppositeDirectionsUpAndDownIsRefused() {
+        List<float[]> strokes = new ArrayList<>(scene.bodyStrokes());
+        float[] down = strokes.get(0), up = new float[down.length];
+        for (int i = 0; i < down.length; i += 3) System.arraycopy(down, down.length - 3 - i, up, i, 3);
+        strokes.set(0, up);
+        assertThatThrownBy(() -> Wrapper.wrap(request(scene.pattern(), strokes), WrapListener.NONE))
+                .isInstanceOf(BadInputException.class)
+                .hasMessage("stroke 1: runs down on piece 'front' but up the body, which would put the piece on upside down: "
+                        + "draw one of them the other way");
+        // turned upside down in the editor's layout, the piece shows its stroke running up: the pair agrees
+        List<Piece> turned = new ArrayList<>(scene.pattern().pieces());
+        Piece front = turned.get(0);
+        turned.set(0, front.withLayout(front.tx(), front.ty(), Math.PI));
+        Pattern p = new Pattern(turned, scene.pattern().seams(), scene.pattern().strokes());
+        assertThat(Wrapper.wrap(request(p, strokes), WrapListener.NONE).quality().nanVertices()).isZero();
     }
 }

@@ -64,9 +64,13 @@ public final class GalleryFigure implements Figure {
             m.put(g.name() + "StrainMax", q.edgeStrainMax());
             m.put(g.name() + "StrainMean", q.edgeStrainMean());
             m.put(g.name() + "MeetsQualityBars", q.meetsBars());
-            asPaper &= q.nanVertices() == 0 && r.millis() <= 3000;
-            text.append(String.format(Locale.ROOT, "%s: %d triangles in %.2f s, %d penetrating, %d crossing, %d flipped, strain max %.0f %% "
-                            + "mean %.1f %%%s. ", g.name(), r.model().triangleCount(), r.millis() / 1000.0, q.penetratingVertices(),
+            long cpu = lab.cpuMillis(g.name());
+            m.put(g.name() + "WrapCpuMillis", cpu);
+            // the processor time: the wall-clock time grows with whatever else the machine runs
+            asPaper &= q.nanVertices() == 0 && cpu <= LinesFigure.PAPER_MILLIS;
+            text.append(String.format(Locale.ROOT, "%s: %d triangles in %.2f s (%.2f s of processor time), %d penetrating, %d crossing, "
+                            + "%d flipped, strain max %.0f %% mean %.1f %%%s. ", g.name(), r.model().triangleCount(), r.millis() / 1000.0,
+                    cpu / 1000.0, q.penetratingVertices(),
                     q.crossingEdges(), q.flippedTriangles(), 100 * q.edgeStrainMax(), 100 * q.edgeStrainMean(),
                     q.meetsBars() ? " (meets the quality bars)" : ""));
             if (lab.draws()) {

@@ -12,6 +12,8 @@ import dev.kitsuke.wrap.WrapRequest;
 import dev.kitsuke.wrap.WrapResult;
 import dev.kitsuke.wrap.Wrapper;
 import java.awt.image.BufferedImage;
+import java.lang.management.ManagementFactory;
+import java.lang.management.ThreadMXBean;
 import java.util.ArrayList;
 import java.util.HashMap;
 import java.util.List;
@@ -31,6 +33,8 @@ public final class Lab {
     private final BoneSet bones;
     private final Pictures pictures;
     private final Map<String, WrapResult> wraps;
+    /** Processor time of each wrap in {@link #wraps}, milliseconds. */
+    private final Map<String, Long> cpuMillis;
 
     /**
      * @param settings how finely to compute
@@ -42,6 +46,7 @@ public final class Lab {
         body = BodyLoader.loadDefault(new ArrayList<>());
         bones = BoneSet.fit(body);
         wraps = new HashMap<>();
+        cpuMillis = new HashMap<>();
     }
 
     private Lab(Lab other, Pictures pictures) {
@@ -49,6 +54,7 @@ public final class Lab {
         body = other.body;
         bones = other.bones;
         wraps = other.wraps;
+        cpuMillis = other.cpuMillis;
         this.pictures = pictures;
     }
 
@@ -114,10 +120,25 @@ public final class Lab {
     public WrapResult wrap(String name, WrapRequest request) {
         WrapResult r = wraps.get(name);
         if (r == null) {
+            ThreadMXBean threads = ManagementFactory.getThreadMXBean();
+            long cpu = threads.getCurrentThreadCpuTime();
             r = Wrapper.wrap(request, WrapListener.NONE);
             wraps.put(name, r);
+            if (cpu >= 0) cpuMillis.put(name, (threads.getCurrentThreadCpuTime() - cpu) / 1_000_000);
         }
         return r;
+    }
+
+    /**
+     * The processor time of a wrap made by {@link #wrap} (the wrap runs on one thread): unlike its wall-clock
+     * time it does not grow when other work shares the machine, so a verdict on the paper's seconds can use it.
+     *
+     * @param name the wrap's name
+     * @return milliseconds, or the wrap's wall-clock time where the JVM cannot measure a thread's time
+     */
+    public long cpuMillis(String name) {
+        Long ms = cpuMillis.get(name);
+        return ms != null ? ms : wraps.get(name).millis();
     }
 
     /**

@@ -26,6 +26,8 @@ import java.util.Map;
 public final class LinesFigure implements Figure {
     /** Farthest the cloth under a stroke may lie from its body stroke to count as following it, metres. */
     public static final double FOLLOWS = 0.04;
+    /** The paper's wrap time, at most: "about 2–3 s" (milliseconds of processor time). */
+    public static final long PAPER_MILLIS = 3000;
 
     @Override
     public int[] numbers() {
@@ -52,6 +54,8 @@ public final class LinesFigure implements Figure {
         m.put("edgeLength", lab.settings().edgeLength());
         m.put("triangles", r.model().triangleCount());
         m.put("wrapMillis", r.millis());
+        long cpu = lab.cpuMillis("tshirt");
+        m.put("wrapCpuMillis", cpu);
         double worst = 0;
         List<Double> each = new ArrayList<>();
         for (int k = 0; k < p.strokes().size(); k++) {
@@ -69,12 +73,13 @@ public final class LinesFigure implements Figure {
         m.put("strainMax", q.edgeStrainMax());
         m.put("strainMean", q.edgeStrainMean());
         boolean follows = worst <= FOLLOWS;
-        boolean asPaper = follows && r.millis() <= 3000;
+        // the processor time: the wall-clock time grows with whatever else the machine runs
+        boolean asPaper = follows && cpu <= PAPER_MILLIS;
         String finding = String.format(Locale.ROOT,
-                "%d stroke pairs, %d triangles, wrapped in %.2f s. The cloth under each pattern stroke lies %s cm from its body "
+                "%d stroke pairs, %d triangles, wrapped in %.2f s (%.2f s of processor time). The cloth under each pattern stroke lies %s cm from its body "
                         + "stroke (the garment stands 1.5 cm off the body). %d penetrating vertices, %d crossing edges, %d flipped "
                         + "triangles, strain max %.1f %% mean %.1f %%. %s",
-                p.strokes().size(), r.model().triangleCount(), r.millis() / 1000.0, centimetres(each), q.penetratingVertices(),
+                p.strokes().size(), r.model().triangleCount(), r.millis() / 1000.0, cpu / 1000.0, centimetres(each), q.penetratingVertices(),
                 q.crossingEdges(), q.flippedTriangles(), 100 * q.edgeStrainMax(), 100 * q.edgeStrainMean(),
                 asPaper ? "As the paper says." : follows ? "The garment follows the strokes, but the wrap took longer than the paper's 2–3 s."
                         : "The garment does not follow every stroke.");

@@ -49,9 +49,10 @@ public final class ScreenFigure implements Figure {
         m.put("seams", p.seams().size());
         m.put("strokes", p.strokes().size());
         String finding = String.format(Locale.ROOT,
-                "Left, the 3D view: the default body in the wrapped T-shirt with its %d body strokes; right, the pattern editor "
+                "%sLeft, the 3D view: the default body in the wrapped T-shirt with its %d body strokes; right, the pattern editor "
                         + "with the T-shirt's %d pieces, %d seams and %d numbered strokes.",
-                scene.bodyStrokes().size(), p.pieces().size(), p.seams().size(), p.strokes().size());
+                lab.draws() ? "" : "Not drawn (no pictures); the picture would show this. ", scene.bodyStrokes().size(),
+                p.pieces().size(), p.seams().size(), p.strokes().size());
         List<String> pictures = new ArrayList<>();
         if (lab.draws()) {
             WrapResult r = lab.tshirt();

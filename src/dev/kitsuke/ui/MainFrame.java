@@ -16,6 +16,8 @@ import dev.kitsuke.ui.editor.PatternEditor;
 import dev.kitsuke.ui.undo.EditHistory;
 import dev.kitsuke.ui.undo.StateEdit;
 import dev.kitsuke.ui.view3d.View3DPanel;
+import dev.kitsuke.wrap.StrokeSet;
+import dev.kitsuke.wrap.SurfaceStroke.Surface;
 import java.awt.BorderLayout;
 import java.awt.Dimension;
 import java.awt.event.ActionEvent;
@@ -337,6 +339,7 @@ public final class MainFrame extends JFrame {
         List<String> warnings = new ArrayList<>();
         DressingPane.Scene before = dressing.scene();
         Garment[] moved = new Garment[1];
+        StrokeSet[] strokes = new StrokeSet[1];
         SwingWorker<Body, Void> worker = new SwingWorker<>() {
             @Override
             protected Body doInBackground() {
@@ -345,6 +348,8 @@ public final class MainFrame extends JFrame {
                     javax.swing.SwingUtilities.invokeLater(() -> status.show("Moving the garment onto " + file.getFileName() + "\u2026"));
                     moved[0] = GarmentMove.onto(before.garment(), before.body(), b, bonesOf(file, b));
                 }
+                // the strokes say where the garment goes: they come along as it does, so Wrap works at once
+                strokes[0] = GarmentMove.strokesOnto(before.strokes(), before.body(), b, moved[0] != null);
                 return b;
             }
 
@@ -352,17 +357,13 @@ public final class MainFrame extends JFrame {
             protected void done() {
                 try {
                     Body loaded = get();
-                    status.show("Opened " + file);
                     Opened from = new Opened(bodyName, dressing.scene());
                     bodyFile = file;
                     showBody(loaded, file.getFileName().toString(), warnings);
                     setBonesShown(bonesShown);
-                    // strokes drawn on the old body do not lie on the new one
                     dressing.setBody(loaded, file, List.of());
-                    if (moved[0] != null) {
-                        dressing.show(new DressingPane.Scene(loaded, file, moved[0], dressing.strokes()));
-                        status.show("Opened " + file + "; the garment moved onto it");
-                    }
+                    dressing.show(new DressingPane.Scene(loaded, file, moved[0], strokes[0]));
+                    status.show(GarmentMove.opened(file, moved[0] != null, strokes[0].count(Surface.BODY), warnings));
                     history.addEdit(new StateEdit<>("Open body " + file.getFileName(), from, new Opened(bodyName, dressing.scene()), MainFrame.this::show));
                 } catch (ExecutionException e) {
                     Throwable cause = e.getCause();

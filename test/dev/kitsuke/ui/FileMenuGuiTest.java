@@ -110,6 +110,11 @@ class FileMenuGuiTest {
         float top0 = maxY(before.positions()), top1 = maxY(now.garment().positions());
         assertThat(top1 / top0).isBetween(1.07f, 1.13f);
         assertThat(now.garment().quality().nanVertices()).isZero();
+        // the body strokes come along too, so the next Wrap pairs them with the pattern's
+        assertThat(now.strokes().count(dev.kitsuke.wrap.SurfaceStroke.Surface.BODY)).isEqualTo(4);
+        // and a body the user opens is told about (its inner shells)
+        assertThat(Edt.call(() -> frame.status().message())).startsWith("Opened " + tall + "; the garment and the 4 body strokes moved onto it (")
+                .contains("3 closed and 0 open shells");
         // one step undoes the open: the old body and its garment again
         Edt.call(() -> {
             frame.history().undoStep();

@@ -7,6 +7,7 @@ import dev.kitsuke.body.BodyLoader;
 import dev.kitsuke.pattern.DefaultScene;
 import dev.kitsuke.pattern.Pattern;
 import dev.kitsuke.wrap.StrokeSet;
+import dev.kitsuke.wrap.SurfaceStroke.Surface;
 import java.awt.Component;
 import java.awt.GraphicsEnvironment;
 import java.awt.event.InputEvent;
@@ -99,13 +100,16 @@ class UndoGuiTest {
         // the worker's done() runs on the event thread after get() returns
         for (int i = 0; i < 100 && Edt.call(frame::body) != opened; i++) Thread.sleep(50);
         assertThat(Edt.call(frame::body)).isSameAs(opened);
-        assertThat(Edt.call(() -> frame.dressing().strokes())).isEqualTo(StrokeSet.EMPTY);
+        // the body strokes come along onto the new body, numbers kept
+        StrokeSet carried = Edt.call(() -> frame.dressing().strokes());
+        assertThat(carried.sorted(Surface.BODY).stream().map(s -> s.order()).toList())
+                .isEqualTo(strokes.sorted(Surface.BODY).stream().map(s -> s.order()).toList()).isNotEmpty();
         String name = "Open body " + obj.getFileName();
         assertThat(Edt.call(frame.history()::undoStep)).isEqualTo("Undo " + name);
         assertThat(Edt.call(frame::body)).isSameAs(before);
         assertThat(Edt.call(() -> frame.dressing().strokes())).isEqualTo(strokes);
         assertThat(Edt.call(frame.history()::redoStep)).isEqualTo("Redo " + name);
         assertThat(Edt.call(frame::body)).isSameAs(opened);
-        assertThat(Edt.call(() -> frame.dressing().strokes())).isEqualTo(StrokeSet.EMPTY);
+        assertThat(Edt.call(() -> frame.dressing().strokes())).isEqualTo(carried);
     }
 }

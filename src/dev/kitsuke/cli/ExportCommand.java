@@ -8,6 +8,7 @@ import dev.kitsuke.export.GltfExporter;
 import dev.kitsuke.export.ImageSize;
 import dev.kitsuke.export.ObjExporter;
 import dev.kitsuke.io.BadInputException;
+import dev.kitsuke.io.FileFaults;
 import dev.kitsuke.mesh.LengthUnit;
 import dev.kitsuke.mesh.ObjFile;
 import dev.kitsuke.mesh.ObjReader;
@@ -29,7 +30,7 @@ import dev.kitsuke.scenario.ScenarioRunner;
 import dev.kitsuke.scenario.StepRunner;
 import dev.kitsuke.wrap.WrapListener;
 import dev.kitsuke.wrap.WrapResult;
-import java.io.IOException;
+import java.awt.image.BufferedImage;
 import java.io.PrintWriter;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Path;
@@ -80,7 +81,7 @@ public final class ExportCommand implements Callable<Integer> {
     CommandSpec spec;
 
     @Override
-    public Integer call() throws IOException {
+    public Integer call() {
         if (obj == null && glb == null && png == null && svg == null) {
             throw new BadInputException("export", "nothing to write: give --obj, --glb, --png or --svg");
         }
@@ -88,6 +89,9 @@ public final class ExportCommand implements Callable<Integer> {
         if (glb != null) ExportTarget.check(glb, ".glb", "--glb");
         if (png != null) ExportTarget.check(png, ".png", "--png");
         if (svg != null) ExportTarget.check(svg, ".svg", "--svg");
+        for (Path target : new Path[] {obj, glb, png, svg}) {
+            if (target != null) FileFaults.checkWritable(target);
+        }
         ImageSize pixels = ImageSize.parse(size, "--size");
         PrintWriter err = spec.commandLine().getErr();
         Renderer renderer = null;
@@ -113,12 +117,12 @@ public final class ExportCommand implements Callable<Integer> {
             }
             if (obj != null) {
                 if (scene.garment() == null) throw new BadInputException("--obj", "there is no garment to export");
-                Path mtl = ObjExporter.write(scene.garment(), obj, scene.bodyUnit());
-                out.println(String.format(Locale.ROOT, "%s (+ %s): %d vertices, %d triangles", obj, mtl.getFileName(),
+                FileFaults.write(obj, () -> ObjExporter.write(scene.garment(), obj, scene.bodyUnit()));
+                out.println(String.format(Locale.ROOT, "%s (+ %s): %d vertices, %d triangles", obj, ObjExporter.mtlFor(obj).getFileName(),
                         scene.garment().vertexCount(), scene.garment().triangleCount()));
             }
             if (glb != null) {
-                GltfExporter.write(scene.body(), scene.garment(), glb);
+                FileFaults.write(glb, () -> GltfExporter.write(scene.body(), scene.garment(), glb));
                 out.println(glb + ": body" + (scene.garment() != null ? " and garment" : ""));
             }
             if (r != null) {
@@ -132,15 +136,14 @@ public final class ExportCommand implements Callable<Integer> {
                 } else {
                     camera.preset(view == null ? ViewPreset.FRONT : view);
                 }
-                PngCapture.write(r.renderImage(camera, pixels.width(), pixels.height()), png);
+                BufferedImage image = r.renderImage(camera, pixels.width(), pixels.height());
+                FileFaults.write(png, () -> PngCapture.write(image, png));
                 out.println(png + ": " + pixels + ", " + (saved ? "the saved view" : (view == null ? ViewPreset.FRONT : view).name().toLowerCase(Locale.ROOT)));
             }
             if (svg != null) {
-                SvgPatternWriter.write(scene.pattern(), svg);
+                FileFaults.write(svg, () -> SvgPatternWriter.write(scene.pattern(), svg));
                 out.println(svg + ": " + scene.pattern().pieces().size() + " pieces");
             }
-        } catch (IOException e) {
-            throw new BadInputException("export", "cannot write (" + e.getClass().getSimpleName() + ": " + e.getMessage() + ")");
         }
         return 0;
     }

@@ -2,7 +2,9 @@ package dev.kitsuke.cli;
 
 import dev.kitsuke.body.Body;
 import dev.kitsuke.body.BodyLoader;
+import dev.kitsuke.export.ExportTarget;
 import dev.kitsuke.io.BadInputException;
+import dev.kitsuke.io.FileFaults;
 import dev.kitsuke.mesh.LengthUnit;
 import dev.kitsuke.mesh.TriMesh;
 import dev.kitsuke.render.Camera;
@@ -11,7 +13,6 @@ import dev.kitsuke.render.PngCapture;
 import dev.kitsuke.render.Renderer;
 import dev.kitsuke.render.ViewPreset;
 import java.awt.image.BufferedImage;
-import java.io.IOException;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
@@ -50,10 +51,13 @@ public final class RenderCommand implements Callable<Integer> {
     int height;
 
     @Override
-    public Integer call() throws IOException {
+    public Integer call() {
         if (width < 16 || width > 8192) throw new BadInputException("--width", "must be 16..8192, got " + width);
         if (height < 16 || height > 8192) throw new BadInputException("--height", "must be 16..8192, got " + height);
         LengthUnit unit = LengthUnit.parse(units, "--units");
+        // a picture that cannot be written is refused before the body is read and drawn
+        ExportTarget.check(out, ".png", "--out");
+        FileFaults.checkWritable(out);
         List<String> warnings = new ArrayList<>();
         Body loaded = BodyLoader.load(body, unit, warnings);
         for (String w : warnings) System.err.println("warning: " + w);
@@ -69,7 +73,7 @@ public final class RenderCommand implements Callable<Integer> {
             System.err.println("kitsuke render: no OpenGL: " + e.getMessage());
             return EXIT_NO_GL;
         }
-        PngCapture.write(image, out);
+        FileFaults.write(out, () -> PngCapture.write(image, out));
         return 0;
     }
 

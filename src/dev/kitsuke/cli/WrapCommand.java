@@ -1,6 +1,7 @@
 package dev.kitsuke.cli;
 
 import dev.kitsuke.io.BadInputException;
+import dev.kitsuke.io.FileFaults;
 import dev.kitsuke.io.OutputFolder;
 import dev.kitsuke.render.Camera;
 import dev.kitsuke.render.GlUnavailableException;
@@ -99,7 +100,7 @@ public final class WrapCommand implements Callable<Integer> {
                     Files.deleteIfExists(out.resolve("back.png"));
                 }
             } catch (IOException e) {
-                throw new BadInputException(out.toString(), "cannot write (" + e.getClass().getSimpleName() + ": " + e.getMessage() + ")");
+                throw FileFaults.writingFolder(out, e);
             }
             // warnings only once the wrap has worked: a refusal is one line
             for (String w : inputs.warnings()) err.println("warning: " + w);

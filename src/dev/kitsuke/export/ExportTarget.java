@@ -21,11 +21,11 @@ public final class ExportTarget {
      * @throws BadInputException naming where and the fault
      */
     public static Path check(Path file, String ext, String where) {
+        if (Files.isDirectory(file)) throw new BadInputException(where, "'" + file + "' is a folder, not a file");
         Path name = file.getFileName();
         if (name == null || !name.toString().toLowerCase(Locale.ROOT).endsWith(ext) || name.toString().length() == ext.length()) {
             throw new BadInputException(where, "'" + file + "' is not a " + ext + " file name");
         }
-        if (Files.isDirectory(file)) throw new BadInputException(where, "'" + file + "' is a folder");
         Path dir = file.toAbsolutePath().getParent();
         for (Path d = dir; d != null; d = d.getParent()) {
             if (Files.exists(d)) {

@@ -60,6 +60,64 @@ public final class FileFaults {
         return new BadInputException(file.toString(), "cannot write (" + inWords(e) + ")");
     }
 
+    /**
+     * @param folder the folder that could not be filled, as the user named it
+     * @param e      why
+     * @return {@code <folder>: cannot write (<reason>)}
+     */
+    public static BadInputException writingFolder(Path folder, IOException e) {
+        return new BadInputException(folder.toString(), "cannot write (" + inWords(e) + ")");
+    }
+
+    /** Writes a file (through {@link AtomicFiles}, say). */
+    @FunctionalInterface
+    public interface Writing {
+        /** @throws IOException when the file cannot be written */
+        void run() throws IOException;
+    }
+
+    /**
+     * Runs a write, naming the file in words when it fails.
+     *
+     * @param file    the file the write makes
+     * @param writing the write
+     * @throws BadInputException when it fails
+     */
+    public static void write(Path file, Writing writing) {
+        try {
+            writing.run();
+        } catch (IOException e) {
+            throw writing(file, e);
+        }
+    }
+
+    /**
+     * Checks, before any work, that a file can be made where it is asked for: its nearest existing folder takes a
+     * new file (a probe made and removed at once). Nothing else is left behind.
+     *
+     * @param file the file to be written
+     * @throws BadInputException when it is a folder or no file can be made there
+     */
+    public static void checkWritable(Path file) {
+        if (Files.isDirectory(file)) throw new BadInputException(file.toString(), "is a folder, not a file");
+        Path dir = file.toAbsolutePath().getParent();
+        while (dir != null && !Files.exists(dir)) dir = dir.getParent();
+        if (dir == null) return;
+        if (!Files.isDirectory(dir)) throw new BadInputException(file.toString(), "cannot write (" + dir + " is not a folder)");
+        probe(dir, file.toString());
+    }
+
+    /** Makes and removes a file in dir, to learn before any work whether dir takes new files. */
+    static void probe(Path dir, String where) {
+        try {
+            Files.delete(Files.createTempFile(dir, ".kitsuke-probe.", ".tmp"));
+        } catch (NoSuchFileException e) {
+            throw new BadInputException(where, "cannot write (no new file can be made in " + dir + ")");
+        } catch (IOException e) {
+            throw new BadInputException(where, "cannot write (" + inWords(e) + ")");
+        }
+    }
+
     /** The reason of an I/O failure in a few lower-case words, without paths or class names. */
     static String inWords(IOException e) {
         if (e instanceof AccessDeniedException) return "permission denied";

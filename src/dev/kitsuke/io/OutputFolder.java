@@ -60,20 +60,23 @@ public final class OutputFolder implements AutoCloseable {
     }
 
     /**
-     * Checks that a folder can be a target, without making anything.
+     * Checks that a folder can be a target, leaving nothing behind (a probe file is made and removed where the
+     * staging goes).
      *
      * @param target the folder to fill
      * @return the nearest existing ancestor of the target, where staging happens
-     * @throws BadInputException when the target exists and is not a folder, or no ancestor of it exists
+     * @throws BadInputException when the target exists and is not a folder, no ancestor of it exists, or no file
+     *                           can be made where the staging goes
      */
     public static Path check(Path target) {
         Path t = target.toAbsolutePath().normalize();
-        if (Files.exists(t) && !Files.isDirectory(t)) throw new BadInputException(target.toString(), "exists and is not a folder");
+        if (Files.exists(t) && !Files.isDirectory(t)) throw new BadInputException(target.toString(), "is a file, not a folder");
         // stage in the nearest existing ancestor, so the final move is a rename on one file system
         Path base = t.getParent();
         while (base != null && !Files.exists(base)) base = base.getParent();
         if (base == null) throw new BadInputException(target.toString(), "has no existing parent folder");
         if (!Files.isDirectory(base)) throw new BadInputException(target.toString(), "lies inside " + base + ", which is not a folder");
+        FileFaults.probe(base, target.toString());
         return base;
     }
 

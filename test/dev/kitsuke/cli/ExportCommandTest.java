@@ -202,6 +202,16 @@ class ExportCommandTest {
     }
 
     @Test
+    void aTargetWhereNoFileCanBeMadeIsRefusedBeforeAnythingIsWritten() throws IOException {
+        Assumptions.assumeTrue(Files.isDirectory(Path.of("/proc/self")), "no /proc");
+        Path s = scenario();
+        String[] before = listing();
+        assertThat(run("export", s.toString(), "--svg", dir.resolve("p.svg").toString(), "--obj", "/proc/g.obj")).isEqualTo(Main.EXIT_BAD_INPUT);
+        assertThat(err.toString()).isEqualTo("/proc/g.obj: cannot write (no new file can be made in /proc)\n");
+        assertThat(listing()).containsExactly(before);
+    }
+
+    @Test
     void refusesInputsThatAreNotScenarios() throws IOException {
         Path s = scenario();
         assertThat(run("export", dir.resolve("missing.json").toString(), "--glb", dir.resolve("a.glb").toString())).isEqualTo(Main.EXIT_BAD_INPUT);

@@ -43,6 +43,32 @@ class RenderCommandTest {
     }
 
     @Test
+    void anOutThatIsAFolderNotAPngOrUnwritableIsRefusedBeforeDrawing(@TempDir Path dir) throws Exception {
+        String body = "models/makehuman-default-apose.obj";
+        assertThat(run("render", "--body", body, "--out", dir.toString())).isEqualTo(2);
+        assertThat(err.toString()).isEqualTo("--out: '" + dir + "' is a folder, not a file\n");
+        err.getBuffer().setLength(0);
+        assertThat(run("render", "--body", body, "--out", dir.resolve("hm4.jpg").toString())).isEqualTo(2);
+        assertThat(err.toString()).isEqualTo("--out: '" + dir.resolve("hm4.jpg") + "' is not a .png file name\n");
+        Path file = Files.writeString(dir.resolve("x.txt"), "a file");
+        err.getBuffer().setLength(0);
+        assertThat(run("render", "--body", body, "--out", file.resolve("x.png").toString())).isEqualTo(2);
+        assertThat(err.toString()).isEqualTo("--out: '" + file + "' is not a folder\n");
+        assertThat(out.toString()).isEmpty();
+        try (var s = Files.list(dir)) {
+            assertThat(s).containsExactly(file);
+        }
+    }
+
+    @Test
+    void anOutWhereNoFileCanBeMadeIsAUsersMistake() {
+        // /proc takes no new files, even from root
+        Assumptions.assumeTrue(Files.isDirectory(Path.of("/proc/self")), "no /proc");
+        assertThat(run("render", "--body", "models/makehuman-default-apose.obj", "--out", "/proc/x.png")).isEqualTo(2);
+        assertThat(err.toString()).isEqualTo("/proc/x.png: cannot write (no new file can be made in /proc)\n");
+    }
+
+    @Test
     void rendersTheDefaultBodyToAPng(@TempDir Path dir) throws Exception {
         Path png = dir.resolve("side.png");
         int status = run("render", "--body", "models/makehuman-default-apose.obj", "--out", png.toString(),

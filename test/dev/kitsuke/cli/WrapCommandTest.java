@@ -187,6 +187,15 @@ class WrapCommandTest {
     }
 
     @Test
+    void anOutWhereNoFolderCanBeMadeIsRefusedBeforeTheWrap() throws IOException {
+        Assumptions.assumeTrue(Files.isDirectory(Path.of("/proc/self")), "no /proc");
+        Path s = scenario(BODY.toString(), "m", "'panel'", "[[200, 100], [200, 500]]", FRONT);
+        assertThat(run("wrap", s.toString(), "--out", "/proc/kitsuke-out")).isEqualTo(2);
+        assertThat(err.toString()).isEqualTo("/proc/kitsuke-out: cannot write (no new file can be made in /proc)\n");
+        assertThat(out.toString()).isEmpty();
+    }
+
+    @Test
     void aTruncatedOrMissingScenarioIsNamedPlainly() throws IOException {
         Path s = Files.writeString(dir.resolve("trunc.json"), "{\"body\": \"" + BODY + "\", \"strokes\": [ {\"piece\": 0,\n");
         Path o = dir.resolve("o");
@@ -216,7 +225,7 @@ class WrapCommandTest {
         Path s = scenario(BODY.toString(), "m", "'panel'", "[[200, 100], [200, 500]]", FRONT);
         Path file = Files.writeString(dir.resolve("taken"), "x");
         assertThat(run("wrap", s.toString(), "--out", file.toString())).isEqualTo(2);
-        assertThat(err.toString().strip()).isEqualTo(file + ": exists and is not a folder");
+        assertThat(err.toString().strip()).isEqualTo(file + ": is a file, not a folder");
         assertThat(Files.readString(file)).isEqualTo("x");
     }
 }

@@ -39,7 +39,7 @@ class ExportArgumentsTest {
         assertThatThrownBy(() -> ExportTarget.check(dir.resolve("a.png"), ".obj", "--obj")).hasMessageContaining("--obj: ").hasMessageContaining("is not a .obj file name");
         assertThatThrownBy(() -> ExportTarget.check(dir.resolve(".obj"), ".obj", "--obj")).isInstanceOf(BadInputException.class);
         Path folder = Files.createDirectory(dir.resolve("f.svg"));
-        assertThatThrownBy(() -> ExportTarget.check(folder, ".svg", "--svg")).hasMessageEndingWith("is a folder");
+        assertThatThrownBy(() -> ExportTarget.check(folder, ".svg", "--svg")).hasMessageEndingWith("is a folder, not a file");
         Path file = Files.writeString(dir.resolve("plain"), "x");
         assertThatThrownBy(() -> ExportTarget.check(file.resolve("a.png"), ".png", "--png")).hasMessageEndingWith("is not a folder");
         assertThat(ExportTarget.withExtension(Path.of("x/shirt"), ".obj")).isEqualTo(Path.of("x/shirt.obj"));

@@ -59,7 +59,7 @@ class OutputFolderTest {
     @Test
     void aFileInTheWayIsBadInput() throws IOException {
         Path target = Files.writeString(dir.resolve("out"), "a file");
-        assertThatThrownBy(() -> OutputFolder.stage(target)).isInstanceOf(BadInputException.class).hasMessage(target + ": exists and is not a folder");
+        assertThatThrownBy(() -> OutputFolder.stage(target)).isInstanceOf(BadInputException.class).hasMessage(target + ": is a file, not a folder");
         assertThatThrownBy(() -> OutputFolder.stage(target.resolve("sub"))).isInstanceOf(BadInputException.class)
                 .hasMessageContaining("which is not a folder");
         assertThat(listing(dir)).containsExactly("out");

@@ -80,10 +80,8 @@ public final class BodyLoader {
             }
         }
         double hm = h * u.metres();
-        if (hm < LengthUnit.MIN_HEIGHT || hm > LengthUnit.MAX_HEIGHT) {
-            warnings.add(String.format(Locale.ROOT, "%s: the body is %.3g m tall in %s, outside a human's %.1f to %.1f m",
-                    name, hm, u.symbol(), LengthUnit.MIN_HEIGHT, LengthUnit.MAX_HEIGHT));
-        }
+        String fault = u.heightFault(hm, LengthUnit.MIN_HEIGHT, LengthUnit.MAX_HEIGHT);
+        if (fault != null) warnings.add(name + ": " + fault);
         if (u != LengthUnit.M) mesh = mesh.scaled((float) u.metres());
         mesh = ShellReport.orient(mesh, name, warnings);
         return new Body(mesh);

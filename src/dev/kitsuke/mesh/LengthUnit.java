@@ -61,6 +61,19 @@ public enum LengthUnit {
     }
 
     /**
+     * Says whether a body read in this unit is as tall as a person may be.
+     *
+     * @param metres the body's height in metres, as read in this unit
+     * @param min    the shortest height taken, metres
+     * @param max    the tallest height taken, metres
+     * @return null when the height is within, else why not: {@code the body is 0.00174 m tall in mm, outside a human's 1.0 to 2.2 m}
+     */
+    public String heightFault(double metres, double min, double max) {
+        if (metres >= min && metres <= max) return null;
+        return String.format(Locale.ROOT, "the body is %.3g m tall in %s, outside a human's %.1f to %.1f m", metres, symbol(), min, max);
+    }
+
+    /**
      * The body's height in its own units: the largest extent of its bounds (a body stands along +Y,
      * but a lying one still gives its height this way).
      *

@@ -40,6 +40,10 @@ import java.util.regex.Matcher;
 public final class ScenarioRunner {
     /** How the wrap names a stroke pair, or the body stroke of one, in its messages. */
     private static final java.util.regex.Pattern WRAP_STROKE = java.util.regex.Pattern.compile("(body )?stroke (\\d+)");
+    /** Heights beyond these, metres, are no person's: the body's units are wrong, and the strokes cannot fit. */
+    private static final double NO_PERSON_BELOW = 0.3;
+    private static final double NO_PERSON_ABOVE = 3.0;
+
     private ScenarioRunner() {
     }
 
@@ -66,6 +70,9 @@ public final class ScenarioRunner {
             if (unit != LengthUnit.M) warnings.add(bodyName + ": its height says " + unit.symbol() + " (bodyUnits auto); read as " + unit.symbol());
         }
         Body body = BodyLoader.load(bytes, bodyName, unit, warnings);
+        // a body no person's size in the units given makes every stroke length fail: say why first
+        String fault = unit.heightFault(LengthUnit.height(body.mesh()), NO_PERSON_BELOW, NO_PERSON_ABOVE);
+        if (fault != null) throw new BadInputException(name + ": bodyUnits", fault + " (is " + bodyName + " in other units?)");
         BoneSet bones;
         String bonesSource;
         Path sidecar = s.bones() != null ? s.bones() : sidecar(s.body());

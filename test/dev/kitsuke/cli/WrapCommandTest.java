@@ -186,6 +186,16 @@ class WrapCommandTest {
         assertThat(o).doesNotExist();
     }
 
+    @ParameterizedTest
+    @CsvSource({"mm, 0.00163", "cm, 0.0163"})
+    void aBodyNoPersonsSizeInTheUnitsGivenIsNamedBeforeTheStrokes(String units, String metres) throws IOException {
+        Path s = scenario(BODY.toString(), units, "'panel'", "[[200, 100], [200, 500]]", FRONT);
+        assertThat(run("wrap", s.toString(), "--out", dir.resolve("o").toString())).isEqualTo(2);
+        assertThat(err.toString()).isEqualTo(s + ": bodyUnits: the body is " + metres + " m tall in " + units
+                + ", outside a human's 0.3 to 3.0 m (is " + BODY + " in other units?)\n");
+        assertThat(dir.resolve("o")).doesNotExist();
+    }
+
     @Test
     void anOutWhereNoFolderCanBeMadeIsRefusedBeforeTheWrap() throws IOException {
         Assumptions.assumeTrue(Files.isDirectory(Path.of("/proc/self")), "no /proc");

@@ -107,6 +107,7 @@ public final class MainFrame extends JFrame {
         projects = new ProjectActions(this, Preferences.userNodeForPackage(MainFrame.class), RecoveryFiles.userDirectory());
         // closing asks "Save changes?" first
         setDefaultCloseOperation(JFrame.DO_NOTHING_ON_CLOSE);
+        FocusReturn focusReturn = FocusReturn.install(this);
         addWindowListener(new WindowAdapter() {
             @Override
             public void windowClosing(WindowEvent e) {
@@ -116,6 +117,7 @@ public final class MainFrame extends JFrame {
             @Override
             public void windowClosed(WindowEvent e) {
                 projects.closed();
+                focusReturn.uninstall();
                 dressing.shutDown();
                 view3d.dispose();
             }

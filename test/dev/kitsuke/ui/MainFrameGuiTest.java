@@ -159,4 +159,32 @@ class MainFrameGuiTest {
         });
         assertThat(Edt.call(() -> frame.status().message())).isEqualTo("Sewn");
     }
+
+    @Test
+    void theFocusComesBackToTheComponentThatHadItWhenADialogCloses() throws Exception {
+        // under Xvfb without a window manager nothing else gives it back (the key shortcuts did nothing)
+        Edt.call(() -> {
+            frame.toFront();
+            frame.editor().canvas().requestFocus();
+            return null;
+        });
+        for (int i = 0; i < 50 && !Edt.call(() -> frame.editor().canvas().isFocusOwner()); i++) Thread.sleep(100);
+        Assumptions.assumeTrue(Edt.call(() -> frame.editor().canvas().isFocusOwner()), "the window does not take the focus here");
+        SwingUtilities.invokeLater(() -> javax.swing.JOptionPane.showMessageDialog(frame, "a message", "Test", javax.swing.JOptionPane.INFORMATION_MESSAGE));
+        JDialog dialog = null;
+        for (int i = 0; i < 100 && dialog == null; i++) {
+            Thread.sleep(50);
+            dialog = Edt.call(() -> {
+                for (Window w : frame.getOwnedWindows()) if (w instanceof JDialog d && d.isShowing()) return d;
+                return null;
+            });
+        }
+        assertThat(dialog).as("the message dialog").isNotNull();
+        JDialog shown = dialog;
+        for (int i = 0; i < 50 && !Edt.call(shown::isFocused); i++) Thread.sleep(100);
+        assertThat(Edt.call(() -> shown.isFocused() && !frame.isFocused())).as("the dialog takes the focus").isTrue();
+        SwingUtilities.invokeAndWait(shown::dispose);
+        for (int i = 0; i < 50 && !Edt.call(() -> frame.editor().canvas().isFocusOwner()); i++) Thread.sleep(100);
+        assertThat(Edt.call(() -> frame.isFocused() && frame.editor().canvas().isFocusOwner())).isTrue();
+    }
 }

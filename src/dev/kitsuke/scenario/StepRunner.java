@@ -60,6 +60,13 @@ public final class StepRunner {
         return v;
     }
 
+    private static boolean anyPinned(boolean[] pinned) {
+        for (boolean p : pinned) {
+            if (p) return true;
+        }
+        return false;
+    }
+
     private static double sq(double x) {
         return x * x;
     }
@@ -94,6 +101,7 @@ public final class StepRunner {
                 }
             } else if (step instanceof Step.Unpin u) {
                 for (int k = 0; k < u.points().length; k += 3) {
+                    if (!anyPinned(state.pinned)) throw new BadInputException(at + ".unpin[" + k / 3 + "]", "there are no pins to unpin");
                     int v = Pins.unpin(state, u.points()[k], u.points()[k + 1], u.points()[k + 2]);
                     near(state.pos, v, u.points(), k, at + ".unpin[" + k / 3 + "]", "pin");
                 }

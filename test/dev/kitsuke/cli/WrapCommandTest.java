@@ -197,6 +197,21 @@ class WrapCommandTest {
     }
 
     @Test
+    void unpinningWhenNothingIsPinnedSaysSo() throws IOException {
+        Path s = scenario(BODY.toString(), "m", "'panel'", "[[200, 100], [200, 500]]", FRONT);
+        String text = Files.readString(s).strip();
+        Files.writeString(s, text.substring(0, text.length() - 1) + ", \"steps\": [{\"unpin\": [[0, 1.1, 0.12]]}] }");
+        assertThat(run("wrap", s.toString(), "--out", dir.resolve("o").toString())).isEqualTo(2);
+        assertThat(err.toString()).isEqualTo(s + ": steps[0].unpin[0]: there are no pins to unpin\n");
+        assertThat(dir.resolve("o")).doesNotExist();
+        // with a pin, an unpin far from it still names the distance to it
+        Files.writeString(s, text.substring(0, text.length() - 1) + ", \"steps\": [{\"pin\": [[0, 1.1, 0.12]]}, {\"unpin\": [[0, 1.3, 0.1]]}] }");
+        err.getBuffer().setLength(0);
+        assertThat(run("wrap", s.toString(), "--out", dir.resolve("o").toString())).isEqualTo(2);
+        assertThat(err.toString()).startsWith(s + ": steps[1].unpin[0]: no pin within 5 cm of the point (nearest ").endsWith(" cm)\n");
+    }
+
+    @Test
     void anOutWhereNoFolderCanBeMadeIsRefusedBeforeTheWrap() throws IOException {
         Assumptions.assumeTrue(Files.isDirectory(Path.of("/proc/self")), "no /proc");
         Path s = scenario(BODY.toString(), "m", "'panel'", "[[200, 100], [200, 500]]", FRONT);

@@ -52,6 +52,10 @@ public final class Wrapper {
     public static final float SETTLE_STRAIN = 0.08f;
     /** Passes of the strain limit at most when settling the finished garment. */
     public static final int SETTLE_PASSES = 100;
+    /** Rounds of relaxing and settling again after the first settling. */
+    public static final int SETTLE_ROUNDS = 3;
+    /** Relaxation iterations in each of those rounds. */
+    public static final int SETTLE_RELAX_ITERATIONS = 3;
 
     private Wrapper() {
     }
@@ -131,9 +135,9 @@ public final class Wrapper {
      * the body, edges through it), relaxing after each round. Smoothing can trade a knot for a fold the
      * mending cannot undo, so where there were knots the garment mended without smoothing is kept
      * instead when its quality is better. Then, where edges are still strained beyond
-     * {@link #SETTLE_STRAIN}, the garment is settled ({@link Relaxer#settle}) and kept settled unless that
-     * left more defects (flipped, crossing, penetrating). The listener hears of each step (and may cancel
-     * between them).
+     * {@link #SETTLE_STRAIN}, the garment is settled ({@link Relaxer#settle}), then relaxed a little and
+     * settled again in a few rounds; the best of the three (fewest flipped, crossing and penetrating parts,
+     * then the lowest strain) is kept. The listener hears of each step (and may cancel between them).
      *
      * @return the quality of the garment as it is left
      */
@@ -144,10 +148,22 @@ public final class Wrapper {
         finishing(listener, "settling", state);
         ClothState settled = state.copy();
         relaxer.settle(settled, SETTLE_STRAIN, SETTLE_PASSES);
-        ClothQuality after = ClothQuality.measure(model, settled.pos, body, request.bones());
-        if (worse(after, quality)) return quality;
+        ClothQuality once = ClothQuality.measure(model, settled.pos, body, request.bones());
+        // settling can leave a crumpled knot facing the body: a few relaxation iterations turn such triangles
+        // back out, and settling again takes back the strain they bring
+        ClothState again = settled.copy();
+        for (int round = 0; round < SETTLE_ROUNDS; round++) {
+            relaxer.relax(again, SETTLE_RELAX_ITERATIONS);
+            relaxer.settle(again, SETTLE_STRAIN, SETTLE_PASSES);
+        }
+        ClothQuality twice = ClothQuality.measure(model, again.pos, body, request.bones());
+        if (!worse(twice, once)) {
+            settled = again;
+            once = twice;
+        }
+        if (worse(once, quality)) return quality;
         state.copyFrom(settled);
-        return after;
+        return once;
     }
 
     /**

@@ -1,6 +1,7 @@
 package dev.kitsuke.cli;
 
 import dev.kitsuke.io.BadInputException;
+import dev.kitsuke.io.FileFaults;
 import dev.kitsuke.render.GlUnavailableException;
 import dev.kitsuke.reproduce.Figure;
 import dev.kitsuke.reproduce.FigureReport;
@@ -52,8 +53,12 @@ public final class ReproduceCommand implements Callable<Integer> {
             if (f == null) throw new BadInputException("--figure", "the paper has figures 1 to 15, not " + figure);
             figures = List.of(f);
         }
-        if (Files.exists(out) && !Files.isDirectory(out)) throw new BadInputException(out.toString(), "is not a folder");
-        Files.createDirectories(out);
+        if (Files.exists(out) && !Files.isDirectory(out)) throw new BadInputException(out.toString(), "is a file, not a folder");
+        try {
+            Files.createDirectories(out);
+        } catch (IOException e) {
+            throw FileFaults.writingFolder(out, e);
+        }
         PrintWriter err = spec.commandLine().getErr();
         ReproduceSettings settings = quick ? ReproduceSettings.quick() : ReproduceSettings.full();
         Pictures pictures = null;

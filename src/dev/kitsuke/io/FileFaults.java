@@ -27,12 +27,23 @@ public final class FileFaults {
      * @throws BadInputException when it is missing, a folder, or cannot be read
      */
     public static byte[] readAll(Path file) {
-        if (Files.isDirectory(file)) throw new BadInputException(file.toString(), "is a folder, not a file");
+        requireFile(file);
         try {
             return Files.readAllBytes(file);
         } catch (IOException e) {
             throw reading(file.toString(), e);
         }
+    }
+
+    /**
+     * @param file a file to be read
+     * @return file
+     * @throws BadInputException when it is a folder or does not exist
+     */
+    public static Path requireFile(Path file) {
+        if (Files.isDirectory(file)) throw new BadInputException(file.toString(), "is a folder, not a file");
+        if (!Files.exists(file)) throw new BadInputException(file.toString(), "no such file");
+        return file;
     }
 
     /**
@@ -66,6 +77,10 @@ public final class FileFaults {
      * @return {@code <folder>: cannot write (<reason>)}
      */
     public static BadInputException writingFolder(Path folder, IOException e) {
+        Path parent = folder.toAbsolutePath().getParent();
+        if (e instanceof NoSuchFileException && parent != null) {
+            return new BadInputException(folder.toString(), "cannot write (no new folder can be made in " + parent + ")");
+        }
         return new BadInputException(folder.toString(), "cannot write (" + inWords(e) + ")");
     }
 
@@ -122,6 +137,7 @@ public final class FileFaults {
     static String inWords(IOException e) {
         if (e instanceof AccessDeniedException) return "permission denied";
         if (e instanceof NotDirectoryException) return "a folder on the way is a file";
+        if (e instanceof NoSuchFileException) return "no such file or folder";
         String reason = e instanceof FileSystemException f ? f.getReason() : e.getMessage();
         if (reason == null || reason.isBlank()) return "input/output error";
         reason = reason.strip();

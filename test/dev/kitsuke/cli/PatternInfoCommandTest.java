@@ -82,6 +82,9 @@ class PatternInfoCommandTest {
         err.getBuffer().setLength(0);
         assertThat(run("pattern-info", dir.resolve("nope.svg").toString())).isEqualTo(2);
         assertThat(err.toString().strip()).isEqualTo(dir.resolve("nope.svg") + ": no such file");
+        err.getBuffer().setLength(0);
+        assertThat(run("pattern-info", dir.toString())).isEqualTo(2);
+        assertThat(err.toString().strip()).isEqualTo(dir + ": is a folder, not a file");
         assertThat(out.toString()).isEmpty();
     }
 }

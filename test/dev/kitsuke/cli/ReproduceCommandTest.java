@@ -8,6 +8,7 @@ import java.io.PrintWriter;
 import java.io.StringWriter;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import org.junit.jupiter.api.Assumptions;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
@@ -38,6 +39,18 @@ class ReproduceCommandTest {
         assertThat(run("reproduce", "--out", outDir.toString(), "--figure", "16")).isEqualTo(Main.EXIT_BAD_INPUT);
         assertThat(err.toString()).contains("--figure").contains("1 to 15");
         assertThat(outDir).doesNotExist();
+    }
+
+    @Test
+    void anOutThatIsAFileOrCannotBeMadeIsAUsersMistake(@TempDir Path dir) throws Exception {
+        Path file = Files.writeString(dir.resolve("x.txt"), "a file");
+        assertThat(run("reproduce", "--out", file.toString(), "--figure", "12", "--quick", "--no-pictures")).isEqualTo(Main.EXIT_BAD_INPUT);
+        assertThat(err.toString()).isEqualTo(file + ": is a file, not a folder\n");
+        Assumptions.assumeTrue(Files.isDirectory(Path.of("/proc/self")), "no /proc");
+        err.getBuffer().setLength(0);
+        assertThat(run("reproduce", "--out", "/proc/kitsuke-out", "--figure", "12", "--quick", "--no-pictures")).isEqualTo(Main.EXIT_BAD_INPUT);
+        assertThat(err.toString()).isEqualTo("/proc/kitsuke-out: cannot write (no new folder can be made in /proc)\n");
+        assertThat(out.toString()).isEmpty();
     }
 
     @Test

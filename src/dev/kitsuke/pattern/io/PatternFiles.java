@@ -1,11 +1,11 @@
 package dev.kitsuke.pattern.io;
 
 import dev.kitsuke.io.BadInputException;
+import dev.kitsuke.io.FileFaults;
 import dev.kitsuke.pattern.Pattern;
 import dev.kitsuke.pattern.Piece;
 import dev.kitsuke.project.Project;
 import dev.kitsuke.project.ProjectReader;
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
@@ -39,7 +39,7 @@ public final class PatternFiles {
      * @throws BadInputException when the file is missing, of an unknown kind, or unusable
      */
     public static ImportedPattern readImported(Path file, boolean unfold) {
-        if (!Files.isRegularFile(file)) throw new BadInputException(file.toString(), "no such file");
+        FileFaults.requireFile(file);
         String name = file.getFileName().toString().toLowerCase(Locale.ROOT);
         if (name.endsWith(".svg")) return SvgPatternReader.readImported(file, new SvgPatternReader.Options(unfold, true));
         if (name.endsWith(".json")) return GarmentCodeReader.readImported(file);

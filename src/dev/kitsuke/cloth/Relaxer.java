@@ -197,11 +197,10 @@ public final class Relaxer {
     /**
      * Settles the strain: passes of the strain limit at {@code limit} alone, each followed by the
      * collision, bones and pins of {@link #iterate} (no gravity, shape matching or bending), until a pass
-     * finds no edge beyond the limit (that pass is followed by them too) or the passes are done. The
-     * relaxation's single Gauss-Seidel pass per iteration leaves edges beyond the limit where the other
-     * phases keep pulling (a knot where seams meet); run to convergence, the limit takes them back, the
-     * cloth giving way as cloth without bending stiffness would. Tracks the state first when it is not
-     * tracked yet.
+     * finds no edge beyond the limit or the passes are done. The relaxation's single Gauss-Seidel pass per
+     * iteration leaves edges beyond the limit where the other phases keep pulling (a knot where seams
+     * meet); run to convergence, the limit takes them back, the cloth giving way as cloth without bending
+     * stiffness would. Tracks the state first when it is not tracked yet.
      *
      * @param s      the state to settle (a state of this relaxer's model)
      * @param limit  strain bound, e.g. 0.08 for at most 8 % either way
@@ -216,9 +215,8 @@ public final class Relaxer {
         for (int pass = 0; pass < passes; pass++) {
             VertexMover.notePins(p, s.pinned, n, held);
             beyond = StrainLimiter.limit(model.edges, model.restLength, limit, activeVertex, p, s.pinned, boneSeg.length > 0 ? travel : null);
-            // even a pass that found nothing beyond the limit moved edges a rounding's worth: the collision ends every pass
-            constrain(s, p, n);
             if (beyond == 0) break;
+            constrain(s, p, n);
         }
         return beyond;
     }

@@ -442,7 +442,7 @@ public final class DressingPane extends JPanel {
     }
 
     private void showQuality(ClothQuality q) {
-        if (garment != null) status.garment(qualityText(q, garment.result().millis()));
+        if (garment != null) status.garment(qualityText(q, garment.result().millis()), q.meetsBars());
     }
 
     /** @return whether the strain legend is drawn over the view (a strain map on, and a garment) */

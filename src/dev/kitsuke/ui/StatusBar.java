@@ -108,7 +108,22 @@ public final class StatusBar extends JPanel {
 
     /** @param text the garment's quality figures, or empty when there is no garment */
     public void garment(String text) {
+        garment(text, true);
+    }
+
+    /**
+     * @param text the garment's quality figures, or empty when there is no garment
+     * @param good whether they meet the quality bars (else they show in the warning colour)
+     */
+    public void garment(String text, boolean good) {
+        Color c = UIManager.getColor("Component.warning.focusedBorderColor");
+        garment.setForeground(good ? normal : c != null ? c : Color.ORANGE);
         garment.setText(text);
+    }
+
+    /** @return whether the garment's figures show as meeting the quality bars */
+    public boolean garmentGood() {
+        return normal.equals(garment.getForeground());
     }
 
     /** @return the garment's quality figures shown now (empty without a garment) */

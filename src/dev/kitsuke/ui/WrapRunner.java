@@ -253,7 +253,8 @@ final class WrapRunner {
         if (q.crossingEdges() > 0) missed.add(String.format(Locale.ROOT, "%,d edges through the body", q.crossingEdges()));
         if (q.flippedTriangles() > 0) missed.add(String.format(Locale.ROOT, "%,d flipped", q.flippedTriangles()));
         if (q.edgeStrainMax() > ClothQuality.MAX_EDGE_STRAIN) missed.add(String.format(Locale.ROOT, "strain max %.0f %%", 100 * q.edgeStrainMax()));
-        if (q.edgeStrainMean() > ClothQuality.MAX_MEAN_EDGE_STRAIN) missed.add(String.format(Locale.ROOT, "strain mean %.1f %%", 100 * q.edgeStrainMean()));
+        // the mean only where the maximum is within its bar: the line stays short enough to read whole
+        if (q.edgeStrainMax() <= ClothQuality.MAX_EDGE_STRAIN && q.edgeStrainMean() > ClothQuality.MAX_MEAN_EDGE_STRAIN) missed.add(String.format(Locale.ROOT, "strain mean %.1f %%", 100 * q.edgeStrainMean()));
         return head + " \u2014 quality bars not met: " + String.join(", ", missed);
     }
 }

@@ -82,6 +82,9 @@ class DressingGuiTest {
         String figures = Edt.call(() -> frame.status().garmentText());
         assertThat(figures).contains("NaN 0").contains("inside " + q.penetratingVertices()).contains("strain max").contains("wrap ");
         assertThat(Edt.call(() -> frame.status().message())).startsWith("Wrapped in ");
+        // the figures and the message warn exactly when a quality bar is missed
+        assertThat(Edt.call(() -> frame.status().garmentGood())).isEqualTo(q.meetsBars());
+        assertThat(Edt.call(() -> frame.status().alarmed())).isEqualTo(!q.meetsBars());
 
         save(frame.getRootPane(), "gui-wrap.png");
         for (ViewPreset side : new ViewPreset[] {ViewPreset.BACK, ViewPreset.SIDE}) {

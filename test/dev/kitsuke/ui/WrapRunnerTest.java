@@ -29,10 +29,12 @@ class WrapRunnerTest {
         // the figures of a bad wrap: 130 crossing edges, 530 flipped, strain 901 %
         ClothQuality bad = new ClothQuality(7600, 14670, 22000, 0, 530, 9.01, 0.1255, 3, 0.2, 0, 130, 0);
         assertThat(WrapRunner.wrapped("Wrapped", 3260, bad, ""))
-                .isEqualTo("Wrapped in 3.3 s \u2014 quality bars not met: 130 edges through the body, 530 flipped, strain max 901 %, strain mean 12.6 %");
+                .isEqualTo("Wrapped in 3.3 s \u2014 quality bars not met: 130 edges through the body, 530 flipped, strain max 901 %");
         ClothQuality stretched = new ClothQuality(7600, 14670, 22000, 0, 0, 0.15, 0.01, 0.3, 0.02, 2, 0, 0);
         assertThat(WrapRunner.wrapped("Wrapped again", 1000, stretched, ""))
                 .isEqualTo("Wrapped again in 1.0 s \u2014 quality bars not met: 2 vertices inside the body, strain max 15 %");
+        ClothQuality loose = new ClothQuality(7600, 14670, 22000, 0, 0, 0.09, 0.025, 0.3, 0.02, 0, 0, 0);
+        assertThat(WrapRunner.wrapped("Wrapped", 3260, loose, "")).isEqualTo("Wrapped in 3.3 s \u2014 quality bars not met: strain mean 2.5 %");
         ClothQuality good = new ClothQuality(7600, 14670, 22000, 0, 0, 0.089, 0.0195, 0.3, 0.02, 0, 0, 0);
         assertThat(good.meetsBars()).isTrue();
         assertThat(WrapRunner.wrapped("Wrapped", 3260, good, " (+120 from refining)"))

@@ -21,7 +21,7 @@ public final class ProjectBodyLoader {
         private final transient Path expected;
 
         MissingBodyException(Path projectFile, Path expected) {
-            super(projectFile.toString(), "body file " + expected + " not found (moved or deleted?)");
+            super(expected.toString(), "no such file (the body of " + projectFile + "; moved or deleted?)");
             this.expected = expected;
         }
 

@@ -40,6 +40,6 @@ class ProjectBodyLoaderTest {
         Files.delete(obj);
         assertThatThrownBy(() -> ProjectBodyLoader.load(read, project, new ArrayList<>()))
                 .isInstanceOfSatisfying(ProjectBodyLoader.MissingBodyException.class, e -> assertThat(e.expected()).isEqualTo(obj.toAbsolutePath()))
-                .hasMessage(project + ": body file " + obj.toAbsolutePath() + " not found (moved or deleted?)");
+                .hasMessage(obj.toAbsolutePath() + ": no such file (the body of " + project + "; moved or deleted?)");
     }
 }

@@ -6,6 +6,7 @@ import dev.kitsuke.body.SurfacePoint;
 import dev.kitsuke.cloth.ClothQuality;
 import dev.kitsuke.cloth.ClothState;
 import dev.kitsuke.cloth.RelaxParams;
+import dev.kitsuke.wrap.BodyFrameMap;
 import dev.kitsuke.wrap.GarmentRetracker;
 import dev.kitsuke.wrap.StrokeSet;
 import dev.kitsuke.wrap.SurfaceStroke;
@@ -43,7 +44,7 @@ final class GarmentMove {
     /**
      * The strokes onto a body opened in place of theirs, as the garment moves (the same pose assumed):
      * each body stroke point taken into the new body's frame as {@link GarmentRetracker} takes the cloth
-     * (scaled by the ratio of heights about the feet, centred in x and z), then to the nearest point of the
+     * ({@link BodyFrameMap}), then to the nearest point of the
      * new surface; numbers kept. Cloth strokes name triangles of the garment: they stay when it moves
      * along, else go with it.
      *
@@ -54,10 +55,8 @@ final class GarmentMove {
      * @return the strokes on the new body
      */
     static StrokeSet strokesOnto(StrokeSet set, Body oldBody, Body newBody, boolean garmentMoved) {
-        float[] a = oldBody.bounds(new float[6]), b = newBody.bounds(new float[6]);
-        float oldHeight = a[4] - a[1];
-        float scale = oldHeight > 0 ? (b[4] - b[1]) / oldHeight : 1;
-        float acx = (a[0] + a[3]) / 2, acz = (a[2] + a[5]) / 2, bcx = (b[0] + b[3]) / 2, bcz = (b[2] + b[5]) / 2;
+        BodyFrameMap frames = BodyFrameMap.between(oldBody, newBody);
+        float[] q = new float[3];
         SurfacePoint s = new SurfacePoint();
         List<SurfaceStroke> out = new ArrayList<>();
         for (SurfaceStroke k : set.strokes()) {
@@ -67,7 +66,8 @@ final class GarmentMove {
             }
             float[] p = k.points();
             for (int i = 0; i < p.length; i += 3) {
-                newBody.nearest(bcx + (p[i] - acx) * scale, b[1] + (p[i + 1] - a[1]) * scale, bcz + (p[i + 2] - acz) * scale, s);
+                frames.apply(p[i], p[i + 1], p[i + 2], q);
+                newBody.nearest(q[0], q[1], q[2], s);
                 p[i] = s.x;
                 p[i + 1] = s.y;
                 p[i + 2] = s.z;

@@ -11,8 +11,8 @@ import dev.kitsuke.cloth.Relaxer;
 /**
  * Moves a garment from one body onto another of the same pose (a different character, or the same one
  * rescaled): each cloth vertex keeps the body point it lies over and its offset from it. The old
- * body's nearest point goes into the new body's frame (scaled by the ratio of heights about the feet,
- * centred in x and z), the new body's nearest point to that is found (BVH), and the vertex is put at its
+ * body's nearest point goes into the new body's frame ({@link BodyFrameMap}), the new body's nearest
+ * point to that is found (BVH), and the vertex is put at its
  * old offset from it, lifted along the new outward normal where that leaves it lower than
  * {@link #MIN_CLEARANCE} (so the cloth starts outside); onto the same body a vertex outside it stays where
  * it was. A short relaxation on the new body and bones then settles the cloth. Pins are kept.
@@ -36,10 +36,8 @@ public final class GarmentRetracker {
      * @return a new state on the new body, tracked
      */
     public static ClothState retrack(ClothModel model, ClothState from, Body oldBody, Body newBody, BoneSet bones, int iterations) {
-        float[] a = oldBody.bounds(new float[6]), b = newBody.bounds(new float[6]);
-        float oldHeight = a[4] - a[1], newHeight = b[4] - b[1];
-        float scale = oldHeight > 0 ? newHeight / oldHeight : 1;
-        float acx = (a[0] + a[3]) / 2, acz = (a[2] + a[5]) / 2, bcx = (b[0] + b[3]) / 2, bcz = (b[2] + b[5]) / 2;
+        BodyFrameMap frames = BodyFrameMap.between(oldBody, newBody);
+        float[] q = new float[3];
         ClothState to = from.copy();
         float[] p = to.pos;
         SurfacePoint s = new SurfacePoint();
@@ -49,8 +47,8 @@ public final class GarmentRetracker {
             oldBody.nearest(p[o], p[o + 1], p[o + 2], s);
             float ox = p[o] - s.x, oy = p[o + 1] - s.y, oz = p[o + 2] - s.z;
             // that point in the new body's frame, then the new surface point nearest it
-            float qx = bcx + (s.x - acx) * scale, qy = b[1] + (s.y - a[1]) * scale, qz = bcz + (s.z - acz) * scale;
-            newBody.nearest(qx, qy, qz, s);
+            frames.apply(s.x, s.y, s.z, q);
+            newBody.nearest(q[0], q[1], q[2], s);
             // the same offset from there, lifted along the new normal where it would be lower than the clearance
             float h = ox * s.nx + oy * s.ny + oz * s.nz, d = Math.max(h, MIN_CLEARANCE) - h;
             p[o] = s.x + ox + d * s.nx;

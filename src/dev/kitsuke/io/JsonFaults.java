@@ -19,6 +19,8 @@ public final class JsonFaults {
     private static final Pattern NESTED_LOCATION = Pattern.compile("\\s*\\((start marker )?at \\[Source:.*?\\]\\)|\\s*\\[Source:.*?\\]",
             Pattern.DOTALL);
     private static final Pattern CHAR_CODE = Pattern.compile(" \\(code \\d+\\)");
+    /** Jackson's advice to turn on one of its features, such as {@code : enable `JsonReadFeature.X` to allow}. */
+    private static final Pattern FEATURE_ADVICE = Pattern.compile("[:;,]?\\s*\\(?(enable|set|bound as)\\b[^`]*`[^`]*`.*$", Pattern.DOTALL);
 
     private JsonFaults() {
     }
@@ -60,7 +62,9 @@ public final class JsonFaults {
     /** Jackson's message without locations and character codes, on one line, starting in lower case. */
     static String plain(String message) {
         if (message == null || message.isBlank()) return "not valid JSON";
+        if (message.startsWith("Trailing token")) return "more after the end of the document";
         String m = CHAR_CODE.matcher(NESTED_LOCATION.matcher(message).replaceAll("")).replaceAll("");
+        m = FEATURE_ADVICE.matcher(m).replaceAll("");
         m = m.replaceAll("\\s+", " ").strip();
         return "not valid JSON: " + m.substring(0, 1).toLowerCase(Locale.ROOT) + m.substring(1);
     }

@@ -33,6 +33,13 @@ class JsonFaultsTest {
     }
 
     @Test
+    void jacksonsFeatureAdviceIsLeftOut() {
+        assertThat(message("{\"a\": NaN}")).isEqualTo("f.json: line 1, column 10: not valid JSON: non-standard token 'NaN'");
+        assertThat(JsonFaults.plain("Trailing token (of type START_OBJECT) found after value (bound as `com.fasterxml.jackson.databind.JsonNode`): "
+                + "not allowed as per `DeserializationFeature.FAIL_ON_TRAILING_TOKENS`")).isEqualTo("more after the end of the document");
+    }
+
+    @Test
     void nestedLocationsAreRemovedFromAnyMessage() {
         assertThat(JsonFaults.plain("Unexpected end-of-input: expected close marker for Object (start marker at [Source: REDACTED "
                 + "(`StreamReadFeature.INCLUDE_SOURCE_IN_LOCATION` disabled); line: 1, column: 24])"))

@@ -36,13 +36,7 @@ class SettleTest {
     }
 
     private static double worstStrain(ClothModel m, float[] p) {
-        double worst = 0;
-        for (int e = 0; e < m.edgeCount(); e++) {
-            int a = m.edges[2 * e], b = m.edges[2 * e + 1];
-            double dx = p[3 * b] - p[3 * a], dy = p[3 * b + 1] - p[3 * a + 1], dz = p[3 * b + 2] - p[3 * a + 2];
-            worst = Math.max(worst, Math.abs(Math.sqrt(dx * dx + dy * dy + dz * dz) / m.restLength[e] - 1));
-        }
-        return worst;
+        return ClothQuality.measure(m, p, null, null).edgeStrainMax();
     }
 
     @Test

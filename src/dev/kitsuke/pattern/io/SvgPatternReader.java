@@ -1,6 +1,7 @@
 package dev.kitsuke.pattern.io;
 
 import dev.kitsuke.io.BadInputException;
+import dev.kitsuke.io.FileFaults;
 import dev.kitsuke.pattern.Edge;
 import dev.kitsuke.pattern.FoldUnfolder;
 import dev.kitsuke.pattern.Outline;
@@ -8,9 +9,6 @@ import dev.kitsuke.pattern.OutlineValidator;
 import dev.kitsuke.pattern.Pattern;
 import dev.kitsuke.pattern.Piece;
 import dev.kitsuke.pattern.Segment2D;
-import java.io.ByteArrayInputStream;
-import java.io.IOException;
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.Arrays;
@@ -20,23 +18,16 @@ import java.util.List;
 import java.util.Locale;
 import java.util.Map;
 import java.util.Set;
-import javax.xml.XMLConstants;
-import javax.xml.parsers.DocumentBuilder;
-import javax.xml.parsers.DocumentBuilderFactory;
-import javax.xml.parsers.ParserConfigurationException;
 import org.apache.batik.parser.ParseException;
 import org.apache.batik.parser.PathParser;
 import org.apache.batik.parser.PointsHandler;
 import org.apache.batik.parser.PointsParser;
 import org.joml.Matrix3x2d;
 import org.joml.Vector2d;
-import org.w3c.dom.Document;
 import org.w3c.dom.Element;
 import org.w3c.dom.NamedNodeMap;
 import org.w3c.dom.Node;
 import org.w3c.dom.NodeList;
-import org.xml.sax.SAXException;
-import org.xml.sax.SAXParseException;
 
 /**
  * Reads a sewing pattern from SVG. Units come from the root's {@code width}/{@code height} and
@@ -118,13 +109,7 @@ public final class SvgPatternReader {
      * @throws BadInputException when the file cannot be read or used
      */
     public static ImportedPattern readImported(Path file, Options options) {
-        byte[] bytes;
-        try {
-            bytes = Files.readAllBytes(file);
-        } catch (IOException e) {
-            throw new BadInputException(file.toString(), "cannot read (" + e.getClass().getSimpleName() + ")");
-        }
-        return readImported(bytes, file.getFileName().toString(), options);
+        return readImported(FileFaults.readAll(file), file.getFileName().toString(), options);
     }
 
     /**
@@ -146,7 +131,7 @@ public final class SvgPatternReader {
      * @throws BadInputException when the document cannot be used
      */
     public static ImportedPattern readImported(byte[] bytes, String name, Options options) {
-        Element root = parseXml(bytes, name).getDocumentElement();
+        Element root = XmlDocuments.parse(bytes, name).getDocumentElement();
         if (!"svg".equals(local(root))) throw new BadInputException(name, "root element is <" + local(root) + ">, not <svg>");
         SvgPatternReader r = new SvgPatternReader(name, options);
         r.doc = r.documentTransform(root);
@@ -159,31 +144,6 @@ public final class SvgPatternReader {
         Pattern p = new Pattern(r.pieces, SvgMarkReader.seams(r.seamMarks, r.pieces, r.groups),
                 SvgMarkReader.strokes(r.strokeMarks, r.pieces, r.groups));
         return new ImportedPattern(p, r.sources, r.maps);
-    }
-
-    private static Document parseXml(byte[] bytes, String name) {
-        try {
-            DocumentBuilderFactory f = DocumentBuilderFactory.newInstance();
-            f.setNamespaceAware(true);
-            f.setFeature(XMLConstants.FEATURE_SECURE_PROCESSING, true);
-            f.setFeature("http://apache.org/xml/features/nonvalidating/load-external-dtd", false);
-            f.setFeature("http://xml.org/sax/features/external-general-entities", false);
-            f.setFeature("http://xml.org/sax/features/external-parameter-entities", false);
-            f.setExpandEntityReferences(false);
-            DocumentBuilder b = f.newDocumentBuilder();
-            b.setErrorHandler(null);
-            return b.parse(new ByteArrayInputStream(bytes));
-        } catch (SAXParseException e) {
-            throw new BadInputException(name + ":" + e.getLineNumber(), "not well-formed XML (" + firstLine(e.getMessage()) + ")");
-        } catch (SAXException | IOException | ParserConfigurationException e) {
-            throw new BadInputException(name, "not readable as XML (" + firstLine(e.getMessage()) + ")");
-        }
-    }
-
-    private static String firstLine(String s) {
-        if (s == null) return "no detail";
-        int i = s.indexOf('\n');
-        return i < 0 ? s : s.substring(0, i);
     }
 
     /** User units to metres, y up: from viewBox and width/height. */

@@ -57,8 +57,9 @@ public final class OutlineValidator {
     public static Optional<Problem> find(Outline outline) {
         double perimeter = outline.perimeter();
         if (!(perimeter <= MAX_PERIMETER)) {
-            return Optional.of(new Problem(String.format(Locale.ROOT, "outline is %.3g m around, more than %.0f m: check the coordinates and units",
-                    perimeter, MAX_PERIMETER), false, 0, 0));
+            String around = Double.isFinite(perimeter) ? String.format(Locale.ROOT, "%.3g m around", perimeter) : "too large to measure";
+            return Optional.of(new Problem(String.format(Locale.ROOT, "outline is %s, more than %.0f m around: check the coordinates and units",
+                    around, MAX_PERIMETER), false, 0, 0));
         }
         double[] xy = outline.densify(CHECK_SEGMENT, 32);
         if (xy.length < 6) return Optional.of(new Problem("outline has fewer than 3 distinct points", false, 0, 0));

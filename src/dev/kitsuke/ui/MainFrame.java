@@ -341,7 +341,6 @@ public final class MainFrame extends JFrame {
         List<String> warnings = new ArrayList<>();
         DressingPane.Scene before = dressing.scene();
         Garment[] moved = new Garment[1];
-        StrokeSet[] strokes = new StrokeSet[1];
         SwingWorker<Body, Void> worker = new SwingWorker<>() {
             @Override
             protected Body doInBackground() {
@@ -350,8 +349,6 @@ public final class MainFrame extends JFrame {
                     javax.swing.SwingUtilities.invokeLater(() -> status.show("Moving the garment onto " + file.getFileName() + "\u2026"));
                     moved[0] = GarmentMove.onto(before.garment(), before.body(), b, bonesOf(file, b));
                 }
-                // the strokes say where the garment goes: they come along as it does, so Wrap works at once
-                strokes[0] = GarmentMove.strokesOnto(before.strokes(), before.body(), b, moved[0] != null);
                 return b;
             }
 
@@ -360,12 +357,16 @@ public final class MainFrame extends JFrame {
                 try {
                     Body loaded = get();
                     Opened from = new Opened(bodyName, dressing.scene());
+                    // the strokes say where the garment goes: they come along as it does, so Wrap works at once
+                    // (those on the screen now: the user may have drawn more while the body loaded)
+                    DressingPane.Scene now = dressing.scene();
+                    StrokeSet strokes = GarmentMove.strokesOnto(now.strokes(), now.body(), loaded, moved[0] != null);
                     bodyFile = file;
                     showBody(loaded, file.getFileName().toString(), warnings);
                     setBonesShown(bonesShown);
                     dressing.setBody(loaded, file, List.of());
-                    dressing.show(new DressingPane.Scene(loaded, file, moved[0], strokes[0]));
-                    status.show(GarmentMove.opened(file, moved[0] != null, strokes[0].count(Surface.BODY), warnings));
+                    dressing.show(new DressingPane.Scene(loaded, file, moved[0], strokes));
+                    status.show(GarmentMove.opened(file, moved[0] != null, strokes.count(Surface.BODY), warnings));
                     history.addEdit(new StateEdit<>("Open body " + file.getFileName(), from, new Opened(bodyName, dressing.scene()), MainFrame.this::show));
                 } catch (ExecutionException e) {
                     Throwable cause = e.getCause();

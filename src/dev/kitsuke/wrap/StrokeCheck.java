@@ -25,7 +25,7 @@ public final class StrokeCheck {
     public static final double MAX_LENGTH_RATIO = 2.0;
     /**
      * A stroke runs up or down when the vertical part of the line from its first point to its last is at
-     * least this fraction of that line's length (within 45 degrees of vertical).
+     * least this fraction of the stroke's length (a straight stroke within 45 degrees of vertical).
      */
     public static final double VERTICAL = 0.7071;
 
@@ -96,12 +96,12 @@ public final class StrokeCheck {
         double dx = s.x(last) - s.x(0), dy = s.y(last) - s.y(0);
         // as the editor shows it: the piece's layout turns its frame
         double c = Math.cos(piece.rotation()), sn = Math.sin(piece.rotation());
-        double up = sn * dx + c * dy, len = Math.hypot(dx, dy);
+        double up = sn * dx + c * dy;
         float[] b = body.samples();
         int n = b.length / 3 - 1;
-        double bx = b[3 * n] - b[0], by = b[3 * n + 1] - b[1], bz = b[3 * n + 2] - b[2];
-        double bodyLen = Math.sqrt(bx * bx + by * by + bz * bz);
-        if (!(Math.abs(up) >= VERTICAL * len && Math.abs(by) >= VERTICAL * bodyLen) || up * by > 0) return;
+        double by = b[3 * n + 1] - b[1];
+        // measured against the strokes' own lengths: a loop (around a sleeve) or a curl runs neither way
+        if (!(Math.abs(up) >= VERTICAL * s.length() && Math.abs(by) >= VERTICAL * body.length()) || up * by > 0) return;
         throw new BadInputException(name, String.format(Locale.ROOT,
                 "runs %s on piece '%s' but %s the body, which would put the piece on upside down: draw one of them the other way",
                 up < 0 ? "down" : "up", piece.name(), by < 0 ? "down" : "up"));

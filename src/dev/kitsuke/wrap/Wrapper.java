@@ -153,6 +153,7 @@ public final class Wrapper {
         // back out, and settling again takes back the strain they bring
         ClothState again = settled.copy();
         for (int round = 0; round < SETTLE_ROUNDS; round++) {
+            finishing(listener, "settling", state);
             relaxer.relax(again, SETTLE_RELAX_ITERATIONS);
             relaxer.settle(again, SETTLE_STRAIN, SETTLE_PASSES);
         }

@@ -56,7 +56,9 @@ class PatternModelTest {
     void validatorRefusesAnOutlineTooLargeForAGarmentWithoutWalkingIt() {
         // a damaged coordinate: 10^7 m would be 10^10 steps of the millimetre walk
         Outline huge = Outline.polygon(0, 0, 1e7, 0, 1e7, 1, 0, 1);
-        assertThat(OutlineValidator.problem(huge)).get().asString().contains("2.00e+07 m around, more than 100 m");
+        assertThat(OutlineValidator.problem(huge)).get().asString().contains("2.00e+07 m around, more than 100 m around");
+        assertThat(OutlineValidator.problem(Outline.polygon(0, 0, 1e308, 0, 1e308, 1e308, 0, 1e308))).get().asString()
+                .contains("outline is too large to measure");
         assertThat(OutlineValidator.isValid(square(20))).isTrue();
     }
 

@@ -1,6 +1,7 @@
 package dev.kitsuke.wrap;
 
 import static org.assertj.core.api.Assertions.assertThat;
+import static org.assertj.core.api.Assertions.assertThatCode;
 import static org.assertj.core.api.Assertions.assertThatThrownBy;
 import static org.assertj.core.api.Assertions.within;
 
@@ -186,6 +187,29 @@ class WrapperTest {
         Piece front = turned.get(0);
         turned.set(0, front.withLayout(front.tx(), front.ty(), Math.PI));
         Pattern p = new Pattern(turned, scene.pattern().seams(), scene.pattern().strokes());
-        assertThat(Wrapper.wrap(request(p, strokes), WrapListener.NONE).quality().nanVertices()).isZero();
+        WrapResult r = Wrapper.wrap(request(p, strokes), WrapListener.NONE);
+        assertThat(r.quality().nanVertices()).isZero();
+        // placed along the reversed body stroke, the front lies on the front of the body
+        assertThat(meanZ(r, 0)).isGreaterThan(0.05);
+        // a loop runs neither up nor down: it is not checked
+        List<Stroke2D> loops = new ArrayList<>(scene.pattern().strokes());
+        loops.set(0, new Stroke2D(0, new float[] {-0.05f, 0.30f, 0.05f, 0.30f, 0.05f, 0.22f, -0.05f, 0.22f, -0.05f, 0.30f}, 1));
+        List<BodyStroke> onBody = new ArrayList<>();
+        for (float[] b : strokes) onBody.add(BodyStroke.onSurface(body, b, 0.01, new float[b.length / 3]));
+        assertThatCode(() -> StrokeCheck.check(scene.pattern().withStrokes(loops), onBody, null)).doesNotThrowAnyException();
+    }
+
+    /** The mean z of a piece's cloth vertices. */
+    private static double meanZ(WrapResult r, int piece) {
+        double z = 0;
+        int n = 0;
+        for (int f = 0; f < r.mesh().triangleCount(); f++) {
+            if (r.mesh().triPiece()[f] != piece) continue;
+            for (int k = 0; k < 3; k++) {
+                z += r.state().pos[3 * r.mesh().tri()[3 * f + k] + 2];
+                n++;
+            }
+        }
+        return z / n;
     }
 }

@@ -47,7 +47,11 @@ final class SvgMarkReader {
                 xy[2 * i] = (float) q[0];
                 xy[2 * i + 1] = (float) q[1];
             }
-            out.add(new Stroke2D(piece, xy, order));
+            try {
+                out.add(new Stroke2D(piece, xy, order));
+            } catch (IllegalArgumentException e) {
+                throw new BadInputException(m.where(), e.getMessage());
+            }
         }
         return out;
     }

@@ -68,11 +68,14 @@ class SvgPatternWriterTest {
     }
 
     @Test
-    void aDamagedSeamMarkIsRefusedWithItsPlace() {
+    void aDamagedSeamOrStrokeMarkIsRefusedWithItsPlace() {
         String svg = SvgPatternWriter.toSvg(DefaultPatterns.tshirt());
         String noPiece = svg.replaceFirst("data-piece-b=\"back\"", "data-piece-b=\"bak\"");
         assertThatThrownBy(() -> SvgPatternReader.read(noPiece.getBytes(StandardCharsets.UTF_8), "t.svg", SvgPatternReader.Options.DEFAULT))
                 .isInstanceOf(BadInputException.class).hasMessageContaining("t.svg: <path>").hasMessageContaining("names no piece: \"bak\"");
+        String huge = svg.replaceFirst("<path class=\"stroke\"", "<path transform=\"scale(1e40)\" class=\"stroke\"");
+        assertThatThrownBy(() -> SvgPatternReader.read(huge.getBytes(StandardCharsets.UTF_8), "t.svg", SvgPatternReader.Options.DEFAULT))
+                .isInstanceOf(BadInputException.class).hasMessageContaining("t.svg: <path>");
         String badEdge = svg.replaceFirst("data-edge-a=\"1\"", "data-edge-a=\"99\"");
         assertThatThrownBy(() -> SvgPatternReader.read(badEdge.getBytes(StandardCharsets.UTF_8), "t.svg", SvgPatternReader.Options.DEFAULT))
                 .isInstanceOf(BadInputException.class).hasMessageContaining("data-edge-a must be a whole number from 0 to 7");

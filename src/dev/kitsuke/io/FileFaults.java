@@ -42,7 +42,9 @@ public final class FileFaults {
      */
     public static Path requireFile(Path file) {
         if (Files.isDirectory(file)) throw new BadInputException(file.toString(), "is a folder, not a file");
-        if (!Files.exists(file)) throw new BadInputException(file.toString(), "no such file");
+        // notExists, not !exists: a file behind a folder that cannot be read is not known to be missing,
+        // and reading it then says why
+        if (Files.notExists(file)) throw new BadInputException(file.toString(), "no such file");
         return file;
     }
 

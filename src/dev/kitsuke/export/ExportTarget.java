@@ -1,6 +1,7 @@
 package dev.kitsuke.export;
 
 import dev.kitsuke.io.BadInputException;
+import dev.kitsuke.io.FileFaults;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.Locale;
@@ -26,13 +27,8 @@ public final class ExportTarget {
         if (name == null || !name.toString().toLowerCase(Locale.ROOT).endsWith(ext) || name.toString().length() == ext.length()) {
             throw new BadInputException(where, "'" + file + "' is not a " + ext + " file name");
         }
-        Path dir = file.toAbsolutePath().getParent();
-        for (Path d = dir; d != null; d = d.getParent()) {
-            if (Files.exists(d)) {
-                if (!Files.isDirectory(d)) throw new BadInputException(where, "'" + d + "' is not a folder");
-                break;
-            }
-        }
+        Path d = FileFaults.existingAncestor(file.toAbsolutePath());
+        if (d != null && !Files.isDirectory(d)) throw new BadInputException(where, "'" + d + "' is not a folder");
         return file;
     }
 

@@ -117,11 +117,20 @@ public final class FileFaults {
      */
     public static void checkWritable(Path file) {
         if (Files.isDirectory(file)) throw new BadInputException(file.toString(), "is a folder, not a file");
-        Path dir = file.toAbsolutePath().getParent();
-        while (dir != null && !Files.exists(dir)) dir = dir.getParent();
+        Path dir = existingAncestor(file.toAbsolutePath());
         if (dir == null) return;
         if (!Files.isDirectory(dir)) throw new BadInputException(file.toString(), "cannot write (" + dir + " is not a folder)");
         probe(dir, file.toString());
+    }
+
+    /**
+     * @param path an absolute path
+     * @return its nearest ancestor that exists (a folder or not), or null when none does
+     */
+    public static Path existingAncestor(Path path) {
+        Path d = path.getParent();
+        while (d != null && !Files.exists(d)) d = d.getParent();
+        return d;
     }
 
     /** Makes and removes a file in dir, to learn before any work whether dir takes new files. */

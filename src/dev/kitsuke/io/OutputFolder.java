@@ -72,8 +72,7 @@ public final class OutputFolder implements AutoCloseable {
         Path t = target.toAbsolutePath().normalize();
         if (Files.exists(t) && !Files.isDirectory(t)) throw new BadInputException(target.toString(), "is a file, not a folder");
         // stage in the nearest existing ancestor, so the final move is a rename on one file system
-        Path base = t.getParent();
-        while (base != null && !Files.exists(base)) base = base.getParent();
+        Path base = FileFaults.existingAncestor(t);
         if (base == null) throw new BadInputException(target.toString(), "has no existing parent folder");
         if (!Files.isDirectory(base)) throw new BadInputException(target.toString(), "lies inside " + base + ", which is not a folder");
         FileFaults.probe(base, target.toString());

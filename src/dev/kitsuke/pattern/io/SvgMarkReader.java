@@ -18,8 +18,11 @@ import java.util.Map;
  * line drawn between the two spans). Any SVG may carry such marks; a damaged one is refused with its place.
  */
 final class SvgMarkReader {
-    /** A mark path with the transform from its coordinates to metres (y up), and its place for messages. */
-    record Mark(String kind, Map<String, String> data, String group, List<double[]> points, String where) {
+    /**
+     * A mark path: its data attributes (without "data-"), the data-name of its group (or null), its points
+     * in metres (y up, as the layout has them), and its place for messages.
+     */
+    record Mark(Map<String, String> data, String group, List<double[]> points, String where) {
     }
 
     private SvgMarkReader() {

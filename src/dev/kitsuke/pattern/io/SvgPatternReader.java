@@ -215,7 +215,7 @@ public final class SvgPatternReader {
             // a group marked data-flipped (as SvgPatternWriter writes) shows the piece's back
             boolean flipped = path.getParentNode() instanceof Element && "true".equals(((Element) path.getParentNode()).getAttribute("data-flipped"));
             pieces.add(new Piece(pieceName, ccw(o, where(path))).withLayout(cx, cy, 0).withFlipped(flipped));
-            groups.add(path.getParentNode() instanceof Element g && g.hasAttribute("data-name") ? g.getAttribute("data-name") : null);
+            groups.add(groupName(path));
             sources.add(attr(path, "id"));
             maps.add(ImportedPattern.compose(new double[] {1, 0, -cx, 0, 1, -cy}, affine(doc)));
         }
@@ -232,9 +232,12 @@ public final class SvgPatternReader {
             String a = attrs.item(i).getNodeName();
             if (a.startsWith("data-")) data.put(a.substring(5), attrs.item(i).getNodeValue());
         }
-        String group = path.getParentNode() instanceof Element g && g.hasAttribute("data-name") ? g.getAttribute("data-name") : null;
-        SvgMarkReader.Mark k = new SvgMarkReader.Mark(stroke ? "stroke" : "seam", data, group, SvgMarkReader.points(parsePath(path), affine(m)), where(path));
-        (stroke ? strokeMarks : seamMarks).add(k);
+        (stroke ? strokeMarks : seamMarks).add(new SvgMarkReader.Mark(data, groupName(path), SvgMarkReader.points(parsePath(path), affine(m)), where(path)));
+    }
+
+    /** The data-name of the group holding a path (as SvgPatternWriter writes a piece's group), or null. */
+    private static String groupName(Element path) {
+        return path.getParentNode() instanceof Element g && g.hasAttribute("data-name") ? g.getAttribute("data-name") : null;
     }
 
     private void freesewingPart(Element part, Matrix3x2d m) {

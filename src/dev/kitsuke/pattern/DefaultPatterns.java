@@ -8,6 +8,7 @@ import java.util.List;
  * ({@code models/makehuman-default-apose.obj}, measured: chest 0.86 m round at y = 1.20 m, waist 0.69 m
  * at y = 1.03 m, neck base at y = 1.40 m, shoulder tips at x = +/-0.17 m, y = 1.36 m, underarms at
  * y = 1.22 m, upper arms 43 degrees out from vertical). Ease: 0.96 m round at the chest.
+ * {@link #fittedTshirt()} is the same shirt with set-in shoulders that end on the body's shoulder tips.
  */
 public final class DefaultPatterns {
     /** Half the width of front and back, metres. */
@@ -16,14 +17,21 @@ public final class DefaultPatterns {
     static final double HEM_Y = 0.92;
     /** Piece height of the underarm point. */
     static final double UNDERARM = 0.27;
-    /** Shoulder tip in piece coordinates. */
-    static final double SHOULDER_X = 0.18, SHOULDER_Y = 0.49;
+    /**
+     * Shoulder tip in piece coordinates: dropped 3 cm past the body's shoulder tips, so that the cloth
+     * hangs over them instead of stretching across.
+     */
+    static final double SHOULDER_X = 0.20, SHOULDER_Y = 0.49;
+    /** Shoulder tip of {@link #fittedTshirt()}: 1 cm past the body's, its seam tight over the shoulder. */
+    static final double FITTED_SHOULDER_X = 0.18;
     /** Neck side point in piece coordinates. */
     static final double NECK_X = 0.07, NECK_Y = 0.53;
     /** Neckline depth below the neck side points: front and back. */
     static final double FRONT_DROP = 0.075, BACK_DROP = 0.02;
     /** Sleeve: cap top height, underarm height (the underside seam's length, about), hem narrowing. */
-    static final double SLEEVE_TOP = 0.21, SLEEVE_UNDERARM = 0.12, SLEEVE_TAPER = 0.02;
+    static final double SLEEVE_TOP = 0.23, SLEEVE_UNDERARM = 0.12, SLEEVE_TAPER = 0.02;
+    /** Sleeve cap top of {@link #fittedTshirt()}: lower, for its shorter armhole. */
+    static final double FITTED_SLEEVE_TOP = 0.21;
 
     /** Piece indices of {@link #tshirt()}. */
     public static final int FRONT = 0, BACK = 1, LEFT_SLEEVE = 2, RIGHT_SLEEVE = 3;
@@ -47,9 +55,24 @@ public final class DefaultPatterns {
      * @return the pattern
      */
     public static Pattern tshirt() {
-        Outline front = body(FRONT_DROP), back = body(BACK_DROP);
+        return tshirt(SHOULDER_X, SLEEVE_TOP);
+    }
+
+    /**
+     * The T-shirt of {@link #tshirt()} with set-in shoulders: its shoulder seams end 1 cm past the body's
+     * shoulder tips and its sleeve caps are lower, so that the cloth is stretched tight over the shoulders.
+     * Pieces, edges, seams and strokes are those of {@link #tshirt()}.
+     *
+     * @return the pattern
+     */
+    public static Pattern fittedTshirt() {
+        return tshirt(FITTED_SHOULDER_X, FITTED_SLEEVE_TOP);
+    }
+
+    private static Pattern tshirt(double shoulderX, double sleeveTop) {
+        Outline front = body(FRONT_DROP, shoulderX), back = body(BACK_DROP, shoulderX);
         double armhole = front.edge(2).length();
-        Outline sleeve = sleeve(armhole);
+        Outline sleeve = sleeve(armhole, sleeveTop);
         List<Piece> pieces = List.of(
                 new Piece("front", front).withLayout(-0.27, 0, 0).withGrain(new Segment2D(0.12, 0.08, 0.12, 0.35)),
                 new Piece("back", back).withLayout(0.27, 0, 0).withGrain(new Segment2D(0.12, 0.08, 0.12, 0.35)),
@@ -119,33 +142,33 @@ public final class DefaultPatterns {
     }
 
     /** Front or back: symmetric about x = 0, counter-clockwise from the hem's -x end. */
-    private static Outline body(double neckDrop) {
+    private static Outline body(double neckDrop, double shoulderX) {
         double w = HALF_WIDTH;
         double nb = NECK_Y - neckDrop;
         List<Edge> e = new ArrayList<>();
         e.add(Edge.line(-w, 0, w, 0));
         e.add(Edge.line(w, 0, w, UNDERARM));
         // armhole: leaves the underarm inward, rises to the shoulder tip
-        e.add(Edge.cubic(w, UNDERARM, w - 0.045, UNDERARM + 0.01, SHOULDER_X, UNDERARM + 0.08, SHOULDER_X, SHOULDER_Y));
-        e.add(Edge.line(SHOULDER_X, SHOULDER_Y, NECK_X, NECK_Y));
+        e.add(Edge.cubic(w, UNDERARM, w - 0.045, UNDERARM + 0.01, shoulderX, UNDERARM + 0.08, shoulderX, SHOULDER_Y));
+        e.add(Edge.line(shoulderX, SHOULDER_Y, NECK_X, NECK_Y));
         // neckline, one curve through (0, nb), square to the centre line
         double k = 4.0 / 3 * (nb - NECK_Y);
         e.add(Edge.cubic(NECK_X, NECK_Y, NECK_X, NECK_Y + k, -NECK_X, NECK_Y + k, -NECK_X, NECK_Y));
-        e.add(Edge.line(-NECK_X, NECK_Y, -SHOULDER_X, SHOULDER_Y));
-        e.add(Edge.cubic(-SHOULDER_X, SHOULDER_Y, -SHOULDER_X, UNDERARM + 0.08, -w + 0.045, UNDERARM + 0.01, -w, UNDERARM));
+        e.add(Edge.line(-NECK_X, NECK_Y, -shoulderX, SHOULDER_Y));
+        e.add(Edge.cubic(-shoulderX, SHOULDER_Y, -shoulderX, UNDERARM + 0.08, -w + 0.045, UNDERARM + 0.01, -w, UNDERARM));
         e.add(Edge.line(-w, UNDERARM, -w, 0));
         return new Outline(e);
     }
 
     /** A sleeve whose cap halves are as long as the armhole (bisection on the underarm half-width b). */
-    private static Outline sleeve(double armhole) {
+    private static Outline sleeve(double armhole, double top) {
         double lo = 0.05, hi = 0.40;
         for (int it = 0; it < 60; it++) {
             double b = 0.5 * (lo + hi);
-            if (cap(b).length() < armhole) lo = b; else hi = b;
+            if (cap(b, top).length() < armhole) lo = b; else hi = b;
         }
         double b = 0.5 * (lo + hi), a = b - SLEEVE_TAPER;
-        Edge capPlus = cap(b);
+        Edge capPlus = cap(b, top);
         List<Edge> e = new ArrayList<>();
         e.add(Edge.line(-a, 0, a, 0));
         e.add(Edge.line(a, 0, b, SLEEVE_UNDERARM));
@@ -156,8 +179,8 @@ public final class DefaultPatterns {
     }
 
     /** The +x cap half, from the underarm point (b, underarm) to the cap top (0, top), level at the top. */
-    private static Edge cap(double b) {
-        double h = SLEEVE_TOP - SLEEVE_UNDERARM;
-        return Edge.cubic(b, SLEEVE_UNDERARM, 0.75 * b, SLEEVE_UNDERARM + 0.2 * h, 0.4 * b, SLEEVE_TOP, 0, SLEEVE_TOP);
+    private static Edge cap(double b, double top) {
+        double h = top - SLEEVE_UNDERARM;
+        return Edge.cubic(b, SLEEVE_UNDERARM, 0.75 * b, SLEEVE_UNDERARM + 0.2 * h, 0.4 * b, top, 0, top);
     }
 }

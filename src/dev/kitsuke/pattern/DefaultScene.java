@@ -37,6 +37,16 @@ public record DefaultScene(String bodyResource, Pattern pattern, List<float[]> b
     }
 
     /**
+     * The default body with the fitted T-shirt ({@link DefaultPatterns#fittedTshirt()}) and the default
+     * scene's strokes.
+     *
+     * @return the scene
+     */
+    public static DefaultScene fittedTshirt() {
+        return new DefaultScene(BODY, DefaultPatterns.fittedTshirt(), create().bodyStrokes());
+    }
+
+    /**
      * The default body with the sleeveless top ({@link DefaultPatterns#sleevelessTop()}): the default
      * scene's centre front and centre back strokes.
      *

@@ -17,7 +17,7 @@ import java.util.Map;
 
 /**
  * Fig. 13: cloth edges through the arms and the neck, counted against the arm and neck capsules, with
- * the body's bones in the relaxation and without: for the coarse default T-shirt wrapped both ways,
+ * the body's bones in the relaxation and without: for the coarse fitted T-shirt wrapped both ways,
  * and for coarse sheets across the left forearm and the neck whose edges pass through them with every
  * vertex outside ({@link SlicingSheet}).
  */
@@ -48,10 +48,11 @@ public final class BonesFigure implements Figure {
 
     /**
      * @param lab the lab
-     * @return the coarse T-shirt with the body's bones (Fig. 13 and 14 share it)
+     * @return the coarse fitted T-shirt with the body's bones (Fig. 13 and 14 share it): tight over the
+     *         shoulders, where the body curves most under a garment
      */
     static WrapRequest coarse(Lab lab) {
-        DefaultScene scene = DefaultScene.create();
+        DefaultScene scene = DefaultScene.fittedTshirt();
         return lab.request(scene.pattern(), scene.bodyStrokes(), lab.settings().coarseEdgeLength())
                 .withRelaxIterations(COARSE_RELAX_ITERATIONS);
     }

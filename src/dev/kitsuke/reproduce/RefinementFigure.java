@@ -18,7 +18,7 @@ import java.util.Locale;
 import java.util.Map;
 
 /**
- * Fig. 14: edges sunk into the body (crossing its surface) on the coarse default T-shirt, wrapped
+ * Fig. 14: edges sunk into the body (crossing its surface) on the coarse fitted T-shirt ({@link dev.kitsuke.pattern.DefaultScene#fittedTshirt()}), wrapped
  * with the wrap's adaptive √3 refinement and without ({@link WrapRequest#refine()}); and the
  * unrefined garment relaxed further as it is against the same garment refined where the paper's edge
  * test flags it, then relaxed as long.

@@ -10,8 +10,20 @@ import org.junit.jupiter.api.Test;
 
 class DefaultPatternsTest {
     @Test
-    void tshirtHasFourSewnPiecesWithMatchingSeams() {
-        Pattern p = DefaultPatterns.tshirt();
+    void bothTshirtsHaveFourSewnPiecesWithMatchingSeams() {
+        for (Pattern p : new Pattern[] {DefaultPatterns.tshirt(), DefaultPatterns.fittedTshirt()}) fourSewnPieces(p);
+    }
+
+    @Test
+    void theFittedTshirtEndsItsShouldersOnTheBodysShoulderTips() {
+        // shoulder seam (edge 3) from the shoulder tip to the neck side point; the body's tips are at x = 0.17 m
+        double dropped = DefaultPatterns.tshirt().pieces().get(0).outline().edge(3).x0();
+        double fitted = DefaultPatterns.fittedTshirt().pieces().get(0).outline().edge(3).x0();
+        assertThat(fitted).isBetween(0.17, 0.19);
+        assertThat(dropped).isGreaterThan(fitted + 0.01);
+    }
+
+    private static void fourSewnPieces(Pattern p) {
         assertThat(p.pieces()).extracting(Piece::name).containsExactly("front", "back", "left sleeve", "right sleeve");
         assertThat(p.seams()).hasSize(10);
         for (Seam s : p.seams()) assertThat(s.lengthsDiffer(p)).as("%s", s).isFalse();

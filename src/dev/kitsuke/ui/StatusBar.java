@@ -1,6 +1,5 @@
 package dev.kitsuke.ui;
 
-import java.awt.BorderLayout;
 import java.awt.Color;
 import java.awt.Dimension;
 import java.awt.FlowLayout;
@@ -14,7 +13,9 @@ import javax.swing.UIManager;
 /**
  * The line at the bottom of the window: a message on the left (what just happened, or what went
  * wrong, in one line), then the garment's quality figures, a progress bar with a Cancel button
- * while a long task runs, and facts about the scene on the right.
+ * while a long task runs, and facts about the scene on the right. In a window too narrow for all of
+ * them the message takes a row of its own above the rest ({@link StatusLayout}); what is still cut
+ * short ends in "…" and its tooltip says it whole.
  */
 public final class StatusBar extends JPanel {
     private static final long serialVersionUID = 1L;
@@ -25,6 +26,9 @@ public final class StatusBar extends JPanel {
     private final JProgressBar progress = new JProgressBar(0, 1000);
     private final JButton cancel = new JButton("Cancel");
     private final JPanel busy = new JPanel(new FlowLayout(FlowLayout.RIGHT, 6, 0));
+    /** What the garment's figures are (their tooltip, after the figures themselves). */
+    private static final String GARMENT_TIP = "The garment's quality, measured by exact checks: vertices inside the body, edges crossing its surface,<br>"
+            + "triangles facing the body, vertices that are not numbers, and edge strain |length / rest length - 1|";
     private transient Runnable onCancel;
     private final Color normal;
     /** Whether the message is an error or a warning (the next edit makes it stale). */
@@ -32,13 +36,11 @@ public final class StatusBar extends JPanel {
 
     /** An empty status bar. */
     public StatusBar() {
-        super(new BorderLayout(12, 0));
         setBorder(BorderFactory.createCompoundBorder(
                 BorderFactory.createMatteBorder(1, 0, 0, 0, UIManager.getColor("Separator.foreground")),
                 BorderFactory.createEmptyBorder(3, 8, 3, 8)));
-        add(message, BorderLayout.CENTER);
-        JPanel right = new JPanel(new FlowLayout(FlowLayout.RIGHT, 12, 0));
-        right.setOpaque(false);
+        // in a narrow window the message takes a row of its own rather than being squeezed out
+        setLayout(new StatusLayout(message, garment, busy, info));
         progress.setStringPainted(true);
         progress.setToolTipText("What the running task is doing and how far it is");
         progress.setPreferredSize(new Dimension(220, progress.getPreferredSize().height));
@@ -48,12 +50,11 @@ public final class StatusBar extends JPanel {
         busy.add(progress);
         busy.add(cancel);
         busy.setVisible(false);
-        garment.setToolTipText("<html>The garment's quality, measured by exact checks: vertices inside the body, edges crossing its surface,<br>"
-                + "triangles facing the body, vertices that are not numbers, and edge strain |length / rest length - 1|</html>");
-        right.add(garment);
-        right.add(busy);
-        right.add(info);
-        add(right, BorderLayout.EAST);
+        garment.setToolTipText("<html>" + GARMENT_TIP + "</html>");
+        add(message);
+        add(garment);
+        add(busy);
+        add(info);
         normal = message.getForeground();
     }
 
@@ -119,6 +120,8 @@ public final class StatusBar extends JPanel {
         Color c = UIManager.getColor("Component.warning.focusedBorderColor");
         garment.setForeground(good ? normal : c != null ? c : Color.ORANGE);
         garment.setText(text);
+        // the figures in full, should the window be too narrow for them
+        garment.setToolTipText(text.isEmpty() ? "<html>" + GARMENT_TIP + "</html>" : "<html>" + text + "<br><br>" + GARMENT_TIP + "</html>");
     }
 
     /** @return whether the garment's figures show as meeting the quality bars */
@@ -161,7 +164,8 @@ public final class StatusBar extends JPanel {
         this.alarm = alarm;
         message.setForeground(colour != null ? colour : Color.RED);
         message.setText(text);
-        message.setToolTipText(text);
+        // the whole message, should the window be too narrow for it
+        message.setToolTipText(text.isBlank() ? null : text);
     }
 
     /** @param text facts about the scene (right side) */
@@ -175,7 +179,7 @@ public final class StatusBar extends JPanel {
      */
     public void info(String text, String details) {
         info.setText(text);
-        info.setToolTipText(details);
+        info.setToolTipText(details != null ? details : text.isBlank() ? null : text);
     }
 
     /** @return the scene facts shown now */

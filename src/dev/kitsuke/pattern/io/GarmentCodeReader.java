@@ -42,14 +42,18 @@ import org.locationtech.jts.geom.GeometryFactory;
  *     counter-clockwise seen from their outer sides meet end to start ({@code reversed}).</li>
  * </ul>
  * Pieces keep the file's panel order ({@code panel_order} when given) and are laid out as seen from the
- * front: panels at z >= 0 at their 3D x and y, moved sideways apart where they overlap, those behind
- * them likewise and then moved to the right.
+ * front: panels at z >= 0 at their 3D x and y, moved sideways apart until each is at least
+ * {@value #PIECE_GAP} m from the others (so that outlines and name labels stay apart), those behind them
+ * likewise in a second row below.
  * {@link #readImported} also gives each piece's panel name and its map from panel coordinates (in the
  * file's units) to the piece frame: a scale by 1 / {@code units_in_meter}.
  */
 public final class GarmentCodeReader {
     private static final ObjectMapper JSON = new ObjectMapper();
+    /** Space between the row of front panels and the row of back panels, metres. */
     private static final double LAYOUT_GAP = 0.1;
+    /** Least space between two panels of a row, metres. */
+    static final double PIECE_GAP = 0.04;
 
     private final String file;
 
@@ -314,7 +318,9 @@ public final class GarmentCodeReader {
 
     /**
      * Front panels at their 3D x, y (and z rotation), each moved out sideways, 2 cm at a time, until it
-     * overlaps none placed before it (nearest the centre line first); panels behind moved to the right.
+     * keeps {@link #PIECE_GAP} from those placed before it (nearest the centre line first); panels behind
+     * likewise, then moved down below the front row (a second row keeps the layout about as tall as wide,
+     * so that fitting the view shows the pieces large enough to read).
      */
     private static List<Piece> layout(List<Panel> panels) {
         for (Panel p : panels) {
@@ -323,18 +329,18 @@ public final class GarmentCodeReader {
         }
         separate(panels, true);
         separate(panels, false);
-        double frontMaxX = -Double.MAX_VALUE, backMinX = Double.MAX_VALUE;
+        double frontMinY = Double.MAX_VALUE, backMaxY = -Double.MAX_VALUE;
         double[] box = new double[4];
         for (Panel p : panels) {
             layoutBounds(p.piece, box);
-            if (p.piece.placement3d().orElseThrow().tz() >= 0) frontMaxX = Math.max(frontMaxX, box[2]);
-            else backMinX = Math.min(backMinX, box[0]);
+            if (p.piece.placement3d().orElseThrow().tz() >= 0) frontMinY = Math.min(frontMinY, box[1]);
+            else backMaxY = Math.max(backMaxY, box[3]);
         }
-        double shift = frontMaxX > -Double.MAX_VALUE && backMinX < Double.MAX_VALUE ? frontMaxX - backMinX + LAYOUT_GAP : 0;
+        double shift = frontMinY < Double.MAX_VALUE && backMaxY > -Double.MAX_VALUE ? frontMinY - backMaxY - LAYOUT_GAP : 0;
         List<Piece> out = new ArrayList<>();
         for (Panel p : panels) {
             Piece q = p.piece;
-            if (q.placement3d().orElseThrow().tz() < 0) q = q.withLayout(q.tx() + shift, q.ty(), q.rotation());
+            if (q.placement3d().orElseThrow().tz() < 0) q = q.withLayout(q.tx(), q.ty() + shift, q.rotation());
             p.piece = q;
             out.add(q);
         }
@@ -350,7 +356,7 @@ public final class GarmentCodeReader {
         for (Panel p : group) {
             double dir = p.piece.tx() >= 0 ? 1 : -1;
             Geometry g = layoutPolygon(p.piece, gf);
-            for (int step = 0; step < 100 && overlaps(g, placed); step++) {
+            for (int step = 0; step < 100 && tooNear(g, placed); step++) {
                 p.piece = p.piece.withLayout(p.piece.tx() + dir * 0.02, p.piece.ty(), p.piece.rotation());
                 g = layoutPolygon(p.piece, gf);
             }
@@ -358,8 +364,9 @@ public final class GarmentCodeReader {
         }
     }
 
-    private static boolean overlaps(Geometry g, List<Geometry> placed) {
-        for (Geometry o : placed) if (g.intersects(o) && g.intersection(o).getArea() > 1e-6) return true;
+    /** Whether g comes nearer than {@link #PIECE_GAP} to one placed (pieces edge to edge would share their outlines). */
+    private static boolean tooNear(Geometry g, List<Geometry> placed) {
+        for (Geometry o : placed) if (g.isWithinDistance(o, PIECE_GAP - 1e-9)) return true;
         return false;
     }
 

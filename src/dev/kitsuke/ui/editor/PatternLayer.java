@@ -51,7 +51,9 @@ public final class PatternLayer implements CanvasLayer {
         LabelPlacer labels = new LabelPlacer();
         for (int s = 0; s < p.seams().size(); s++) paintSeam(g, view, p, s, s == sel.seam(), labels);
         for (int s = 0; s < p.strokes().size(); s++) paintStroke(g, view, p, p.strokes().get(s), s == sel.stroke());
-        for (Piece pc : p.pieces()) paintName(g, view, pc);
+        // names apart from each other (pieces laid out close together, or a view zoomed out)
+        LabelPlacer names = new LabelPlacer();
+        for (Piece pc : p.pieces()) paintName(g, view, pc, names);
     }
 
     private static void paintFill(Graphics2D g, ViewTransform view, Piece pc) {
@@ -98,11 +100,11 @@ public final class PatternLayer implements CanvasLayer {
         return new Line2D.Double(view.toScreen(a[0], a[1], new Point2D.Double()), view.toScreen(b[0], b[1], new Point2D.Double()));
     }
 
-    private static void paintName(Graphics2D g, ViewTransform view, Piece pc) {
+    private static void paintName(Graphics2D g, ViewTransform view, Piece pc, LabelPlacer names) {
         double[] b = PatternEdits.bounds(pc.outline());
         double[] c = pc.toLayout(0.5 * (b[0] + b[2]), 0.5 * (b[1] + b[3]), new double[2]);
         Point2D s = view.toScreen(c[0], c[1], new Point2D.Double());
-        EditorStyle.paintLabel(g, pc.flipped() ? pc.name() + "  \u00b7  back side up" : pc.name(), s.getX(), s.getY(), EditorStyle.LABEL, EditorStyle.BOLD);
+        names.paint(g, pc.flipped() ? pc.name() + "  \u00b7  back side up" : pc.name(), s.getX(), s.getY(), EditorStyle.LABEL, EditorStyle.BOLD);
     }
 
     private static void paintSeam(Graphics2D g, ViewTransform view, Pattern p, int index, boolean selected, LabelPlacer labels) {

@@ -67,9 +67,20 @@ class GarmentCodeReaderTest {
             c[c.length - 1] = c[0];
             polys.add(gf.createPolygon(c));
         }
+        // apart, not edge to edge (outlines and name labels would run together), the back row below the front
         for (int i = 0; i < polys.size(); i++) {
-            for (int j = i + 1; j < polys.size(); j++) assertThat(polys.get(i).intersection(polys.get(j)).getArea()).isLessThan(1e-6);
+            for (int j = i + 1; j < polys.size(); j++) {
+                assertThat(polys.get(i).distance(polys.get(j))).as("%s to %s", p.pieces().get(i).name(), p.pieces().get(j).name())
+                        .isGreaterThan(GarmentCodeReader.PIECE_GAP - 0.005);
+            }
         }
+        double frontBottom = Double.MAX_VALUE, backTop = -Double.MAX_VALUE;
+        for (int i = 0; i < polys.size(); i++) {
+            var env = polys.get(i).getEnvelopeInternal();
+            if (p.pieces().get(i).placement3d().orElseThrow().tz() >= 0) frontBottom = Math.min(frontBottom, env.getMinY());
+            else backTop = Math.max(backTop, env.getMaxY());
+        }
+        assertThat(backTop).isLessThan(frontBottom);
     }
 
     @Test

@@ -40,6 +40,7 @@ final class BoneControls {
     private final BooleanSupplier bonesShown;
     private final Runnable restoreTools;
     private final BoneTool3D tool;
+    private final StrokeTools strokes;
     private final List<ToggleAction> others;
     final ToggleAction edit;
     final Action delete;
@@ -54,12 +55,12 @@ final class BoneControls {
      * @param history      the window's edit history
      * @param scene        the body shown and its file
      * @param bonesShown   whether the View menu's Bones toggle is on (bones stay shown after editing)
-     * @param others       the other tools' toggles, the stroke tool's first (turned off when this one turns on; one
-     *                     turning on turns this one off)
+     * @param strokes      the stroke tool (turned off when this one turns on; turning on turns this one off)
+     * @param others       the other tools' toggles (turned off when this one turns on; one turning on turns this one off)
      * @param restoreTools puts the other tools back on the view when this one turns off
      */
     BoneControls(View3DPanel view, StatusBar status, BoneSource source, EditHistory history, Supplier<DressingPane.Scene> scene,
-            BooleanSupplier bonesShown, List<ToggleAction> others, Runnable restoreTools) {
+            BooleanSupplier bonesShown, StrokeTools strokes, List<ToggleAction> others, Runnable restoreTools) {
         this.view = view;
         this.status = status;
         this.source = source;
@@ -113,7 +114,9 @@ final class BoneControls {
                 null, () -> resize(1 / STEP));
         saveSidecar = PaneControls.action("Save bones as sidecar", "<html><b>Save bones as sidecar</b><br>Write the body's bones to NAME.bones.json beside its OBJ,"
                 + "<br>where the body's bones are read from next time</html>", null, this::saveSidecar);
-        for (ToggleAction o : others) {
+        List<ToggleAction> all = new ArrayList<>(strokes.toggles());
+        all.addAll(others);
+        for (ToggleAction o : all) {
             o.addPropertyChangeListener(e -> {
                 if (Action.SELECTED_KEY.equals(e.getPropertyName()) && Boolean.TRUE.equals(e.getNewValue()) && edit.isOn()) {
                     edit.putValue(Action.SELECTED_KEY, false);
@@ -121,6 +124,7 @@ final class BoneControls {
                 }
             });
         }
+        this.strokes = strokes;
         this.others = others;
     }
 
@@ -191,13 +195,9 @@ final class BoneControls {
             leave();
             return;
         }
-        for (int i = 0; i < others.size(); i++) {
-            ToggleAction o = others.get(i);
-            if (!o.isOn()) continue;
-            // the stroke tool turns off as a click would (laser too); drag and pin are just unselected
-            if (i == 0) o.setOn(false);
-            else o.putValue(Action.SELECTED_KEY, false);
-        }
+        // the stroke tool turns off as a click would; drag and pin are just unselected
+        strokes.off();
+        for (ToggleAction o : others) o.putValue(Action.SELECTED_KEY, false);
         tool.cancel();
         tool.select(-1);
         view.setTool(tool);

@@ -59,7 +59,7 @@ final class DragControls {
     private final View3DPanel view;
     private final StatusBar status;
     private final GarmentView shown;
-    private final ToggleAction draw;
+    private final StrokeTools strokes;
     private final Host host;
     private final GarmentDrag worker;
     private final ToggleAction dragTool;
@@ -80,14 +80,14 @@ final class DragControls {
      * @param view   the 3D view
      * @param status the status bar
      * @param shown  how the garment shows (the drag moves it)
-     * @param draw   the stroke tool's toggle (the tools exclude each other)
+     * @param strokes the stroke tool's toggles (the tools exclude each other)
      * @param host   the pane
      */
-    DragControls(View3DPanel view, StatusBar status, GarmentView shown, ToggleAction draw, Host host) {
+    DragControls(View3DPanel view, StatusBar status, GarmentView shown, StrokeTools strokes, Host host) {
         this.view = view;
         this.status = status;
         this.shown = shown;
-        this.draw = draw;
+        this.strokes = strokes;
         this.host = host;
         worker = new GarmentDrag((g, pos) -> shown.moved(g, pos, host::moved));
         dragTool = new ToggleAction("Drag cloth", "<html><b>Drag cloth (D)</b><br>Drag the garment over the body: the whole garment follows along the body"
@@ -230,7 +230,7 @@ final class DragControls {
         if (g != garment) {
             worker.cancel();
             before = null;
-            if (garment == null && g != null && !draw.isOn() && !pinTool.isOn() && !elsewhere.getAsBoolean()) dragTool.putValue(Action.SELECTED_KEY, true);
+            if (garment == null && g != null && !strokes.isOn() && !pinTool.isOn() && !elsewhere.getAsBoolean()) dragTool.putValue(Action.SELECTED_KEY, true);
             garment = g;
         }
         refreshPins();
@@ -269,7 +269,7 @@ final class DragControls {
     private void setDragTool(boolean on) {
         if (on) {
             pinTool.putValue(Action.SELECTED_KEY, false);
-            if (draw.isOn()) draw.setOn(false);
+            strokes.off();
             status.show(garment == null ? "Drag: wrap a garment first" : "Drag the cloth over the body (" + modeName() + "); right drag turns the view");
         }
         install();
@@ -278,9 +278,9 @@ final class DragControls {
     private void setPinTool(boolean on) {
         if (on) {
             dragTool.putValue(Action.SELECTED_KEY, false);
-            if (draw.isOn()) draw.setOn(false);
+            strokes.off();
             status.show(garment == null ? "Pin: wrap a garment first" : "Click the cloth to pin it, a pin to unpin it");
-        } else if (garment != null && !draw.isOn()) {
+        } else if (garment != null && !strokes.isOn()) {
             // back to the default tool
             dragTool.putValue(Action.SELECTED_KEY, true);
         }
@@ -294,7 +294,7 @@ final class DragControls {
 
     /** Puts the active tool on the view (the stroke tool, when on, is the pane's). */
     private void install() {
-        if (draw.isOn() || drag == null || elsewhere.getAsBoolean()) return;
+        if (strokes.isOn() || drag == null || elsewhere.getAsBoolean()) return;
         view.setTool(garment == null ? null : pinTool.isOn() ? pin : dragTool.isOn() ? drag : null);
     }
 

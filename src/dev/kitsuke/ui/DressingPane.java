@@ -56,8 +56,7 @@ public final class DressingPane extends JPanel {
     private final transient WrapRunner wrapper;
 
     private final transient Action wrap;
-    private final transient ToggleAction draw;
-    private final transient ToggleAction laser;
+    private final transient StrokeTools strokeTools;
     private final transient Action delete;
     private final transient Action renumber;
     private final transient Action number;
@@ -92,14 +91,7 @@ public final class DressingPane extends JPanel {
         wrap = PaneControls.action("Wrap", "<html><b>Wrap (Ctrl+Enter, or W in the 3D view)</b><br>Put the garment on the body: pattern stroke <i>k</i> goes along body stroke <i>k</i>,"
                 + "<br>the rest grows from there. With strokes on the cloth: wrap again with those (Fig. 3).</html>",
                 KeyStroke.getKeyStroke(KeyEvent.VK_ENTER, ctrl), this::wrap);
-        draw = new ToggleAction("Draw strokes", "<html><b>Draw strokes (K)</b><br>Drag on the body to draw a stroke; strokes are numbered 1, 2, 3... in drawing order."
-                + "<br>A drag that starts on the garment draws on the cloth (green); Ctrl+drag draws on the body through it.<br>Right drag turns the view.</html>",
-                null, this::setDrawing);
-        laser = new ToggleAction("Laser", "<html><b>Laser mode (L)</b><br>One drag draws on the front and the back of the body at once: two numbered strokes.</html>",
-                null, on -> {
-                    editing.setLaser(on);
-                    if (on && !draw.isOn()) draw.setOn(true);
-                });
+        strokeTools = new StrokeTools(this::setDrawing);
         delete = PaneControls.action("Delete stroke", "<html><b>Delete stroke (Delete)</b><br>Remove the selected stroke (click a stroke to select it); the others keep their numbers.</html>",
                 null, editing::deleteSelected);
         renumber = PaneControls.action("Renumber", "<html><b>Renumber strokes (Ctrl+R)</b><br>Close the gaps: number the strokes on the body and on the cloth 1, 2, 3...</html>",
@@ -121,7 +113,7 @@ public final class DressingPane extends JPanel {
                     status.show(on ? "Wrap refines the cloth where it may cut into the body" : "Wrap keeps the meshed triangles");
                     history.toggled("Refine", DressingPane.this.refine, on);
                 });
-        controls = new DragControls(view, status, shown, draw, new DragControls.Host() {
+        controls = new DragControls(view, status, shown, strokeTools, new DragControls.Host() {
             @Override
             public void record(String name, Garment.Snapshot before) {
                 recordGarmentChange(name, before);
@@ -176,10 +168,9 @@ public final class DressingPane extends JPanel {
             }
         });
         Action shownToggle = extra.stream().filter(a -> "Bones".equals(a.getValue(Action.NAME))).findFirst().orElse(null);
-        List<ToggleAction> tools = new ArrayList<>(List.of(draw));
-        tools.addAll(controls.tools());
         boneEdit = new BoneControls(view, status, bones, undo, this::scene,
-                () -> shownToggle != null && Boolean.TRUE.equals(shownToggle.getValue(Action.SELECTED_KEY)), tools, () -> controls.drawing(false));
+                () -> shownToggle != null && Boolean.TRUE.equals(shownToggle.getValue(Action.SELECTED_KEY)), strokeTools, controls.tools(),
+                () -> controls.drawing(false));
         controls.yieldTo(boneEdit::isOn);
         add(toolbar(extra), BorderLayout.NORTH);
         add(view, BorderLayout.CENTER);
@@ -195,8 +186,8 @@ public final class DressingPane extends JPanel {
         JToolBar strokesBar = bar();
         strokesBar.add(wrap).setFocusable(false);
         strokesBar.addSeparator();
-        strokesBar.add(toggleButton(draw, "Draw"));
-        strokesBar.add(toggleButton(laser, "Laser"));
+        strokesBar.add(toggleButton(strokeTools.draw, "Draw"));
+        strokesBar.add(toggleButton(strokeTools.laser, "Laser"));
         strokesBar.add(button(delete, "Delete"));
         strokesBar.add(button(renumber, "Renumber"));
         strokesBar.add(button(clear, "Clear"));
@@ -223,8 +214,8 @@ public final class DressingPane extends JPanel {
 
     private void bindKeys() {
         bind(this, KeyStroke.getKeyStroke(KeyEvent.VK_W, 0), "wrap", wrap);
-        bind(this, KeyStroke.getKeyStroke(KeyEvent.VK_K, 0), "draw", draw);
-        bind(this, KeyStroke.getKeyStroke(KeyEvent.VK_L, 0), "laser", laser);
+        bind(this, KeyStroke.getKeyStroke(KeyEvent.VK_K, 0), "draw", strokeTools.draw);
+        bind(this, KeyStroke.getKeyStroke(KeyEvent.VK_L, 0), "laser", strokeTools.laser);
         bind(this, KeyStroke.getKeyStroke(KeyEvent.VK_DELETE, 0), "delete", delete);
         bind(this, KeyStroke.getKeyStroke(KeyEvent.VK_BACK_SPACE, 0), "delete", delete);
         bind(this, KeyStroke.getKeyStroke(KeyEvent.VK_R, InputEvent.CTRL_DOWN_MASK), "renumber", renumber);
@@ -237,7 +228,7 @@ public final class DressingPane extends JPanel {
     public List<Action> menuActions() {
         List<Action> out = new ArrayList<>(List.of(wrap, fromCloth, refine, relax, strainMaps.edge, strainMaps.area));
         out.add(null);
-        out.addAll(List.of(draw, laser, delete, number, renumber, clear));
+        out.addAll(List.of(strokeTools.draw, strokeTools.laser, delete, number, renumber, clear));
         out.add(null);
         out.addAll(controls.menuActions());
         out.add(null);
@@ -290,7 +281,7 @@ public final class DressingPane extends JPanel {
         if (s.body() != body) {
             body = s.body();
             bodyFile = s.bodyFile();
-            editing.setBody(body, s.strokes(), laser.isOn(), draw.isOn());
+            editing.setBody(body, s.strokes(), strokeTools.laserOn(), strokeTools.isOn());
             controls.setBody(body);
         } else {
             editing.show(s.strokes(), null);
@@ -405,9 +396,10 @@ public final class DressingPane extends JPanel {
         editing.escape();
     }
 
-    private void setDrawing(boolean on) {
-        editing.setDrawing(on, laser.isOn());
-        if (!on && laser.isOn()) laser.setOn(false);
+    /** The stroke tool's choice changed (Draw, Laser, or off). */
+    private void setDrawing(boolean on, boolean laserMode) {
+        editing.setLaser(laserMode);
+        editing.setDrawing(on, laserMode);
         controls.drawing(on);
     }
 

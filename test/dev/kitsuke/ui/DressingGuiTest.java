@@ -47,6 +47,11 @@ class DressingGuiTest {
         SwingUtilities.invokeAndWait(b::doClick);
     }
 
+    /** @return whether the left pane's toggle button with that text is pressed (event thread) */
+    private static boolean pressed(String text) {
+        return GuiFrames.button(frame.dressing(), text).isSelected();
+    }
+
     private static void awaitWrap() throws Exception {
         for (int i = 0; i < 1800 && Edt.call(() -> frame.dressing().wrapping()); i++) Thread.sleep(100);
         assertThat(Edt.call(() -> frame.dressing().wrapping())).as("wrap finished within 3 minutes").isFalse();
@@ -147,10 +152,13 @@ class DressingGuiTest {
         assertThat(Edt.call(() -> frame.dressing().strokes().count(Surface.BODY))).isEqualTo(before + 1);
         assertThat(Edt.call(() -> frame.dressing().strokes().sorted(Surface.BODY).get(before).order())).isEqualTo(before + 1);
         click("Laser");
+        // one choice: Laser pressed releases Draw, and the tool draws two strokes a drag
+        assertThat(Edt.call(() -> pressed("Draw") + " " + pressed("Laser"))).isEqualTo("false true");
         drag(new Vector3f(0.1f, 0.85f, 0.1f), new Vector3f(0.1f, 0.72f, 0.1f), 0);
         assertThat(Edt.call(() -> frame.dressing().strokes().count(Surface.BODY))).isEqualTo(before + 3);
         save(frame.dressing(), "gui-strokes.png");
-        click("Laser");
+        click("Draw");
+        assertThat(Edt.call(() -> pressed("Draw") + " " + pressed("Laser"))).isEqualTo("true false");
 
         // click the first new stroke to select it, delete it: the others keep their numbers until renumbered
         drag(new Vector3f(-0.1f, 0.8f, 0.1f), new Vector3f(-0.1f, 0.8f, 0.1f), 0);

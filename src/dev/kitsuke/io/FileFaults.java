@@ -3,6 +3,7 @@ package dev.kitsuke.io;
 import java.io.FileNotFoundException;
 import java.io.IOException;
 import java.nio.file.AccessDeniedException;
+import java.nio.file.FileAlreadyExistsException;
 import java.nio.file.FileSystemException;
 import java.nio.file.Files;
 import java.nio.file.NoSuchFileException;
@@ -69,6 +70,10 @@ public final class FileFaults {
         // a missing file while writing is the folder refusing new files (or vanishing), not the target
         if (e instanceof NoSuchFileException && dir != null) {
             return new BadInputException(file.toString(), "cannot write (no new file can be made in " + dir + ")");
+        }
+        // making the folders on the way found a file in the way, as checkWritable says it
+        if (e instanceof FileAlreadyExistsException f && f.getFile() != null && !Files.isDirectory(Path.of(f.getFile()))) {
+            return new BadInputException(file.toString(), "cannot write (" + f.getFile() + " is not a folder)");
         }
         return new BadInputException(file.toString(), "cannot write (" + inWords(e) + ")");
     }

@@ -94,7 +94,8 @@ final class Autosaver {
         try {
             p = source.gather(to);
         } catch (IOException | RuntimeException e) {
-            report.accept("Autosave failed: " + e.getMessage());
+            report.accept("Autosave failed: " + (e instanceof IOException io ? FailureLines.reading(FailureLines.fileOf(io, "the body file"), io)
+                    : FailureLines.writing(to, e)));
             return null;
         }
         saved = version;
@@ -102,7 +103,7 @@ final class Autosaver {
             try {
                 RecoveryFiles.write(p, to);
             } catch (IOException e) {
-                SwingUtilities.invokeLater(() -> report.accept("Autosave to " + to + " failed: " + e.getMessage()));
+                SwingUtilities.invokeLater(() -> report.accept("Autosave failed: " + FailureLines.writing(to, e)));
             }
         });
     }

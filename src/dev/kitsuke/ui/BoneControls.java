@@ -295,7 +295,7 @@ final class BoneControls {
             set.save(sidecar);
             status.show("Saved " + set.bones().size() + " bones to " + sidecar);
         } catch (IOException e) {
-            status.error(sidecar + ": cannot write (" + e.getClass().getSimpleName() + ": " + e.getMessage() + ")");
+            status.error(FailureLines.writing(sidecar, e));
         }
     }
 }

@@ -116,7 +116,7 @@ final class ExportActions {
             return refuse(e.getMessage());
         }
         if (g == null) return refuse("No garment to export yet: Wrap first");
-        return start(() -> {
+        return start(file, () -> {
             Path mtl = ObjExporter.write(g, file, LengthUnit.M);
             return "Exported " + file + " and " + mtl.getFileName() + " (" + g.vertexCount() + " vertices)";
         });
@@ -136,7 +136,7 @@ final class ExportActions {
         } catch (BadInputException e) {
             return refuse(e.getMessage());
         }
-        return start(() -> {
+        return start(file, () -> {
             GltfExporter.write(body, g, file);
             return "Exported " + file + (g == null ? " (body only: no garment yet)" : " (body and garment)");
         });
@@ -153,7 +153,7 @@ final class ExportActions {
         View3DPanel view = dressing.view();
         if (view.renderer() == null) return refuse("No 3D view to export (" + view.unavailableReason() + ")");
         Camera camera = new Camera().set(view.camera());
-        return start(() -> {
+        return start(file, () -> {
             PngCapture.write(view.renderer().renderImage(camera, size.width(), size.height()), file);
             return "Exported " + file + " (" + size + ")";
         });
@@ -167,7 +167,7 @@ final class ExportActions {
      */
     SwingWorker<String, Void> exportSvg(Path file) {
         Pattern p = pattern.get();
-        return start(() -> {
+        return start(file, () -> {
             SvgPatternWriter.write(p, file);
             return "Exported " + file + " (" + p.pieces().size() + " pieces)";
         });
@@ -179,7 +179,7 @@ final class ExportActions {
         return g == null ? null : GarmentSurface.of(g.mesh(), g.tri(), g.positions(), g.pattern());
     }
 
-    private SwingWorker<String, Void> start(Job job) {
+    private SwingWorker<String, Void> start(Path file, Job job) {
         SwingWorker<String, Void> w = new SwingWorker<>() {
             @Override
             protected String doInBackground() throws IOException {
@@ -191,8 +191,7 @@ final class ExportActions {
                 try {
                     status.show(get());
                 } catch (ExecutionException e) {
-                    Throwable c = e.getCause();
-                    failed(c instanceof BadInputException ? c.getMessage() : "Cannot export (" + c.getClass().getSimpleName() + ": " + c.getMessage() + ")");
+                    failed(FailureLines.writing(file, e.getCause()));
                 } catch (InterruptedException e) {
                     Thread.currentThread().interrupt();
                 }

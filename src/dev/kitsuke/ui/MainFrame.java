@@ -315,7 +315,7 @@ public final class MainFrame extends JFrame {
             status.show("Saved " + file);
             return true;
         } catch (java.io.IOException e) {
-            status.error(file + ": cannot write (" + e.getClass().getSimpleName() + ": " + e.getMessage() + ")");
+            status.error(FailureLines.writing(file, e));
             return false;
         }
     }
@@ -369,9 +369,7 @@ public final class MainFrame extends JFrame {
                     status.show(GarmentMove.opened(file, moved[0] != null, strokes.count(Surface.BODY), warnings));
                     history.addEdit(new StateEdit<>("Open body " + file.getFileName(), from, new Opened(bodyName, dressing.scene()), MainFrame.this::show));
                 } catch (ExecutionException e) {
-                    Throwable cause = e.getCause();
-                    String line = cause instanceof BadInputException ? cause.getMessage()
-                            : file + ": cannot open (" + cause.getClass().getSimpleName() + ": " + cause.getMessage() + ")";
+                    String line = FailureLines.reading(file.toString(), e.getCause());
                     status.error(line);
                     JOptionPane.showMessageDialog(MainFrame.this, line, "Cannot open body", JOptionPane.ERROR_MESSAGE);
                 } catch (InterruptedException e) {
@@ -485,8 +483,7 @@ public final class MainFrame extends JFrame {
                     view3d.requestFrame();
                     status.show(warnings.isEmpty() ? list.size() + " bones" : warnings.get(0));
                 } catch (ExecutionException e) {
-                    status.error(e.getCause() instanceof BadInputException ? e.getCause().getMessage()
-                            : "bones: " + e.getCause().getClass().getSimpleName() + ": " + e.getCause().getMessage());
+                    status.error(FailureLines.reading(file == null ? "bones" : BoneSet.sidecarFor(file).toString(), e.getCause()));
                 } catch (InterruptedException e) {
                     Thread.currentThread().interrupt();
                 }

@@ -1,6 +1,5 @@
 package dev.kitsuke.ui;
 
-import dev.kitsuke.io.BadInputException;
 import dev.kitsuke.pattern.Pattern;
 import dev.kitsuke.pattern.io.PatternFiles;
 import dev.kitsuke.project.Project;
@@ -52,7 +51,7 @@ final class PatternImport {
         try {
             now = gatherer.gather(untitled);
         } catch (IOException e) {
-            failed.accept("Cannot import " + f.getFileName() + ": the body file cannot be read (" + e.getMessage() + ")");
+            failed.accept("Cannot import " + f.getFileName() + ": " + FailureLines.reading(FailureLines.fileOf(e, "the body file"), e));
             return null;
         }
         SwingWorker<ProjectState.Loaded, Void> w = new SwingWorker<>() {
@@ -69,9 +68,7 @@ final class PatternImport {
                     ProjectState.Loaded l = get();
                     shown.accept(l, importedLine(f, l.project().pattern()));
                 } catch (ExecutionException e) {
-                    Throwable cause = e.getCause();
-                    failed.accept(cause instanceof BadInputException ? cause.getMessage()
-                            : f + ": cannot import (" + cause.getClass().getSimpleName() + ": " + cause.getMessage() + ")");
+                    failed.accept(FailureLines.reading(f.toString(), e.getCause()));
                 } catch (InterruptedException e) {
                     Thread.currentThread().interrupt();
                 }

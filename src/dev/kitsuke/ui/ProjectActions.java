@@ -1,6 +1,5 @@
 package dev.kitsuke.ui;
 
-import dev.kitsuke.io.BadInputException;
 import dev.kitsuke.pattern.DefaultScene;
 import dev.kitsuke.project.BodyRef;
 import dev.kitsuke.project.Project;
@@ -174,13 +173,19 @@ public final class ProjectActions {
      */
     public boolean saveTo(Path target) {
         Path f = target.toAbsolutePath().normalize();
+        Project p;
         try {
-            ProjectWriter.write(state.gather(frame, f), f);
+            p = state.gather(frame, f);
+        } catch (IOException e) {
+            // the body file, read for its hash, is what failed
+            return saveFailed(f + ": cannot save (" + FailureLines.reading(FailureLines.fileOf(e, "the body file"), e) + ")");
+        } catch (RuntimeException e) {
+            return saveFailed(FailureLines.writing(f, e));
+        }
+        try {
+            ProjectWriter.write(p, f);
         } catch (IOException | RuntimeException e) {
-            String line = f + ": cannot save (" + e.getClass().getSimpleName() + ": " + e.getMessage() + ")";
-            frame.status().error(line);
-            dialogs.error("Cannot save", line);
-            return false;
+            return saveFailed(FailureLines.writing(f, e));
         }
         dropRecovery();
         file = f;
@@ -189,6 +194,12 @@ public final class ProjectActions {
         recent.remember(f);
         frame.status().show("Saved " + f);
         return true;
+    }
+
+    private boolean saveFailed(String line) {
+        frame.status().error(line);
+        dialogs.error("Cannot save", line);
+        return false;
     }
 
     private void markClean() {
@@ -320,8 +331,7 @@ public final class ProjectActions {
             if (found != null) load(readFrom, asFile, found, dirty);
             return;
         }
-        String line = cause instanceof BadInputException ? cause.getMessage()
-                : readFrom + ": cannot open (" + cause.getClass().getSimpleName() + ": " + cause.getMessage() + ")";
+        String line = FailureLines.reading(readFrom.toString(), cause);
         frame.status().error(line);
         dialogs.error("Cannot open project", line);
     }

@@ -37,4 +37,18 @@ class FileFaultsTest {
         assertThat(FileFaults.writing(target, new FileSystemException("t", null, "Read-only file system")).getMessage())
                 .isEqualTo(target + ": cannot write (read-only file system)");
     }
+
+    @Test
+    void aFileWhereAFolderShouldBeIsNamedAsTheWriteCheckNamesIt(@TempDir Path dir) throws java.io.IOException {
+        Path plain = java.nio.file.Files.writeString(dir.resolve("plain"), "x");
+        Path target = plain.resolve("x.png");
+        try {
+            dev.kitsuke.io.AtomicFiles.write(target, new byte[] {1});
+            throw new AssertionError("wrote below a file");
+        } catch (java.io.IOException e) {
+            String expected = target + ": cannot write (" + plain + " is not a folder)";
+            assertThat(FileFaults.writing(target, e).getMessage()).isEqualTo(expected);
+            assertThatThrownBy(() -> FileFaults.checkWritable(target)).hasMessage(expected);
+        }
+    }
 }

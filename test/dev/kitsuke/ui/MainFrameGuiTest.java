@@ -109,7 +109,7 @@ class MainFrameGuiTest {
         Path blocked = dir.resolve("not-a-dir");
         Files.writeString(blocked, "x");
         assertThat(Edt.call(() -> frame.saveViewPng(blocked.resolve("view.png")))).isFalse();
-        assertThat(Edt.call(() -> frame.status().message())).startsWith(blocked.resolve("view.png") + ": cannot write").doesNotContain("\n");
+        assertThat(Edt.call(() -> frame.status().message())).isEqualTo(blocked.resolve("view.png") + ": cannot write (" + blocked + " is not a folder)");
     }
 
     @Test

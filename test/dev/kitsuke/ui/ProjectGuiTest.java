@@ -154,4 +154,24 @@ class ProjectGuiTest {
         assertThat(ProjectReader.read(d).garment()).isEqualTo(ProjectReader.read(c).garment());
         assertThat(ProjectReader.read(d).withBody(ProjectReader.read(c).body())).isEqualTo(ProjectReader.read(c));
     }
+
+    @Test
+    @Order(3)
+    void aProjectThatCannotBeSavedIsOneLineNamingTheFileInWords() throws Exception {
+        ScriptedDialogs noting = new ScriptedDialogs(ProjectDialogs.Answer.CANCEL, false);
+        SwingUtilities.invokeAndWait(() -> frame.projects().useSurroundings(noting, prefs, dir.resolve("user")));
+        Path plain = Files.writeString(dir.resolve("plain"), "x");
+        Path target = plain.resolve("p.kitsuke");
+        assertThat(Edt.call(() -> frame.projects().saveTo(target))).isFalse();
+        String line = target + ": cannot write (" + plain + " is not a folder)";
+        assertThat(Edt.call(() -> frame.status().message())).isEqualTo(line);
+        // the body file, read for its hash, gone: the line names it
+        Path body = Edt.call(() -> frame.dressing().scene().bodyFile());
+        Files.delete(body);
+        Path e = dir.resolve("work/e.kitsuke");
+        assertThat(Edt.call(() -> frame.projects().saveTo(e))).isFalse();
+        String gone = e + ": cannot save (" + body + ": no such file)";
+        assertThat(Edt.call(() -> frame.status().message())).isEqualTo(gone);
+        assertThat(noting.errors).containsExactly("Cannot save: " + line, "Cannot save: " + gone);
+    }
 }

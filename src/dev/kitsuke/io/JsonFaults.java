@@ -7,6 +7,7 @@ import com.fasterxml.jackson.core.JsonStreamContext;
 import com.fasterxml.jackson.core.io.ContentReference;
 import com.fasterxml.jackson.core.io.JsonEOFException;
 import java.util.Locale;
+import java.util.regex.Matcher;
 import java.util.regex.Pattern;
 
 /**
@@ -19,6 +20,14 @@ public final class JsonFaults {
     private static final Pattern NESTED_LOCATION = Pattern.compile("\\s*\\((start marker )?at \\[Source:.*?\\]\\)|\\s*\\[Source:.*?\\]",
             Pattern.DOTALL);
     private static final Pattern CHAR_CODE = Pattern.compile(" \\(code \\d+\\)");
+    /** Jackson's name for a control character, such as {@code (CTRL-CHAR, code 10)}, in its own parentheses or doubled ones. */
+    private static final Pattern CONTROL = Pattern.compile("\\(?\\(CTRL-CHAR, code (\\d+)\\)\\)?");
+    /** A control character in a string or a field name: {@code Illegal unquoted character (...): has to be escaped ... in string value}. */
+    private static final Pattern UNESCAPED = Pattern.compile("(?i)illegal unquoted character \\(?\\(CTRL-CHAR, code (\\d+)\\)\\)?: has to be escaped"
+            + " using backslash to be included in (string value|name)");
+    /** A control character between values: {@code Illegal character (...): only regular white space (\r, \n, \t) is allowed between tokens}. */
+    private static final Pattern BETWEEN = Pattern.compile("(?i)illegal character \\(?\\(CTRL-CHAR, code (\\d+)\\)\\)?: only regular white space"
+            + " \\(\\\\r, \\\\n, \\\\t\\) is allowed between tokens");
     /** Jackson's advice to turn on one of its features, such as {@code : enable `JsonReadFeature.X` to allow}. */
     private static final Pattern FEATURE_ADVICE = Pattern.compile("[:;,]?\\s*\\(?(enable|set|bound as)\\b[^`]*`[^`]*`.*$", Pattern.DOTALL);
 
@@ -59,11 +68,55 @@ public final class JsonFaults {
         return file + ": line " + at.getLineNr() + (at.getColumnNr() > 0 ? ", column " + at.getColumnNr() : "");
     }
 
+    /**
+     * Jackson's control characters in words: {@code a line break inside a string, where it must be written as \n},
+     * {@code control character U+0001 between values, where only spaces, tabs and line breaks may stand}, and any
+     * other {@code (CTRL-CHAR, code 9)} as {@code (a tab)}.
+     */
+    static String controls(String message) {
+        Matcher u = UNESCAPED.matcher(message);
+        if (u.find()) {
+            int c = Integer.parseInt(u.group(1));
+            String in = u.group(2).equalsIgnoreCase("name") ? "a field name" : "a string";
+            return message.substring(0, u.start()) + controlName(c) + " inside " + in + ", where it must be written as " + escape(c)
+                    + message.substring(u.end());
+        }
+        Matcher b = BETWEEN.matcher(message);
+        if (b.find()) {
+            return message.substring(0, b.start()) + controlName(Integer.parseInt(b.group(1)))
+                    + " between values, where only spaces, tabs and line breaks may stand" + message.substring(b.end());
+        }
+        return CONTROL.matcher(message).replaceAll(r -> "(" + controlName(Integer.parseInt(r.group(1))) + ")");
+    }
+
+    /** @return what a user calls the character: {@code a tab}, {@code a line break}, {@code control character U+0001} */
+    static String controlName(int c) {
+        return switch (c) {
+            case '\t' -> "a tab";
+            case '\n' -> "a line break";
+            case '\r' -> "a carriage return";
+            default -> String.format(Locale.ROOT, "control character U+%04X", c);
+        };
+    }
+
+    /** @return how JSON writes the character inside a string */
+    private static String escape(int c) {
+        return switch (c) {
+            case '\t' -> "\\t";
+            case '\n' -> "\\n";
+            case '\r' -> "\\r";
+            case '\b' -> "\\b";
+            case '\f' -> "\\f";
+            default -> String.format(Locale.ROOT, "\\u%04X", c);
+        };
+    }
+
     /** Jackson's message without locations and character codes, on one line, starting in lower case. */
     static String plain(String message) {
         if (message == null || message.isBlank()) return "not valid JSON";
         if (message.startsWith("Trailing token")) return "more after the end of the document";
-        String m = CHAR_CODE.matcher(NESTED_LOCATION.matcher(message).replaceAll("")).replaceAll("");
+        String m = controls(NESTED_LOCATION.matcher(message).replaceAll(""));
+        m = CHAR_CODE.matcher(m).replaceAll("");
         m = FEATURE_ADVICE.matcher(m).replaceAll("");
         m = m.replaceAll("\\s+", " ").strip();
         return "not valid JSON: " + m.substring(0, 1).toLowerCase(Locale.ROOT) + m.substring(1);

@@ -11,7 +11,6 @@ import dev.kitsuke.mesh.TriMesh;
 import dev.kitsuke.pattern.Pattern;
 import dev.kitsuke.project.RecoveryFiles;
 import dev.kitsuke.render.PngCapture;
-import dev.kitsuke.render.ViewPreset;
 import dev.kitsuke.ui.editor.PatternEditor;
 import dev.kitsuke.ui.undo.EditHistory;
 import dev.kitsuke.ui.undo.StateEdit;
@@ -20,32 +19,23 @@ import dev.kitsuke.wrap.StrokeSet;
 import dev.kitsuke.wrap.SurfaceStroke.Surface;
 import java.awt.BorderLayout;
 import java.awt.Dimension;
-import java.awt.event.ActionEvent;
 import java.awt.event.InputEvent;
 import java.awt.event.KeyEvent;
 import java.awt.event.WindowAdapter;
 import java.awt.event.WindowEvent;
 import java.awt.image.BufferedImage;
-import java.io.File;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import java.util.concurrent.ExecutionException;
 import java.util.prefs.Preferences;
-import javax.swing.AbstractAction;
 import javax.swing.Action;
-import javax.swing.JCheckBoxMenuItem;
-import javax.swing.JFileChooser;
 import javax.swing.JFrame;
-import javax.swing.JMenu;
-import javax.swing.JMenuBar;
 import javax.swing.JOptionPane;
 import javax.swing.JSplitPane;
-import javax.swing.JToolBar;
 import javax.swing.KeyStroke;
 import javax.swing.SwingWorker;
-import javax.swing.filechooser.FileNameExtensionFilter;
 
 /**
  * Kitsuke's window: the 3D view on the left, the 2D pattern editor on the right, a menu bar, a
@@ -59,16 +49,7 @@ public final class MainFrame extends JFrame {
     private final StatusBar status = new StatusBar();
     private final transient EditHistory history = new EditHistory();
     private final JSplitPane split;
-    private final transient Action openBody = action("Open body OBJ\u2026", "Load a character's body from a Wavefront OBJ file (metres)",
-            KeyStroke.getKeyStroke(KeyEvent.VK_O, InputEvent.CTRL_DOWN_MASK), this::chooseBody);
-    private final transient Action saveView = action("Save 3D view as PNG\u2026", "Write the 3D view, as shown, to a PNG file",
-            KeyStroke.getKeyStroke(KeyEvent.VK_P, InputEvent.CTRL_DOWN_MASK | InputEvent.SHIFT_DOWN_MASK), this::chooseViewPng);
-    private final transient Action quit = action("Quit", "Close Kitsuke",
-            KeyStroke.getKeyStroke(KeyEvent.VK_Q, InputEvent.CTRL_DOWN_MASK), () -> projects().closeWindow());
-    private final transient Action front = viewAction("Front", ViewPreset.FRONT, KeyEvent.VK_1);
-    private final transient Action back = viewAction("Back", ViewPreset.BACK, KeyEvent.VK_2);
-    private final transient Action side = viewAction("Side", ViewPreset.SIDE, KeyEvent.VK_3);
-    private final transient Action reset;
+    private final transient WindowMenus menus = new WindowMenus(this);
     private transient Body body;
     private transient Path bodyFile;
     private String bodyName;
@@ -76,11 +57,6 @@ public final class MainFrame extends JFrame {
     private final DressingPane dressing;
     private final transient ExportActions exports;
     private final transient ProjectActions projects;
-    private final transient ToggleAction wireframe = new ToggleAction("Wireframe", "<html><b>Wireframe (Ctrl+W)</b><br>Draw the edges of the body and the cloth</html>",
-            KeyStroke.getKeyStroke(KeyEvent.VK_W, InputEvent.CTRL_DOWN_MASK), this::setWireframe);
-    private final transient ToggleAction bones = new ToggleAction("Bones", "<html><b>Bones (Ctrl+B)</b><br>Show the capsule bones that keep cloth out of thin body parts</html>",
-            KeyStroke.getKeyStroke(KeyEvent.VK_B, InputEvent.CTRL_DOWN_MASK), this::setBonesShown);
-    private File lastDirectory;
 
     /**
      * Builds the window (not yet shown) on a body and a pattern.
@@ -100,10 +76,8 @@ public final class MainFrame extends JFrame {
         // an error or warning is about the scene before: once anything is edited it no longer holds
         history.addChangeListener(e -> status.clearAlarm());
         dressing = new DressingPane(view3d, status, () -> editor.document().pattern(), () -> editor.meshOverlay().edgeLength(),
-                List.of(wireframe, bones), history);
+                List.of(menus.wireframe, menus.bones), history);
         exports = new ExportActions(this, dressing, () -> editor.document().pattern(), status);
-        reset = action("Reset view", "Front view, whole body in view", KeyStroke.getKeyStroke(KeyEvent.VK_0, InputEvent.CTRL_DOWN_MASK),
-                view3d::resetView);
         projects = new ProjectActions(this, Preferences.userNodeForPackage(MainFrame.class), RecoveryFiles.userDirectory());
         // closing asks "Save changes?" first
         setDefaultCloseOperation(JFrame.DO_NOTHING_ON_CLOSE);
@@ -122,15 +96,15 @@ public final class MainFrame extends JFrame {
                 view3d.dispose();
             }
         });
-        setJMenuBar(menus());
+        setJMenuBar(menus.menuBar(projects.menuItems(), exports.menu(), editor.editMenu(), dressing.menuActions()));
         // the Edit menu's Redo has Ctrl+Shift+Z; Ctrl+Y works from anywhere in the window too
         getRootPane().getInputMap(javax.swing.JComponent.WHEN_IN_FOCUSED_WINDOW)
                 .put(KeyStroke.getKeyStroke(KeyEvent.VK_Y, InputEvent.CTRL_DOWN_MASK), "redo");
-        getRootPane().getActionMap().put("redo", action("Redo", "Redo", null, history::redoStep));
+        getRootPane().getActionMap().put("redo", PaneControls.action("Redo", "Redo", null, history::redoStep));
         split = new JSplitPane(JSplitPane.HORIZONTAL_SPLIT, dressing, editor);
         split.setResizeWeight(0.5);
         split.setContinuousLayout(true);
-        getContentPane().add(toolbar(), BorderLayout.NORTH);
+        getContentPane().add(menus.toolBar(), BorderLayout.NORTH);
         getContentPane().add(split, BorderLayout.CENTER);
         getContentPane().add(status, BorderLayout.SOUTH);
         setSize(new Dimension(1280, 820));
@@ -220,57 +194,6 @@ public final class MainFrame extends JFrame {
         return split;
     }
 
-    private JMenuBar menus() {
-        JMenuBar bar = new JMenuBar();
-        JMenu file = new JMenu("File");
-        file.setMnemonic(KeyEvent.VK_F);
-        for (javax.swing.JMenuItem item : projects.menuItems()) {
-            if (item == null) file.addSeparator();
-            else file.add(item);
-        }
-        file.add(openBody);
-        file.add(saveView);
-        file.add(exports.menu());
-        file.addSeparator();
-        file.add(quit);
-        JMenu view = new JMenu("View");
-        view.setMnemonic(KeyEvent.VK_V);
-        view.add(front);
-        view.add(back);
-        view.add(side);
-        view.addSeparator();
-        view.add(reset);
-        view.addSeparator();
-        view.add(new JCheckBoxMenuItem(wireframe));
-        view.add(new JCheckBoxMenuItem(bones));
-        JMenu garment = new JMenu("Garment");
-        garment.setMnemonic(KeyEvent.VK_G);
-        for (Action a : dressing.menuActions()) {
-            if (a == null) {
-                garment.addSeparator();
-            } else {
-                garment.add(a.getValue(Action.SELECTED_KEY) != null ? new JCheckBoxMenuItem(a) : new javax.swing.JMenuItem(a));
-            }
-        }
-        bar.add(file);
-        bar.add(editor.editMenu());
-        bar.add(view);
-        bar.add(garment);
-        return bar;
-    }
-
-    private JToolBar toolbar() {
-        JToolBar bar = new JToolBar();
-        bar.setFloatable(false);
-        bar.add(openBody);
-        bar.addSeparator();
-        bar.add(front);
-        bar.add(back);
-        bar.add(side);
-        bar.add(reset);
-        return bar;
-    }
-
     private void showBody(Body loaded, String name, List<String> warnings) {
         body = loaded;
         bodyName = name;
@@ -283,18 +206,6 @@ public final class MainFrame extends JFrame {
         if (!warnings.isEmpty()) {
             status.show(warnings.get(0) + (warnings.size() > 1 ? " (+" + (warnings.size() - 1) + " more)" : ""));
         }
-    }
-
-    private void chooseViewPng() {
-        JFileChooser chooser = new JFileChooser(lastDirectory);
-        chooser.setDialogTitle("Save 3D view as PNG");
-        chooser.setFileFilter(new FileNameExtensionFilter("PNG image (*.png)", "png"));
-        chooser.setSelectedFile(new File("kitsuke-view.png"));
-        if (chooser.showSaveDialog(this) != JFileChooser.APPROVE_OPTION) return;
-        lastDirectory = chooser.getCurrentDirectory();
-        Path file = chooser.getSelectedFile().toPath();
-        if (!file.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(".png")) file = file.resolveSibling(file.getFileName() + ".png");
-        saveViewPng(file);
     }
 
     /**
@@ -318,15 +229,6 @@ public final class MainFrame extends JFrame {
             status.error(FailureLines.writing(file, e));
             return false;
         }
-    }
-
-    private void chooseBody() {
-        JFileChooser chooser = new JFileChooser(lastDirectory);
-        chooser.setDialogTitle("Open body OBJ");
-        chooser.setFileFilter(new FileNameExtensionFilter("Wavefront OBJ (*.obj)", "obj"));
-        if (chooser.showOpenDialog(this) != JFileChooser.APPROVE_OPTION) return;
-        lastDirectory = chooser.getCurrentDirectory();
-        openBody(chooser.getSelectedFile().toPath());
     }
 
     /**
@@ -405,7 +307,7 @@ public final class MainFrame extends JFrame {
 
     /** @return the window's own toggles a project saves, by name */
     java.util.Map<String, ToggleAction> projectToggles() {
-        return java.util.Map.of("wireframe", wireframe, "bones", bones);
+        return java.util.Map.of("wireframe", menus.wireframe, "bones", menus.bones);
     }
 
     /** A body file's bones: its sidecar, else fitted, else none (worker thread). */
@@ -429,16 +331,8 @@ public final class MainFrame extends JFrame {
         dressing.show(o.scene());
     }
 
-    private Action viewAction(String name, ViewPreset preset, int key) {
-        return action(name, "Look from the " + name.toLowerCase(Locale.ROOT) + ", whole body in view",
-                KeyStroke.getKeyStroke(key, InputEvent.CTRL_DOWN_MASK), () -> view3dSetView(preset));
-    }
-
-    private void view3dSetView(ViewPreset preset) {
-        view3d.setView(preset);
-    }
-
-    private void setWireframe(boolean on) {
+    /** @param on whether the 3D view draws the edges of the body and the cloth */
+    void setWireframe(boolean on) {
         if (view3d.renderer() == null) return;
         view3d.renderer().setWireframe(on);
         view3d.requestFrame();
@@ -452,7 +346,7 @@ public final class MainFrame extends JFrame {
      */
     public void setBonesShown(boolean on) {
         bonesShown = on;
-        bones.putValue(Action.SELECTED_KEY, on);
+        menus.bones.putValue(Action.SELECTED_KEY, on);
         if (view3d.renderer() == null) return;
         if (!on) {
             view3d.renderer().setBones(null);
@@ -489,19 +383,5 @@ public final class MainFrame extends JFrame {
                 }
             }
         }.execute();
-    }
-
-    private static Action action(String name, String tip, KeyStroke key, Runnable run) {
-        Action a = new AbstractAction(name) {
-            private static final long serialVersionUID = 1L;
-
-            @Override
-            public void actionPerformed(ActionEvent e) {
-                run.run();
-            }
-        };
-        a.putValue(Action.SHORT_DESCRIPTION, tip);
-        a.putValue(Action.ACCELERATOR_KEY, key);
-        return a;
     }
 }

@@ -1,9 +1,5 @@
 package dev.kitsuke.ui;
 
-import static dev.kitsuke.ui.PaneControls.bind;
-import static dev.kitsuke.ui.PaneControls.button;
-import static dev.kitsuke.ui.PaneControls.toggleButton;
-
 import dev.kitsuke.body.Body;
 import dev.kitsuke.body.BoneSet;
 import dev.kitsuke.cloth.ClothQuality;
@@ -15,19 +11,13 @@ import dev.kitsuke.wrap.StrokeSet;
 import dev.kitsuke.wrap.SurfaceStroke.Surface;
 import dev.kitsuke.wrap.WrapResult;
 import java.awt.BorderLayout;
-import java.awt.GridLayout;
-import java.awt.event.InputEvent;
-import java.awt.event.KeyEvent;
 import java.nio.file.Path;
-import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import java.util.function.DoubleSupplier;
 import java.util.function.Supplier;
 import javax.swing.Action;
 import javax.swing.JPanel;
-import javax.swing.JToolBar;
-import javax.swing.KeyStroke;
 
 /**
  * The left pane: the 3D view with its tool bar, and dressing by strokes (PAPER.md Technique 1). It
@@ -55,16 +45,8 @@ public final class DressingPane extends JPanel {
     private transient Garment garment;
     private final transient WrapRunner wrapper;
 
-    private final transient Action wrap;
-    private final transient StrokeTools strokeTools;
-    private final transient Action delete;
-    private final transient Action renumber;
-    private final transient Action number;
-    private final transient Action clear;
-    private final transient ToggleAction relax;
+    private final transient DressingActions actions;
     private final transient StrainToggles strainMaps;
-    private final transient ToggleAction fromCloth;
-    private final transient ToggleAction refine;
     private final transient BoneControls boneEdit;
 
     /**
@@ -87,33 +69,9 @@ public final class DressingPane extends JPanel {
         history = h[0] = new DressingHistory(undo, shown, this::restored);
         undo.addGate(this::beforeUndo);
         editing = new StrokeEditing(view, status, this::clothNow, this::updateActions, history);
-        int ctrl = InputEvent.CTRL_DOWN_MASK;
-        wrap = PaneControls.action("Wrap", "<html><b>Wrap (Ctrl+Enter, or W in the 3D view)</b><br>Put the garment on the body: pattern stroke <i>k</i> goes along body stroke <i>k</i>,"
-                + "<br>the rest grows from there. With strokes on the cloth: wrap again with those (Fig. 3).</html>",
-                KeyStroke.getKeyStroke(KeyEvent.VK_ENTER, ctrl), this::wrap);
-        strokeTools = new StrokeTools(this::setDrawing);
-        delete = PaneControls.action("Delete stroke", "<html><b>Delete stroke (Delete)</b><br>Remove the selected stroke (click a stroke to select it); the others keep their numbers.</html>",
-                null, editing::deleteSelected);
-        renumber = PaneControls.action("Renumber", "<html><b>Renumber strokes (Ctrl+R)</b><br>Close the gaps: number the strokes on the body and on the cloth 1, 2, 3...</html>",
-                null, () -> editing.edit("Renumber strokes", strokes().withRenumbered(), "Strokes renumbered"));
-        number = PaneControls.action("Set number\u2026", "<html><b>Set the stroke's number (N)</b><br>Give the selected stroke another number; the strokes between shift by one.</html>",
-                null, editing::askNumber);
-        clear = PaneControls.action("Clear strokes", "<html><b>Clear strokes (Shift+Delete)</b><br>Remove every stroke drawn in the 3D view, on the body and on the cloth.</html>",
-                null, () -> editing.edit("Clear strokes", StrokeSet.EMPTY, "Strokes cleared"));
-        relax = new ToggleAction("Relax", "<html><b>Relax (Ctrl+Space)</b><br>Run the cloth relaxation continuously while on (gravity, stretch, bending, collision).</html>",
-                KeyStroke.getKeyStroke(KeyEvent.VK_SPACE, ctrl), this::setRelaxing);
+        actions = new DressingActions(this, editing, status, history);
         strainMaps = new StrainToggles(shown);
-        fromCloth = new ToggleAction("Grow flat from the cloth", "<html><b>Grow flat from the cloth</b><br>Wrap by continuing the placed cloth flat, "
-                + "only pushed out of the body (Fig. 8 left), for comparison.<br>Off (the default): each piece grows along the body from its strokes, "
-                + "its seams sewn afterwards.</html>",
-                null, on -> status.show(on ? "Wrap grows flat from the cloth (for comparison)" : "Wrap grows each piece along the body"));
-        refine = new ToggleAction("Refine", "<html><b>Refine (adaptive \u221a3)</b><br>Wrap subdivides the cloth where its edges may cut into a strongly curved body"
-                + "<br>(\u221a3 subdivision, Fig. 14): finer triangles there, more of them to relax. Takes effect at the next Wrap.</html>",
-                null, on -> {
-                    status.show(on ? "Wrap refines the cloth where it may cut into the body" : "Wrap keeps the meshed triangles");
-                    history.toggled("Refine", DressingPane.this.refine, on);
-                });
-        controls = new DragControls(view, status, shown, strokeTools, new DragControls.Host() {
+        controls = new DragControls(view, status, shown, actions.strokes, new DragControls.Host() {
             @Override
             public void record(String name, Garment.Snapshot before) {
                 recordGarmentChange(name, before);
@@ -142,7 +100,7 @@ public final class DressingPane extends JPanel {
 
             @Override
             public WrapRunner.Settings settings() {
-                return new WrapRunner.Settings(pattern.get(), edgeLength.getAsDouble(), fromCloth.isOn(), refine.isOn());
+                return new WrapRunner.Settings(pattern.get(), edgeLength.getAsDouble(), actions.fromCloth.isOn(), actions.refine.isOn());
             }
 
             @Override
@@ -169,71 +127,21 @@ public final class DressingPane extends JPanel {
         });
         Action shownToggle = extra.stream().filter(a -> "Bones".equals(a.getValue(Action.NAME))).findFirst().orElse(null);
         boneEdit = new BoneControls(view, status, bones, undo, this::scene,
-                () -> shownToggle != null && Boolean.TRUE.equals(shownToggle.getValue(Action.SELECTED_KEY)), strokeTools, controls.tools(),
+                () -> shownToggle != null && Boolean.TRUE.equals(shownToggle.getValue(Action.SELECTED_KEY)), actions.strokes, controls.tools(),
                 () -> controls.drawing(false));
         controls.yieldTo(boneEdit::isOn);
-        add(toolbar(extra), BorderLayout.NORTH);
+        add(actions.toolBar(controls, strainMaps, boneEdit, extra), BorderLayout.NORTH);
         add(view, BorderLayout.CENTER);
-        bindKeys();
+        actions.bindKeys(this, this::escape);
         controls.bindKeys(this);
         boneEdit.bindKeys(this);
         view.addClickListener(e -> editing.select(e.getX(), e.getY()));
         updateActions();
     }
 
-    /** Two rows, so that every control shows at the window's default width: strokes and Wrap; then tools and views. */
-    private JPanel toolbar(List<Action> extra) {
-        JToolBar strokesBar = bar();
-        strokesBar.add(wrap).setFocusable(false);
-        strokesBar.addSeparator();
-        strokesBar.add(toggleButton(strokeTools.draw, "Draw"));
-        strokesBar.add(toggleButton(strokeTools.laser, "Laser"));
-        strokesBar.add(button(delete, "Delete"));
-        strokesBar.add(button(renumber, "Renumber"));
-        strokesBar.add(button(clear, "Clear"));
-        JToolBar garmentBar = bar();
-        controls.addTo(garmentBar);
-        garmentBar.addSeparator();
-        garmentBar.add(toggleButton(relax, "Relax"));
-        garmentBar.add(toggleButton(refine, "Refine"));
-        garmentBar.add(toggleButton(strainMaps.edge, "Strain"));
-        garmentBar.addSeparator();
-        garmentBar.add(toggleButton(boneEdit.edit, "Edit bones"));
-        for (Action a : extra) garmentBar.add(a.getValue(Action.SELECTED_KEY) != null ? toggleButton(a, null) : button(a, null));
-        JPanel rows = new JPanel(new GridLayout(2, 1));
-        rows.add(strokesBar);
-        rows.add(garmentBar);
-        return rows;
-    }
-
-    private static JToolBar bar() {
-        JToolBar bar = new JToolBar();
-        bar.setFloatable(false);
-        return bar;
-    }
-
-    private void bindKeys() {
-        bind(this, KeyStroke.getKeyStroke(KeyEvent.VK_W, 0), "wrap", wrap);
-        bind(this, KeyStroke.getKeyStroke(KeyEvent.VK_K, 0), "draw", strokeTools.draw);
-        bind(this, KeyStroke.getKeyStroke(KeyEvent.VK_L, 0), "laser", strokeTools.laser);
-        bind(this, KeyStroke.getKeyStroke(KeyEvent.VK_DELETE, 0), "delete", delete);
-        bind(this, KeyStroke.getKeyStroke(KeyEvent.VK_BACK_SPACE, 0), "delete", delete);
-        bind(this, KeyStroke.getKeyStroke(KeyEvent.VK_R, InputEvent.CTRL_DOWN_MASK), "renumber", renumber);
-        bind(this, KeyStroke.getKeyStroke(KeyEvent.VK_N, 0), "number", number);
-        bind(this, KeyStroke.getKeyStroke(KeyEvent.VK_DELETE, InputEvent.SHIFT_DOWN_MASK), "clear", clear);
-        bind(this, KeyStroke.getKeyStroke(KeyEvent.VK_ESCAPE, 0), "escape", PaneControls.action("escape", "escape", null, this::escape));
-    }
-
     /** @return the actions for the window's Garment menu, in order (null: a separator) */
     public List<Action> menuActions() {
-        List<Action> out = new ArrayList<>(List.of(wrap, fromCloth, refine, relax, strainMaps.edge, strainMaps.area));
-        out.add(null);
-        out.addAll(List.of(strokeTools.draw, strokeTools.laser, delete, number, renumber, clear));
-        out.add(null);
-        out.addAll(controls.menuActions());
-        out.add(null);
-        out.addAll(boneEdit.menuActions());
-        return out;
+        return actions.menuActions(strainMaps, controls, boneEdit);
     }
 
     /** @return the 3D view */
@@ -250,7 +158,7 @@ public final class DressingPane extends JPanel {
      */
     public void setBody(Body loaded, Path file, List<float[]> onBody) {
         cancelWrap();
-        relax.setOn(false);
+        actions.relax.setOn(false);
         show(new Scene(loaded, file, null, StrokeSet.ofBody(onBody)));
     }
 
@@ -281,7 +189,7 @@ public final class DressingPane extends JPanel {
         if (s.body() != body) {
             body = s.body();
             bodyFile = s.bodyFile();
-            editing.setBody(body, s.strokes(), strokeTools.laserOn(), strokeTools.isOn());
+            editing.setBody(body, s.strokes(), actions.strokes.laserOn(), actions.strokes.isOn());
             controls.setBody(body);
         } else {
             editing.show(s.strokes(), null);
@@ -302,7 +210,7 @@ public final class DressingPane extends JPanel {
      */
     void open(Scene s, BoneSet saved) {
         cancelWrap();
-        relax.setOn(false);
+        actions.relax.setOn(false);
         bones.use(s.body(), saved);
         show(s);
     }
@@ -328,7 +236,7 @@ public final class DressingPane extends JPanel {
 
     /** @return the toggles a project saves: the strain maps and refinement by name, and the growth mode's ({@code growFlat}) */
     java.util.Map<String, ToggleAction> projectToggles() {
-        return java.util.Map.of("strainMap", strainMaps.edge, "areaStrainMap", strainMaps.area, "refine", refine, "growFlat", fromCloth);
+        return java.util.Map.of("strainMap", strainMaps.edge, "areaStrainMap", strainMaps.area, "refine", actions.refine, "growFlat", actions.fromCloth);
     }
 
     private StrokeTool3D.Cloth clothNow() {
@@ -375,7 +283,7 @@ public final class DressingPane extends JPanel {
     /** Before an undo or redo: none while a wrap runs; a relaxation run ends (and becomes an edit) first. */
     private String beforeUndo() {
         if (wrapper.running()) return "Wait for the wrap to finish, or cancel it (Esc), before undoing";
-        if (relax.isOn()) relax.setOn(false);
+        if (actions.relax.isOn()) actions.relax.setOn(false);
         return null;
     }
 
@@ -397,7 +305,7 @@ public final class DressingPane extends JPanel {
     }
 
     /** The stroke tool's choice changed (Draw, Laser, or off). */
-    private void setDrawing(boolean on, boolean laserMode) {
+    void setDrawing(boolean on, boolean laserMode) {
         editing.setLaser(laserMode);
         editing.setDrawing(on, laserMode);
         controls.drawing(on);
@@ -423,7 +331,7 @@ public final class DressingPane extends JPanel {
         status.garment("");
         if (g != null) showQuality(g.quality());
         updateActions();
-        if (relax.isOn() && g != null) setRelaxing(true);
+        if (actions.relax.isOn() && g != null) setRelaxing(true);
     }
 
     /** @return the garment's figures as the status bar shows them */
@@ -462,7 +370,8 @@ public final class DressingPane extends JPanel {
         return wrapper.running();
     }
 
-    private void setRelaxing(boolean on) {
+    /** @param on whether the relaxation runs (Relax) */
+    void setRelaxing(boolean on) {
         boolean was = shown.stopRelaxing();
         if (!on || garment == null) {
             // the message that it runs would stay behind
@@ -483,14 +392,6 @@ public final class DressingPane extends JPanel {
     }
 
     private void updateActions() {
-        boolean idle = !wrapper.running();
-        boolean again = garment != null && strokes().count(Surface.CLOTH) > 0;
-        wrap.putValue(Action.NAME, again ? "Wrap again" : "Wrap");
-        wrap.setEnabled(idle && body != null);
-        boolean selected = editing.hasSelection();
-        delete.setEnabled(selected);
-        number.setEnabled(selected);
-        relax.setEnabled(idle && garment != null);
+        actions.update(!wrapper.running(), body != null, garment != null, garment != null && strokes().count(Surface.CLOTH) > 0, editing.hasSelection());
     }
-
 }

@@ -1,7 +1,6 @@
 package dev.kitsuke.ui.editor;
 
 import dev.kitsuke.pattern.Pattern;
-import dev.kitsuke.pattern.PatternMesher;
 import dev.kitsuke.pattern.Piece;
 import dev.kitsuke.ui.undo.EditHistory;
 import java.awt.BorderLayout;
@@ -20,19 +19,13 @@ import java.util.function.Consumer;
 import javax.swing.AbstractAction;
 import javax.swing.Action;
 import javax.swing.BorderFactory;
-import javax.swing.ButtonGroup;
-import javax.swing.InputMap;
-import javax.swing.JButton;
 import javax.swing.JLabel;
 import javax.swing.JMenu;
 import javax.swing.JMenuItem;
 import javax.swing.JOptionPane;
 import javax.swing.JPanel;
-import javax.swing.JSpinner;
 import javax.swing.JToggleButton;
-import javax.swing.JToolBar;
 import javax.swing.KeyStroke;
-import javax.swing.SpinnerNumberModel;
 import javax.swing.UIManager;
 import javax.swing.event.ChangeListener;
 
@@ -45,7 +38,6 @@ import javax.swing.event.ChangeListener;
  */
 public final class PatternEditor extends JPanel implements EditorContext {
     private static final long serialVersionUID = 1L;
-    private static final double NUDGE = 0.001;
 
     private final transient PatternDocument document;
     private final PatternCanvas canvas = new PatternCanvas();
@@ -100,10 +92,10 @@ public final class PatternEditor extends JPanel implements EditorContext {
         wireButton.setToolTipText("<html><b>Wireframe (M)</b><br>Show the triangle mesh the cloth is made of, at the edge length beside.</html>");
         wireButton.addActionListener(e -> setWireframe(wireButton.isSelected()));
 
-        add(toolBar(), BorderLayout.NORTH);
+        add(EditorControls.toolBar(this, toolButtons, undoAction, redoAction, snapButton, wireButton), BorderLayout.NORTH);
         add(canvas, BorderLayout.CENTER);
         add(statusBar(), BorderLayout.SOUTH);
-        bindKeys();
+        EditorControls.bindKeys(this);
         canvas.addMouseListener(new MouseAdapter() {
             @Override
             public void mousePressed(MouseEvent e) {
@@ -128,42 +120,6 @@ public final class PatternEditor extends JPanel implements EditorContext {
         });
         selectTool("Select");
         updateUndoActions();
-    }
-
-    private JToolBar toolBar() {
-        JToolBar bar = new JToolBar();
-        bar.setFloatable(false);
-        ButtonGroup group = new ButtonGroup();
-        for (PatternTool t : tools.values()) {
-            JToggleButton b = new JToggleButton(new ToolIcons(t.glyph()));
-            b.setToolTipText(t.tooltip());
-            b.setFocusable(false);
-            b.addActionListener(e -> selectTool(t.label()));
-            group.add(b);
-            bar.add(b);
-            toolButtons.put(t.label(), b);
-        }
-        bar.addSeparator();
-        bar.add(button(ToolIcons.Glyph.DUPLICATE, commands.get("Duplicate")));
-        bar.add(button(ToolIcons.Glyph.MIRROR, commands.get("Mirror left-right")));
-        bar.add(button(ToolIcons.Glyph.FLIP, commands.get("Flip")));
-        bar.add(button(ToolIcons.Glyph.DELETE, commands.get("Delete")));
-        bar.add(button(ToolIcons.Glyph.RENUMBER, commands.get("Renumber strokes")));
-        bar.addSeparator();
-        bar.add(button(ToolIcons.Glyph.UNDO, undoAction));
-        bar.add(button(ToolIcons.Glyph.REDO, redoAction));
-        bar.addSeparator();
-        snapButton.setFocusable(false);
-        wireButton.setFocusable(false);
-        bar.add(snapButton);
-        bar.add(wireButton);
-        JSpinner edge = EdgeLengthField.create(m -> mesh.setEdgeLength(m, document.pattern()), this::refuse);
-        JLabel edgeLabel = new JLabel(" edge ");
-        edgeLabel.setToolTipText(edge.getToolTipText());
-        bar.add(edgeLabel);
-        bar.add(edge);
-        bar.add(new JLabel(" cm "));
-        return bar;
     }
 
     private void command(String name, String tip, Runnable r) {
@@ -197,14 +153,6 @@ public final class PatternEditor extends JPanel implements EditorContext {
         return commands;
     }
 
-    private static JButton button(ToolIcons.Glyph glyph, Action a) {
-        a.putValue(Action.SMALL_ICON, new ToolIcons(glyph));
-        JButton b = new JButton(a);
-        b.setHideActionText(true);
-        b.setFocusable(false);
-        return b;
-    }
-
     private JPanel statusBar() {
         JPanel bar = new JPanel(new BorderLayout(12, 0));
         bar.setBorder(BorderFactory.createCompoundBorder(BorderFactory.createMatteBorder(1, 0, 0, 0, UIManager.getColor("Separator.foreground")),
@@ -214,7 +162,8 @@ public final class PatternEditor extends JPanel implements EditorContext {
         return bar;
     }
 
-    private static Action action(String name, String tip, Runnable r) {
+    /** @return an action that runs r, with its tooltip */
+    static Action action(String name, String tip, Runnable r) {
         Action a = new AbstractAction(name) {
             private static final long serialVersionUID = 1L;
 
@@ -227,41 +176,8 @@ public final class PatternEditor extends JPanel implements EditorContext {
         return a;
     }
 
-    private void bindKeys() {
-        InputMap in = getInputMap(WHEN_ANCESTOR_OF_FOCUSED_COMPONENT);
-        int ctrl = InputEvent.CTRL_DOWN_MASK, shift = InputEvent.SHIFT_DOWN_MASK;
-        for (PatternTool t : tools.values()) bind(in, KeyStroke.getKeyStroke(t.shortcut(), 0), "tool " + t.label(), () -> selectTool(t.label()));
-        bind(in, KeyStroke.getKeyStroke(KeyEvent.VK_DELETE, 0), "delete", this::deleteKey);
-        bind(in, KeyStroke.getKeyStroke(KeyEvent.VK_BACK_SPACE, 0), "backspace", this::deleteKey);
-        bind(in, KeyStroke.getKeyStroke(KeyEvent.VK_ENTER, 0), "enter", () -> activeTool().keyPressed(KeyEvent.VK_ENTER));
-        bind(in, KeyStroke.getKeyStroke(KeyEvent.VK_ESCAPE, 0), "escape", this::escape);
-        bind(in, KeyStroke.getKeyStroke(KeyEvent.VK_D, ctrl), "duplicate", () -> EditCommands.duplicate(this));
-        bind(in, KeyStroke.getKeyStroke(KeyEvent.VK_A, ctrl), "select all", () -> EditCommands.selectAll(this));
-        bind(in, KeyStroke.getKeyStroke(KeyEvent.VK_R, ctrl), "renumber", () -> EditCommands.renumberStrokes(this));
-        bind(in, KeyStroke.getKeyStroke(KeyEvent.VK_Z, ctrl), "undo", this::undo);
-        bind(in, KeyStroke.getKeyStroke(KeyEvent.VK_Z, ctrl | shift), "redo", this::redo);
-        bind(in, KeyStroke.getKeyStroke(KeyEvent.VK_Y, ctrl), "redo", this::redo);
-        bind(in, KeyStroke.getKeyStroke(KeyEvent.VK_F, 0), "flip", () -> EditCommands.flip(this));
-        bind(in, KeyStroke.getKeyStroke(KeyEvent.VK_H, 0), "mirror", () -> EditCommands.mirror(this, true));
-        bind(in, KeyStroke.getKeyStroke(KeyEvent.VK_H, shift), "mirror v", () -> EditCommands.mirror(this, false));
-        bind(in, KeyStroke.getKeyStroke(KeyEvent.VK_O, 0), "reverse seam", () -> EditCommands.reverseSeam(this));
-        bind(in, KeyStroke.getKeyStroke(KeyEvent.VK_G, 0), "snap", () -> setSnapping(!snapper.isEnabled()));
-        bind(in, KeyStroke.getKeyStroke(KeyEvent.VK_M, 0), "wireframe", () -> setWireframe(!mesh.isEnabled()));
-        bind(in, KeyStroke.getKeyStroke(KeyEvent.VK_HOME, 0), "fit", this::fitToPattern);
-        bind(in, KeyStroke.getKeyStroke(KeyEvent.VK_F2, 0), "rename", this::askRename);
-        int[][] arrows = {{KeyEvent.VK_LEFT, -1, 0}, {KeyEvent.VK_RIGHT, 1, 0}, {KeyEvent.VK_UP, 0, 1}, {KeyEvent.VK_DOWN, 0, -1}};
-        for (int[] a : arrows) {
-            bind(in, KeyStroke.getKeyStroke(a[0], 0), "nudge " + a[0], () -> EditCommands.nudge(this, a[1] * NUDGE, a[2] * NUDGE));
-            bind(in, KeyStroke.getKeyStroke(a[0], shift), "nudge10 " + a[0], () -> EditCommands.nudge(this, a[1] * 10 * NUDGE, a[2] * 10 * NUDGE));
-        }
-    }
-
-    private void bind(InputMap in, KeyStroke key, String name, Runnable r) {
-        in.put(key, name);
-        getActionMap().put(name, action(name, name, r));
-    }
-
-    private void askRename() {
+    /** Asks for the selected piece's new name (F2). */
+    void askRename() {
         if (selection.pieces().size() != 1) {
             status("Select one piece to rename");
             return;
@@ -271,11 +187,13 @@ public final class PatternEditor extends JPanel implements EditorContext {
         if (n != null) EditCommands.rename(this, n.toString());
     }
 
-    private void deleteKey() {
+    /** Del or Backspace: the active tool's first (a point of the outline being drawn), else the selection. */
+    void deleteKey() {
         if (!activeTool().keyPressed(KeyEvent.VK_BACK_SPACE)) EditCommands.deleteSelection(this);
     }
 
-    private void escape() {
+    /** Esc: cancels the gesture, else clears the selection. */
+    void escape() {
         if (!activeTool().cancel()) {
             select(Selection.NONE);
             status(activeTool().hint());

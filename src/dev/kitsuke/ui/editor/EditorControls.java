@@ -1,0 +1,121 @@
+package dev.kitsuke.ui.editor;
+
+import java.awt.event.InputEvent;
+import java.awt.event.KeyEvent;
+import java.util.Map;
+import javax.swing.Action;
+import javax.swing.ButtonGroup;
+import javax.swing.InputMap;
+import javax.swing.JButton;
+import javax.swing.JComponent;
+import javax.swing.JLabel;
+import javax.swing.JSpinner;
+import javax.swing.JToggleButton;
+import javax.swing.JToolBar;
+import javax.swing.KeyStroke;
+
+/**
+ * The pattern editor's tool bar (its tools as one choice, the commands on the selection, Undo and Redo,
+ * snapping, the mesh and its edge length) and its keys, which work while the focus is in the editor.
+ */
+final class EditorControls {
+    /** An arrow key's nudge, metres (Shift: ten times as far). */
+    private static final double NUDGE = 0.001;
+
+    private EditorControls() {
+    }
+
+    /**
+     * @param ed          the editor
+     * @param toolButtons gets each tool's button, by the tool's label
+     * @param undo        Undo
+     * @param redo        Redo
+     * @param snap        the snapping toggle
+     * @param wire        the mesh wireframe toggle
+     * @return the tool bar
+     */
+    static JToolBar toolBar(PatternEditor ed, Map<String, JToggleButton> toolButtons, Action undo, Action redo, JToggleButton snap, JToggleButton wire) {
+        JToolBar bar = new JToolBar();
+        bar.setFloatable(false);
+        ButtonGroup group = new ButtonGroup();
+        for (PatternTool t : ed.tools().values()) {
+            JToggleButton b = new JToggleButton(new ToolIcons(t.glyph()));
+            b.setToolTipText(t.tooltip());
+            b.setFocusable(false);
+            b.addActionListener(e -> ed.selectTool(t.label()));
+            group.add(b);
+            bar.add(b);
+            toolButtons.put(t.label(), b);
+        }
+        Map<String, Action> commands = ed.commands();
+        bar.addSeparator();
+        bar.add(button(ToolIcons.Glyph.DUPLICATE, commands.get("Duplicate")));
+        bar.add(button(ToolIcons.Glyph.MIRROR, commands.get("Mirror left-right")));
+        bar.add(button(ToolIcons.Glyph.FLIP, commands.get("Flip")));
+        bar.add(button(ToolIcons.Glyph.DELETE, commands.get("Delete")));
+        bar.add(button(ToolIcons.Glyph.RENUMBER, commands.get("Renumber strokes")));
+        bar.addSeparator();
+        bar.add(button(ToolIcons.Glyph.UNDO, undo));
+        bar.add(button(ToolIcons.Glyph.REDO, redo));
+        bar.addSeparator();
+        snap.setFocusable(false);
+        wire.setFocusable(false);
+        bar.add(snap);
+        bar.add(wire);
+        JSpinner edge = EdgeLengthField.create(m -> ed.meshOverlay().setEdgeLength(m, ed.document().pattern()), ed::refuse);
+        JLabel edgeLabel = new JLabel(" edge ");
+        edgeLabel.setToolTipText(edge.getToolTipText());
+        bar.add(edgeLabel);
+        bar.add(edge);
+        bar.add(new JLabel(" cm "));
+        return bar;
+    }
+
+    private static JButton button(ToolIcons.Glyph glyph, Action a) {
+        a.putValue(Action.SMALL_ICON, new ToolIcons(glyph));
+        JButton b = new JButton(a);
+        b.setHideActionText(true);
+        b.setFocusable(false);
+        return b;
+    }
+
+    /**
+     * Binds the editor's keys: the tools' letters, Del, Enter, Esc, the commands, Undo and Redo, G, M, Home,
+     * F2 and the arrows.
+     *
+     * @param ed the editor
+     */
+    static void bindKeys(PatternEditor ed) {
+        InputMap in = ed.getInputMap(JComponent.WHEN_ANCESTOR_OF_FOCUSED_COMPONENT);
+        int ctrl = InputEvent.CTRL_DOWN_MASK, shift = InputEvent.SHIFT_DOWN_MASK;
+        for (PatternTool t : ed.tools().values()) bind(ed, in, KeyStroke.getKeyStroke(t.shortcut(), 0), "tool " + t.label(), () -> ed.selectTool(t.label()));
+        bind(ed, in, KeyStroke.getKeyStroke(KeyEvent.VK_DELETE, 0), "delete", ed::deleteKey);
+        bind(ed, in, KeyStroke.getKeyStroke(KeyEvent.VK_BACK_SPACE, 0), "backspace", ed::deleteKey);
+        bind(ed, in, KeyStroke.getKeyStroke(KeyEvent.VK_ENTER, 0), "enter", () -> ed.activeTool().keyPressed(KeyEvent.VK_ENTER));
+        bind(ed, in, KeyStroke.getKeyStroke(KeyEvent.VK_ESCAPE, 0), "escape", ed::escape);
+        bind(ed, in, KeyStroke.getKeyStroke(KeyEvent.VK_D, ctrl), "duplicate", () -> EditCommands.duplicate(ed));
+        bind(ed, in, KeyStroke.getKeyStroke(KeyEvent.VK_A, ctrl), "select all", () -> EditCommands.selectAll(ed));
+        bind(ed, in, KeyStroke.getKeyStroke(KeyEvent.VK_R, ctrl), "renumber", () -> EditCommands.renumberStrokes(ed));
+        bind(ed, in, KeyStroke.getKeyStroke(KeyEvent.VK_Z, ctrl), "undo", ed::undo);
+        bind(ed, in, KeyStroke.getKeyStroke(KeyEvent.VK_Z, ctrl | shift), "redo", ed::redo);
+        bind(ed, in, KeyStroke.getKeyStroke(KeyEvent.VK_Y, ctrl), "redo", ed::redo);
+        bind(ed, in, KeyStroke.getKeyStroke(KeyEvent.VK_F, 0), "flip", () -> EditCommands.flip(ed));
+        bind(ed, in, KeyStroke.getKeyStroke(KeyEvent.VK_H, 0), "mirror", () -> EditCommands.mirror(ed, true));
+        bind(ed, in, KeyStroke.getKeyStroke(KeyEvent.VK_H, shift), "mirror v", () -> EditCommands.mirror(ed, false));
+        bind(ed, in, KeyStroke.getKeyStroke(KeyEvent.VK_O, 0), "reverse seam", () -> EditCommands.reverseSeam(ed));
+        bind(ed, in, KeyStroke.getKeyStroke(KeyEvent.VK_G, 0), "snap", () -> ed.setSnapping(!ed.snapper().isEnabled()));
+        bind(ed, in, KeyStroke.getKeyStroke(KeyEvent.VK_M, 0), "wireframe", () -> ed.setWireframe(!ed.meshOverlay().isEnabled()));
+        bind(ed, in, KeyStroke.getKeyStroke(KeyEvent.VK_HOME, 0), "fit", ed::fitToPattern);
+        bind(ed, in, KeyStroke.getKeyStroke(KeyEvent.VK_F2, 0), "rename", ed::askRename);
+        int[][] arrows = {{KeyEvent.VK_LEFT, -1, 0}, {KeyEvent.VK_RIGHT, 1, 0}, {KeyEvent.VK_UP, 0, 1}, {KeyEvent.VK_DOWN, 0, -1}};
+        for (int[] a : arrows) {
+            bind(ed, in, KeyStroke.getKeyStroke(a[0], 0), "nudge " + a[0], () -> EditCommands.nudge(ed, a[1] * NUDGE, a[2] * NUDGE));
+            bind(ed, in, KeyStroke.getKeyStroke(a[0], shift), "nudge10 " + a[0], () -> EditCommands.nudge(ed, a[1] * 10 * NUDGE, a[2] * 10 * NUDGE));
+        }
+    }
+
+    private static void bind(PatternEditor ed, InputMap in, KeyStroke key, String name, Runnable r) {
+        in.put(key, name);
+        ed.getActionMap().put(name, PatternEditor.action(name, name, r));
+    }
+}

@@ -5,6 +5,7 @@ import dev.kitsuke.body.BodyLoader;
 import dev.kitsuke.body.BoneSet;
 import dev.kitsuke.cloth.ClothState;
 import dev.kitsuke.cloth.Relaxer;
+import dev.kitsuke.cloth.SolverThreads;
 import dev.kitsuke.drag.DependencyTree;
 import dev.kitsuke.drag.DragMode;
 import dev.kitsuke.drag.Dragger;
@@ -22,13 +23,16 @@ import org.openjdk.jmh.annotations.BenchmarkMode;
 import org.openjdk.jmh.annotations.Level;
 import org.openjdk.jmh.annotations.Mode;
 import org.openjdk.jmh.annotations.OutputTimeUnit;
+import org.openjdk.jmh.annotations.Param;
 import org.openjdk.jmh.annotations.Scope;
 import org.openjdk.jmh.annotations.Setup;
 import org.openjdk.jmh.annotations.State;
+import org.openjdk.jmh.annotations.TearDown;
 
 /**
  * Surface drags of the default T-shirt wrapped on the default body at {@value #EDGE_LENGTH} m edges
- * (about 10k vertices), on one thread, with fitted bones and two pins on the back hem:
+ * (about 10k vertices), with fitted bones and two pins on the back hem, on one thread or on as many as
+ * the window uses ({@code threads}: 1 or all, {@link SolverThreads#ofProcessors()}):
  * {@link #event} is one mouse event (propagation plus {@link Dragger#DEFAULT_RELAX_ITERATIONS}
  * relaxation iterations), 5 mm down then 5 mm up in turn so the garment stays where it was dressed;
  * {@link #propagation} and {@link #relaxation} are its two parts alone; {@link #grab} is the mouse-down (the dependency tree with its attenuation).
@@ -42,6 +46,10 @@ public class DragBenchmark {
     /** Drag vector of one event, metres. */
     public static final float STEP = 0.005f;
 
+    /** Solver threads: "1", or "all" as the window has them. */
+    @Param({"1", "all"})
+    public String threads;
+    private SolverThreads team;
     private WrapResult dressed;
     private Dragger dragger;
     private Relaxer relaxer;
@@ -56,14 +64,21 @@ public class DragBenchmark {
         BoneSet bones = BoneSet.fit(body);
         DefaultScene scene = DefaultScene.create();
         WrapRequest request = WrapRequest.of(body, bones, scene.pattern(), scene.bodyStrokes(), EDGE_LENGTH).withRelaxIterations(30);
-        dressed = Wrapper.wrap(request, WrapListener.NONE);
+        team = SolverThreads.of(threads);
+        dressed = Wrapper.wrap(request, WrapListener.NONE, team);
         Pins.pin(dressed.state(), 0.1f, 0.95f, -0.2f);
         Pins.pin(dressed.state(), -0.1f, 0.95f, -0.2f);
-        relaxer = new Relaxer(dressed.model(), body, bones, request.params());
+        relaxer = new Relaxer(dressed.model(), body, bones, request.params(), team);
         dragger = new Dragger(dressed.model(), relaxer);
         grabbed = Pins.nearestVertex(dressed.state().pos, 0, 1.10f, 0.3f);
         state = dressed.state().copy();
         System.out.println("drag benchmark garment: " + dressed.model().vertexCount + " vertices");
+    }
+
+    /** Ends the solver threads. */
+    @TearDown(Level.Trial)
+    public void tearDown() {
+        team.close();
     }
 
     /** Back to the dressed garment, grabbed at the centre front. */

@@ -6,6 +6,7 @@ import dev.kitsuke.cloth.ClothState;
 import dev.kitsuke.cloth.GridCloth;
 import dev.kitsuke.cloth.RelaxParams;
 import dev.kitsuke.cloth.Relaxer;
+import dev.kitsuke.cloth.SolverThreads;
 import dev.kitsuke.mesh.ObjReader;
 import dev.kitsuke.mesh.TriMesh;
 import java.io.IOException;
@@ -17,13 +18,15 @@ import org.openjdk.jmh.annotations.BenchmarkMode;
 import org.openjdk.jmh.annotations.Level;
 import org.openjdk.jmh.annotations.Mode;
 import org.openjdk.jmh.annotations.OutputTimeUnit;
+import org.openjdk.jmh.annotations.Param;
 import org.openjdk.jmh.annotations.Scope;
 import org.openjdk.jmh.annotations.Setup;
 import org.openjdk.jmh.annotations.State;
+import org.openjdk.jmh.annotations.TearDown;
 
 /**
  * One relaxation iteration with collision (tracker, cloth offset, bones) of a {@value #VERTICES}-vertex
- * cloth on the default body, on one thread: a tube of 200 x 50 vertices around the trunk from waist to
+ * cloth on the default body, on one thread or on as many as the window uses ({@code threads}): a tube of 200 x 50 vertices around the trunk from waist to
  * chest, settled on the body first so that its vertices touch it as a dressed garment's do. Each
  * measurement iteration starts again from the settled state so gravity does not carry the tube away.
  */
@@ -36,6 +39,10 @@ public class RelaxBenchmark {
     /** The default body inside the jar. */
     public static final String DEFAULT_BODY = "models/makehuman-default-apose.obj";
 
+    /** Solver threads: "1", or "all" as the window has them. */
+    @Param({"1", "all"})
+    public String threads;
+    private SolverThreads team;
     private Relaxer relaxer;
     private ClothState settled;
     private ClothState state;
@@ -47,10 +54,17 @@ public class RelaxBenchmark {
         Body body = new Body(mesh);
         float h = mesh.bounds(new float[6])[4];
         GridCloth tube = GridCloth.aroundBand(mesh, 0.62f * h, 0.70f * h, 200, 50, 1.03f, 1.0f);
-        relaxer = new Relaxer(tube.model(), body, BoneSet.fit(body), RelaxParams.defaults());
+        team = SolverThreads.of(threads);
+        relaxer = new Relaxer(tube.model(), body, BoneSet.fit(body), RelaxParams.defaults(), team);
         settled = ClothState.of(tube.model(), tube.pos());
         relaxer.relax(settled, 200);
         state = settled.copy();
+    }
+
+    /** Ends the solver threads. */
+    @TearDown(Level.Trial)
+    public void tearDown() {
+        team.close();
     }
 
     /** Back to the settled tube. */

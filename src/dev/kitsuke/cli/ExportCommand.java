@@ -1,6 +1,7 @@
 package dev.kitsuke.cli;
 
 import dev.kitsuke.body.Body;
+import dev.kitsuke.cloth.SolverThreads;
 import dev.kitsuke.export.ExportScene;
 import dev.kitsuke.export.ExportTarget;
 import dev.kitsuke.export.GarmentSurface;
@@ -169,8 +170,11 @@ public final class ExportCommand implements Callable<Integer> {
 
     /** Dresses the scenario's body (its wrap, then its steps); null when that left positions that are not finite. */
     private ExportScene dress(ScenarioInputs inputs) {
-        WrapResult result = ScenarioRunner.wrap(inputs, WrapListener.NONE);
-        StepRunner.run(inputs, result);
+        WrapResult result;
+        try (SolverThreads threads = SolverThreads.ofProcessors()) {
+            result = ScenarioRunner.wrap(inputs, WrapListener.NONE, threads);
+            StepRunner.run(inputs, result, threads);
+        }
         if (ScenarioOutputs.nonFinite(result.state().pos) > 0) return null;
         for (String w : inputs.warnings()) spec.commandLine().getErr().println("warning: " + w);
         GarmentSurface g = GarmentSurface.of(result.mesh(), result.model().tri, result.state().pos, inputs.request().pattern());

@@ -1,5 +1,6 @@
 package dev.kitsuke.cli;
 
+import dev.kitsuke.cloth.SolverThreads;
 import dev.kitsuke.io.BadInputException;
 import dev.kitsuke.io.FileFaults;
 import dev.kitsuke.io.OutputFolder;
@@ -79,10 +80,10 @@ public final class WrapCommand implements Callable<Integer> {
                 return RenderCommand.EXIT_NO_GL;
             }
         }
-        try (Renderer r = renderer) {
-            WrapResult result = ScenarioRunner.wrap(inputs, WrapListener.NONE);
+        try (Renderer r = renderer; SolverThreads threads = SolverThreads.ofProcessors()) {
+            WrapResult result = ScenarioRunner.wrap(inputs, WrapListener.NONE, threads);
             // the steps (pins, drags, relaxation) change the garment in place; the top figures stay the wrap's
-            List<StepResult> steps = StepRunner.run(inputs, result);
+            List<StepResult> steps = StepRunner.run(inputs, result, threads);
             ScenarioMetrics m = ScenarioMetrics.of(inputs, result, steps);
             // the steps after the wrap may have changed that: check the garment as it will be written
             int nan = ScenarioOutputs.nonFinite(result.state().pos);

@@ -27,8 +27,23 @@ final class HingeFlattener {
      * @param g     6 floats of scratch
      */
     static void flatten(int[] pairs, int[] tris, boolean[] active, float[] triN, float[] p, float[] acc, float[] g) {
-        int nb = pairs.length / 4;
-        for (int e = 0; e < nb; e++) {
+        flatten(pairs, tris, active, triN, p, 0, pairs.length / 4, acc, null, null, null, g);
+    }
+
+    /**
+     * {@link #flatten} of hinges e0..e1-1, for one part of a split phase: a hinge with a vertex shared
+     * with another part's hinges writes its corrections of c, d, and of a and b (the same) into
+     * slots[9e ..] instead (done[e] telling whether it gave any), for the shared vertices to add up in
+     * hinge order later ({@link VertexMover#gather}); its other vertices still take theirs into acc.
+     *
+     * @param slots  #B*9, or null when no vertex is shared
+     * @param done   #B, with slots
+     * @param shared #V the vertices whose corrections go into slots, or null for none
+     */
+    static void flatten(int[] pairs, int[] tris, boolean[] active, float[] triN, float[] p, int e0, int e1, float[] acc, float[] slots,
+                        boolean[] done, boolean[] shared, float[] g) {
+        for (int e = e0; e < e1; e++) {
+            if (shared != null) done[e] = false;
             if (active != null && !(active[pairs[4 * e]] && active[pairs[4 * e + 1]] && active[pairs[4 * e + 2]] && active[pairs[4 * e + 3]])) continue;
             int ia = 3 * pairs[4 * e], ib = 3 * pairs[4 * e + 1], ic = 3 * pairs[4 * e + 2], id = 3 * pairs[4 * e + 3];
             int f0 = 3 * tris[2 * e], f1 = 3 * tris[2 * e + 1];
@@ -56,6 +71,25 @@ final class HingeFlattener {
                 gdz = g[5];
             }
             float mx = -0.5f * (gcx + gdx), my = -0.5f * (gcy + gdy), mz = -0.5f * (gcz + gdz);
+            if (shared != null && (shared[ia / 3] || shared[ib / 3] || shared[ic / 3] || shared[id / 3])) {
+                int o = 9 * e;
+                slots[o] = gcx;
+                slots[o + 1] = gcy;
+                slots[o + 2] = gcz;
+                slots[o + 3] = gdx;
+                slots[o + 4] = gdy;
+                slots[o + 5] = gdz;
+                slots[o + 6] = mx;
+                slots[o + 7] = my;
+                slots[o + 8] = mz;
+                done[e] = true;
+                // the vertices not shared take theirs as the serial phase would
+                if (!shared[ic / 3]) add(acc, ic, gcx, gcy, gcz);
+                if (!shared[id / 3]) add(acc, id, gdx, gdy, gdz);
+                if (!shared[ia / 3]) add(acc, ia, mx, my, mz);
+                if (!shared[ib / 3]) add(acc, ib, mx, my, mz);
+                continue;
+            }
             acc[ic] += gcx;
             acc[ic + 1] += gcy;
             acc[ic + 2] += gcz;
@@ -69,6 +103,12 @@ final class HingeFlattener {
             acc[ib + 1] += my;
             acc[ib + 2] += mz;
         }
+    }
+
+    private static void add(float[] acc, int i, float x, float y, float z) {
+        acc[i] += x;
+        acc[i + 1] += y;
+        acc[i + 2] += z;
     }
 
     /**

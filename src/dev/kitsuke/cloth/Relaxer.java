@@ -14,7 +14,8 @@ import dev.kitsuke.body.SurfaceTracker;
  * does not depend on a sweep order and is bit-identical from run to run.
  * <p>
  * An instance holds the scratch arrays for one {@link ClothModel}; {@link #iterate} allocates nothing.
- * Not thread-safe: use one per thread.
+ * Given {@link SolverThreads}, the stretch, bending and collision phases run on its threads
+ * ({@link ParallelPhases}), with the same result bit for bit. Not thread-safe: use one per thread.
  */
 public final class Relaxer {
     /** A vertex counts as near a bone within this many boneCull of it (1 with a little spare for rounding). */
@@ -70,6 +71,8 @@ public final class Relaxer {
     private boolean[] activeTri;
     /** #V vertices taking part in bending and the strain limit, or null for all. */
     private boolean[] activeVertex;
+    /** The phases split over threads, or null to run them on the caller's thread alone. */
+    private final ParallelPhases parallel;
 
     /**
      * @param model  the cloth
@@ -78,6 +81,18 @@ public final class Relaxer {
      * @param params the weights
      */
     public Relaxer(ClothModel model, Body body, BoneSet bones, RelaxParams params) {
+        this(model, body, bones, params, null);
+    }
+
+    /**
+     * @param model   the cloth
+     * @param body    the body to keep the cloth outside of, or null for cloth in free space
+     * @param bones   bone capsules to keep the cloth edges out of, or null for none
+     * @param params  the weights
+     * @param threads threads to run the iterations on (the caller's among them), or null (or a team of 1)
+     *                for the caller's alone; the result is the same either way
+     */
+    public Relaxer(ClothModel model, Body body, BoneSet bones, RelaxParams params, SolverThreads threads) {
         this.model = model;
         this.tracker = body == null ? null : new SurfaceTracker(body);
         this.bones = bones;
@@ -114,6 +129,7 @@ public final class Relaxer {
         }
         travel = new float[model.vertexCount];
         taut = new boolean[params.slackGravity() ? model.vertexCount : 0];
+        parallel = threads == null || threads.count() < 2 ? null : new ParallelPhases(model, body, threads, lanes, tracker);
     }
 
     /** @return how many edges the last iteration handed to the bone test (the others cannot reach a bone) */
@@ -180,12 +196,17 @@ public final class Relaxer {
         // keeps touching ones from sliding; pins are noted
         VertexMover.gravity(p, s.pinned, onBody ? s.contact : null, s.normal, n, params.gravityStep(), params.friction(), held,
                 params.slackGravity() ? taut : null);
-        // stretch: each triangle pulls toward its best-fit rest shape, turned front-out where flipped
-        ShapeMatcher.match(model, activeTri, p, onBody ? s.closest : null, s.normal, params.unflipDistance(), acc, triNormal, lanes);
-        // bending: the two wings of each interior edge turn toward a flat (180°) hinge
-        HingeFlattener.flatten(model.bendPairs, model.bendTris, activeVertex, triNormal, p, accBend, turn);
-        // both corrections from the same positions, applied together (Jacobi)
-        VertexMover.apply(p, acc, model.invTriWeight, params.stiffness(), accBend, model.invBendCount, params.bending(), s.pinned, n);
+        if (parallel != null) {
+            // the same three phases on the threads
+            parallel.stretchBendAndMove(s, params, activeTri, activeVertex, onBody, triNormal, acc, accBend);
+        } else {
+            // stretch: each triangle pulls toward its best-fit rest shape, turned front-out where flipped
+            ShapeMatcher.match(model, activeTri, p, onBody ? s.closest : null, s.normal, params.unflipDistance(), acc, triNormal, lanes);
+            // bending: the two wings of each interior edge turn toward a flat (180°) hinge
+            HingeFlattener.flatten(model.bendPairs, model.bendTris, activeVertex, triNormal, p, accBend, turn);
+            // both corrections from the same positions, applied together (Jacobi)
+            VertexMover.apply(p, acc, model.invTriWeight, params.stiffness(), accBend, model.invBendCount, params.bending(), s.pinned, n);
+        }
         // strain limit: no edge stays stretched or squeezed beyond the limit
         // (with bones, noting how far each vertex moves, for the bone test's bound on edge lengths)
         StrainLimiter.limit(model.edges, model.restLength, params.strainLimit(), activeVertex, p, s.pinned, boneSeg.length > 0 ? travel : null);
@@ -227,7 +248,7 @@ public final class Relaxer {
         if (tracker != null) {
             // Skin-style tracking of each vertex's nearest body point (not for far ones), then collision:
             // a vertex closer than the offset goes back to the offset along the normal
-            pushed = trackAndCollide(tracker, s, params, far, n);
+            pushed = parallel != null ? parallel.trackAndCollide(s, params, far) : trackAndCollide(tracker, s, params, far, n);
         }
         if (boneSeg.length > 0) {
             // bones: points and edges out of the capsules where the surface test cannot see (thin parts);
@@ -252,11 +273,20 @@ public final class Relaxer {
      * @return the farthest the collision moved a vertex
      */
     static float trackAndCollide(SurfaceTracker tracker, ClothState s, RelaxParams params, boolean[] far, int n) {
+        return (float) Math.sqrt(trackAndCollide(tracker, s, params, far, 0, n));
+    }
+
+    /**
+     * {@link #trackAndCollide(SurfaceTracker, ClothState, RelaxParams, boolean[], int)} of vertices v0..v1-1.
+     *
+     * @return the largest squared distance the collision moved one of them
+     */
+    static float trackAndCollide(SurfaceTracker tracker, ClothState s, RelaxParams params, boolean[] far, int v0, int v1) {
         float[] p = s.pos, at = s.trackedAt, cl = s.closest, nr = s.normal;
         float offset = params.clothOffset(), slack = params.contactSlack();
         // 1 mm spare covers rounding
         float wait = offset + slack + 0.001f, pushed = 0;
-        for (int v = 0; v < n; v++) {
+        for (int v = v0; v < v1; v++) {
             int i = 3 * v;
             float ax = at[i] - cl[i], ay = at[i + 1] - cl[i + 1], az = at[i + 2] - cl[i + 2];
             // only a vertex that was outside may wait (one inside must come out)
@@ -276,7 +306,7 @@ public final class Relaxer {
             at[i + 2] = p[i + 2];
             pushed = Math.max(pushed, VertexMover.collide(p, cl, nr, s.pinned, s.contact, offset, slack, v));
         }
-        return (float) Math.sqrt(pushed);
+        return pushed;
     }
 
     /**

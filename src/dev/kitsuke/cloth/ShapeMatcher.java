@@ -56,6 +56,11 @@ final class ShapeMatcher {
             }
         }
 
+        /** @param other scratch whose rest lanes this one shares (lanes of its own, for another thread) */
+        Scratch(Scratch other) {
+            rest = other.rest;
+        }
+
         /** Makes block b's rest lanes current. */
         void select(int b) {
             r1x = rest[5 * b];
@@ -91,14 +96,33 @@ final class ShapeMatcher {
      * @param s       scratch lanes
      */
     static void match(ClothModel m, boolean[] active, float[] p, float[] closest, float[] normal, float unflipDistance, float[] acc, float[] triN, Scratch s) {
+        match(m, active, p, closest, normal, unflipDistance, 0, blocks(m), acc, null, null, triN, s);
+    }
+
+    /** @return the blocks of {@link #BLOCK} triangles of the model (the last one may be short) */
+    static int blocks(ClothModel m) {
+        return (m.triangleCount() + BLOCK - 1) / BLOCK;
+    }
+
+    /**
+     * {@link #match} of the triangles in blocks b0..b1-1, for one part of a split phase: the pull of a
+     * corner whose vertex is shared with another part's triangles is written into slots instead of being
+     * added into acc (corner c = 3f + k at slots[3c]), to be added up in triangle order later
+     * ({@link VertexMover#gather}); a triangle not taking part writes no slots.
+     *
+     * @param slots  #F*9, or null when no vertex is shared (all into acc)
+     * @param shared #V the vertices whose pulls go into slots, or null for none
+     */
+    static void match(ClothModel m, boolean[] active, float[] p, float[] closest, float[] normal, float unflipDistance, int b0, int b1,
+                      float[] acc, float[] slots, boolean[] shared, float[] triN, Scratch s) {
         int nf = m.tri.length / 3;
-        for (int f0 = 0; f0 < nf; f0 += BLOCK) {
-            int n = Math.min(BLOCK, nf - f0);
-            s.select(f0 / BLOCK);
+        for (int b = b0; b < b1; b++) {
+            int f0 = b * BLOCK, n = Math.min(BLOCK, nf - f0);
+            s.select(b);
             gather(m, p, closest != null ? normal : null, f0, n, s);
             fit(n, s);
             if (closest != null) dot(s.nx, s.ny, s.nz, s.bx, s.by, s.bz, n, s.facing);
-            pull(m, active, p, closest, normal, unflipDistance, f0, n, acc, triN, s);
+            pull(m, active, p, closest, normal, unflipDistance, f0, n, acc, slots, shared, triN, s);
         }
     }
 
@@ -188,11 +212,11 @@ final class ShapeMatcher {
     }
 
     /**
-     * Each triangle's pulls into acc, in triangle order, and its unit front normal into triN; a special
-     * triangle (degenerate, or near the body with its front toward it) takes {@link #matchInPlane}.
+     * Each triangle's pulls into acc, in triangle order (or into its slots), and its unit front normal into
+     * triN; a special triangle (degenerate, or near the body with its front toward it) takes {@link #matchInPlane}.
      */
     private static void pull(ClothModel m, boolean[] active, float[] p, float[] closest, float[] normal, float unflipDistance,
-                             int f0, int n, float[] acc, float[] triN, Scratch s) {
+                             int f0, int n, float[] acc, float[] slots, boolean[] shared, float[] triN, Scratch s) {
         int[] t = m.tri;
         for (int j = 0; j < n; j++) {
             int f = f0 + j;
@@ -206,7 +230,7 @@ final class ShapeMatcher {
             }
             if (special) {
                 frontNormal(s.e1x[j], s.e1y[j], s.e1z[j], s.e2x[j], s.e2y[j], s.e2z[j], triN, 3 * f);
-                matchInPlane(p, closest, normal, unflipDistance, i0, i1, i2, m.restLocal, 6 * f, s.w[j], acc, s.frame);
+                matchInPlane(p, closest, normal, unflipDistance, i0, i1, i2, m.restLocal, 6 * f, s.w[j], acc, slots, shared, 9 * f, s.frame);
                 continue;
             }
             float kn = s.kn[j];
@@ -214,6 +238,13 @@ final class ShapeMatcher {
             triN[3 * f + 1] = ny * kn;
             triN[3 * f + 2] = nz * kn;
             float ux = s.ux[j], uy = s.uy[j], uz = s.uz[j], vx = s.vx[j], vy = s.vy[j], vz = s.vz[j];
+            if (shared != null && (shared[i0 / 3] || shared[i1 / 3] || shared[i2 / 3])) {
+                // corner 0 takes minus the others (adding the negation is subtracting, bit for bit)
+                add(acc, slots, shared, i0, 9 * f, -(ux + vx), -(uy + vy), -(uz + vz));
+                add(acc, slots, shared, i1, 9 * f + 3, ux, uy, uz);
+                add(acc, slots, shared, i2, 9 * f + 6, vx, vy, vz);
+                continue;
+            }
             acc[i0] -= ux + vx;
             acc[i0 + 1] -= uy + vy;
             acc[i0 + 2] -= uz + vz;
@@ -230,10 +261,11 @@ final class ShapeMatcher {
      * Shape matching of one triangle in a chosen plane: the body's tangent plane, front toward the body
      * normal, when the triangle faces the body (un-flipping); else the plane of the triangle (or, when it
      * is degenerate, any plane through its longest edge). The rest triangle gets the best rotation
-     * in that plane (the angle of the 2x2 covariance's trace and antisymmetric part).
+     * in that plane (the angle of the 2x2 covariance's trace and antisymmetric part). The pulls go into acc,
+     * or a shared vertex's into the slots from slot0 ({@link #match}).
      */
     private static void matchInPlane(float[] p, float[] closest, float[] normal, float unflipDistance, int i0, int i1, int i2,
-                                     float[] r, int o, double w, float[] acc, double[] frame) {
+                                     float[] r, int o, double w, float[] acc, float[] slots, boolean[] shared, int slot0, double[] frame) {
         double x0 = p[i0], y0 = p[i0 + 1], z0 = p[i0 + 2];
         double x1 = p[i1], y1 = p[i1 + 1], z1 = p[i1 + 2];
         double x2 = p[i2], y2 = p[i2 + 1], z2 = p[i2 + 2];
@@ -302,9 +334,9 @@ final class ShapeMatcher {
             co = 1;
             si = 0;
         }
-        pull(acc, i0, w, cx, cy, cz, co * r0x - si * r0y, si * r0x + co * r0y, ax, ay, az, bx, by, bz, x0, y0, z0);
-        pull(acc, i1, w, cx, cy, cz, co * r1x - si * r1y, si * r1x + co * r1y, ax, ay, az, bx, by, bz, x1, y1, z1);
-        pull(acc, i2, w, cx, cy, cz, co * r2x - si * r2y, si * r2x + co * r2y, ax, ay, az, bx, by, bz, x2, y2, z2);
+        pull(acc, slots, shared, i0, slot0, w, cx, cy, cz, co * r0x - si * r0y, si * r0x + co * r0y, ax, ay, az, bx, by, bz, x0, y0, z0);
+        pull(acc, slots, shared, i1, slot0 + 3, w, cx, cy, cz, co * r1x - si * r1y, si * r1x + co * r1y, ax, ay, az, bx, by, bz, x1, y1, z1);
+        pull(acc, slots, shared, i2, slot0 + 6, w, cx, cy, cz, co * r2x - si * r2y, si * r2x + co * r2y, ax, ay, az, bx, by, bz, x2, y2, z2);
     }
 
     private static void frontNormal(float e1x, float e1y, float e1z, float e2x, float e2y, float e2z, float[] dest, int i) {
@@ -320,11 +352,23 @@ final class ShapeMatcher {
         return (p[i] - closest[i]) * normal[i] + (p[i + 1] - closest[i + 1]) * normal[i + 1] + (p[i + 2] - closest[i + 2]) * normal[i + 2] < dist;
     }
 
-    private static void pull(float[] acc, int i, double w, double cx, double cy, double cz, double gu, double gv,
-                             double ax, double ay, double az, double bx, double by, double bz, double x, double y, double z) {
-        acc[i] += (float) (w * (cx + gu * ax + gv * bx - x));
-        acc[i + 1] += (float) (w * (cy + gu * ay + gv * by - y));
-        acc[i + 2] += (float) (w * (cz + gu * az + gv * bz - z));
+    private static void pull(float[] acc, float[] slots, boolean[] shared, int i, int slot, double w, double cx, double cy, double cz,
+                             double gu, double gv, double ax, double ay, double az, double bx, double by, double bz, double x, double y, double z) {
+        add(acc, slots, shared, i, slot, (float) (w * (cx + gu * ax + gv * bx - x)), (float) (w * (cy + gu * ay + gv * by - y)),
+                (float) (w * (cz + gu * az + gv * bz - z)));
+    }
+
+    /** The pull (x, y, z) of the vertex at i: into acc, or for a shared vertex into the slots at slot. */
+    private static void add(float[] acc, float[] slots, boolean[] shared, int i, int slot, float x, float y, float z) {
+        if (shared != null && shared[i / 3]) {
+            slots[slot] = x;
+            slots[slot + 1] = y;
+            slots[slot + 2] = z;
+        } else {
+            acc[i] += x;
+            acc[i + 1] += y;
+            acc[i + 2] += z;
+        }
     }
 
     /** A unit vector perpendicular to the longer of (ux,uy,uz) and (vx,vy,vz) (any unit vector when both are 0). */

@@ -63,6 +63,64 @@ final class VertexMover {
     }
 
     /**
+     * {@link #apply} for vertices v0..v1-1 of a split phase: a shared vertex adds up its corners' stretch
+     * pulls in triangle order and its hinges' bending corrections in hinge order from the slots, as the
+     * accumulators would have added them, so the result is the same bit for bit; the others take the
+     * accumulators. Clears the accumulators of v0..v1-1.
+     *
+     * @param sharedS     #V whether a vertex's stretch pulls are in the slots
+     * @param cornerStart #V+1: vertex v's corners are corners[cornerStart[v] .. cornerStart[v+1]), ascending
+     * @param corners     #F*3 corner indices 3f + k
+     * @param triSlots    #F*9 pulls, corner c's at 3c ({@link ShapeMatcher#match})
+     * @param activeTri   #F triangles taking part (the others wrote no slots), or null for all
+     * @param sharedB     #V whether a vertex's bending corrections are in the slots
+     * @param hingeStart  #V+1: vertex v's hinges are hingeRefs[hingeStart[v] .. hingeStart[v+1]), ascending
+     * @param hingeRefs   4e + r: hinge e with the vertex as its r-th of (a, b, c, d)
+     * @param hingeSlots  #B*9 corrections of c, d, and a and b ({@link HingeFlattener#flatten})
+     * @param hingeDone   #B whether hinge e wrote slots
+     */
+    static void gather(float[] p, float[] accS, boolean[] sharedS, int[] cornerStart, int[] corners, float[] triSlots, boolean[] activeTri,
+                       float[] scaleS, float ws, float[] accB, boolean[] sharedB, int[] hingeStart, int[] hingeRefs, float[] hingeSlots,
+                       boolean[] hingeDone, float[] scaleB, float wb, boolean[] pinned, int v0, int v1) {
+        for (int v = v0; v < v1; v++) {
+            int i = 3 * v;
+            float sx = accS[i], sy = accS[i + 1], sz = accS[i + 2], bx = accB[i], by = accB[i + 1], bz = accB[i + 2];
+            if (sharedS[v]) {
+                for (int k = cornerStart[v]; k < cornerStart[v + 1]; k++) {
+                    int c = corners[k];
+                    if (activeTri != null && !activeTri[c / 3]) continue;
+                    sx += triSlots[3 * c];
+                    sy += triSlots[3 * c + 1];
+                    sz += triSlots[3 * c + 2];
+                }
+            }
+            if (sharedB[v]) {
+                for (int k = hingeStart[v]; k < hingeStart[v + 1]; k++) {
+                    int ref = hingeRefs[k], e = ref >> 2, role = ref & 3;
+                    if (!hingeDone[e]) continue;
+                    // slots: c at 0, d at 3, a and b at 6
+                    int o = 9 * e + (role == 2 ? 0 : role == 3 ? 3 : 6);
+                    bx += hingeSlots[o];
+                    by += hingeSlots[o + 1];
+                    bz += hingeSlots[o + 2];
+                }
+            }
+            if (!pinned[v]) {
+                float ks = ws * scaleS[v], kb = wb * scaleB[v];
+                p[i] += ks * sx + kb * bx;
+                p[i + 1] += ks * sy + kb * by;
+                p[i + 2] += ks * sz + kb * bz;
+            }
+            accS[i] = 0;
+            accS[i + 1] = 0;
+            accS[i + 2] = 0;
+            accB[i] = 0;
+            accB[i + 1] = 0;
+            accB[i + 2] = 0;
+        }
+    }
+
+    /**
      * Collision of vertex v: closer than offset to its tracked point (or inside), it goes to offset along
      * the point's normal unless pinned; it touches when closer than offset + slack.
      *

@@ -3,6 +3,7 @@ package dev.kitsuke.scenario;
 import dev.kitsuke.body.Body;
 import dev.kitsuke.body.BodyLoader;
 import dev.kitsuke.body.BoneSet;
+import dev.kitsuke.cloth.SolverThreads;
 import dev.kitsuke.io.BadInputException;
 import dev.kitsuke.io.FileFaults;
 import dev.kitsuke.mesh.LengthUnit;
@@ -124,8 +125,21 @@ public final class ScenarioRunner {
      *                           file and the stroke as the file counts it ({@code strokes[k-1]} for the wrap's stroke k)
      */
     public static WrapResult wrap(ScenarioInputs inputs, WrapListener listener) {
+        return wrap(inputs, listener, null);
+    }
+
+    /**
+     * {@link #wrap(ScenarioInputs, WrapListener)} relaxing on solver threads (the same garment, bit for bit).
+     *
+     * @param inputs   the loaded scenario
+     * @param listener progress and cancel
+     * @param threads  the threads, or null for the caller's alone
+     * @return the dressed garment
+     * @throws BadInputException as {@link #wrap(ScenarioInputs, WrapListener)}
+     */
+    public static WrapResult wrap(ScenarioInputs inputs, WrapListener listener, SolverThreads threads) {
         try {
-            return Wrapper.wrap(inputs.request(), listener);
+            return Wrapper.wrap(inputs.request(), listener, threads);
         } catch (BadInputException e) {
             throw new BadInputException(inputs.scenario().file() + ": " + inFileTerms(e.where()), e.reason());
         }

@@ -7,6 +7,7 @@ import dev.kitsuke.cloth.ClothQuality;
 import dev.kitsuke.cloth.ClothState;
 import dev.kitsuke.cloth.RelaxParams;
 import dev.kitsuke.cloth.Relaxer;
+import dev.kitsuke.cloth.SolverThreads;
 import dev.kitsuke.drag.DragStroke;
 import dev.kitsuke.drag.Dragger;
 import dev.kitsuke.drag.PinMode;
@@ -39,8 +40,20 @@ public final class StepRunner {
      * @return one result per step, in order (empty when the scenario has no steps)
      */
     public static List<StepResult> run(ScenarioInputs inputs, WrapResult result) {
+        return run(inputs, result, null);
+    }
+
+    /**
+     * {@link #run(ScenarioInputs, WrapResult)} relaxing on solver threads (the same result, bit for bit).
+     *
+     * @param inputs  the scenario's inputs ({@link ScenarioRunner#load})
+     * @param result  its wrap; its state is changed in place
+     * @param threads the threads, or null for the caller's alone
+     * @return one result per step, in order
+     */
+    public static List<StepResult> run(ScenarioInputs inputs, WrapResult result, SolverThreads threads) {
         try {
-            return run(inputs.steps(), inputs.body(), inputs.bones(), result.model(), result.state(), inputs.request().params());
+            return run(inputs.steps(), inputs.body(), inputs.bones(), result.model(), result.state(), inputs.request().params(), threads);
         } catch (BadInputException e) {
             throw new BadInputException(inputs.scenario().file() + ": " + e.where(), e.reason());
         }
@@ -82,7 +95,18 @@ public final class StepRunner {
      * @return one result per step, in order
      */
     public static List<StepResult> run(List<Step> steps, Body body, BoneSet bones, ClothModel model, ClothState state, RelaxParams params) {
-        Relaxer relaxer = new Relaxer(model, body, bones, params);
+        return run(steps, body, bones, model, state, params, null);
+    }
+
+    /**
+     * {@link #run(List, Body, BoneSet, ClothModel, ClothState, RelaxParams)} relaxing on solver threads.
+     *
+     * @param threads the threads, or null for the caller's alone
+     * @return one result per step, in order
+     */
+    public static List<StepResult> run(List<Step> steps, Body body, BoneSet bones, ClothModel model, ClothState state, RelaxParams params,
+                                       SolverThreads threads) {
+        Relaxer relaxer = new Relaxer(model, body, bones, params, threads);
         Dragger dragger = new Dragger(model, relaxer);
         Relaxer resting = null;
         List<StepResult> out = new ArrayList<>();
@@ -111,7 +135,7 @@ public final class StepRunner {
                 DragStroke.perform(dragger, state, body, v, d.to(), d.mode(), PinMode.ATTENUATED, d.moves());
             } else if (step instanceof Step.Relax r) {
                 // a relax step lets the garment rest as Relax in the window does: slack gravity, hanging cloth carried
-                if (resting == null) resting = new Relaxer(model, body, bones, params.withSlackGravity(true));
+                if (resting == null) resting = new Relaxer(model, body, bones, params.withSlackGravity(true), threads);
                 resting.relax(state, r.iterations());
             }
             out.add(measure(i, step, model, state, before, wasPinned, body, bones));

@@ -387,8 +387,8 @@ public final class DressingPane extends JPanel {
     /** Stops the relaxation and a running wrap (the window closes). */
     public void shutDown() {
         wrapper.shutDown();
-        shown.stopRelaxing();
         controls.shutDown();
+        shown.shutDown();
     }
 
     private void updateActions() {

@@ -7,6 +7,7 @@ import dev.kitsuke.cloth.ClothQuality;
 import dev.kitsuke.cloth.ClothState;
 import dev.kitsuke.cloth.RelaxParams;
 import dev.kitsuke.cloth.Relaxer;
+import dev.kitsuke.cloth.SolverThreads;
 import dev.kitsuke.pattern.Pattern;
 import dev.kitsuke.pattern.PatternMesh;
 import dev.kitsuke.wrap.WrapResult;
@@ -24,7 +25,11 @@ final class Garment {
     private final Body body;
     private final BoneSet bones;
     private final ClothState state;
-    private final Relaxer relaxer;
+    private final RelaxParams params;
+    /** The threads its relaxers run on, or null for the caller's alone ({@link #relaxOn}). */
+    private SolverThreads threads;
+    /** The relaxer of {@link #edit}, made on first use. */
+    private Relaxer relaxer;
     /** The relaxer of {@link #relax}: the same weights with slack gravity (hanging cloth carried), made on first use. */
     private Relaxer resting;
     private ClothQuality quality;
@@ -42,7 +47,7 @@ final class Garment {
         this.body = body;
         this.bones = bones;
         this.state = result.state().copy();
-        this.relaxer = new Relaxer(result.model(), body, bones, params);
+        this.params = params;
         this.quality = result.quality();
     }
 
@@ -86,10 +91,20 @@ final class Garment {
      */
     synchronized float[] relax(int iterations, float[] dest) {
         // relaxed on and on, the garment rests: taut cloth carries its weight instead of creeping down
-        if (resting == null) resting = new Relaxer(result.model(), body, bones, relaxer.params().withSlackGravity(true));
+        if (resting == null) resting = new Relaxer(result.model(), body, bones, params.withSlackGravity(true), threads);
         resting.relax(state, iterations);
         System.arraycopy(state.pos, 0, dest, 0, dest.length);
         return dest;
+    }
+
+    /**
+     * Lets its relaxation run on solver threads (the same result, sooner), from the next relaxer it makes:
+     * the window's, given when the garment is shown. A relaxer already made keeps its threads.
+     *
+     * @param threads the threads, or null for the caller's alone
+     */
+    synchronized void relaxOn(SolverThreads threads) {
+        this.threads = threads;
     }
 
     /** @return the body it is on */
@@ -106,6 +121,7 @@ final class Garment {
      * @return dest
      */
     synchronized float[] edit(java.util.function.BiConsumer<ClothState, Relaxer> edit, float[] dest) {
+        if (relaxer == null) relaxer = new Relaxer(result.model(), body, bones, params, threads);
         edit.accept(state, relaxer);
         if (dest != null) System.arraycopy(state.pos, 0, dest, 0, dest.length);
         return dest;

@@ -1,6 +1,7 @@
 package dev.kitsuke.ui;
 
 import dev.kitsuke.cloth.ClothQuality;
+import dev.kitsuke.cloth.SolverThreads;
 import dev.kitsuke.cloth.TriangleStrain;
 import dev.kitsuke.ui.view3d.StrainMap;
 import dev.kitsuke.ui.view3d.View3DPanel;
@@ -30,6 +31,8 @@ final class GarmentView {
     private volatile Strain strain = Strain.NONE;
     private StrainMap legend;
     private Garment shown;
+    /** The threads the garments shown relax on (one per processor, at most {@value SolverThreads#MOST}). */
+    private final SolverThreads threads = SolverThreads.ofProcessors();
 
     /**
      * @param view    the 3D view
@@ -40,9 +43,10 @@ final class GarmentView {
         this.loop = new RelaxLoop(relaxed);
     }
 
-    /** @param g the garment to show, or null for none */
+    /** @param g the garment to show, or null for none (it relaxes on the view's threads from now) */
     void show(Garment g) {
         shown = g;
+        if (g != null) g.relaxOn(threads);
         legend();
         if (view.renderer() != null) {
             if (g == null) {
@@ -140,6 +144,17 @@ final class GarmentView {
         boolean was = loop.running();
         loop.stop();
         return was;
+    }
+
+    /** @return the threads garments relax on (a wrap's too) */
+    SolverThreads threads() {
+        return threads;
+    }
+
+    /** Stops relaxing and ends the threads (the window closes; a relaxation still running goes on on its own thread). */
+    void shutDown() {
+        stopRelaxing();
+        threads.close();
     }
 
     /**

@@ -172,7 +172,7 @@ final class WrapRunner {
             public void failed(Throwable e) {
                 unwrapped(b, before, () -> status.error("Wrap failed: " + e));
             }
-        });
+        }, shown.threads());
         task = t;
         host.changed();
         status.startProgress("wrapping\u2026", t::requestCancel);

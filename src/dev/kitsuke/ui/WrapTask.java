@@ -1,5 +1,6 @@
 package dev.kitsuke.ui;
 
+import dev.kitsuke.cloth.SolverThreads;
 import dev.kitsuke.io.BadInputException;
 import dev.kitsuke.pattern.PatternMesh;
 import dev.kitsuke.wrap.WrapListener;
@@ -54,6 +55,7 @@ final class WrapTask extends SwingWorker<WrapResult, WrapTask.Frame> {
 
     private final Supplier<WrapRequest> request;
     private final View view;
+    private final SolverThreads threads;
     private volatile boolean cancelRequested;
     private volatile int[] meshTri;
     private long lastFrame;
@@ -61,10 +63,12 @@ final class WrapTask extends SwingWorker<WrapResult, WrapTask.Frame> {
     /**
      * @param request makes the request, on the worker thread (it may fit bones)
      * @param view    told on the event thread
+     * @param threads the threads to relax on, or null for the worker's alone
      */
-    WrapTask(Supplier<WrapRequest> request, View view) {
+    WrapTask(Supplier<WrapRequest> request, View view, SolverThreads threads) {
         this.request = request;
         this.view = view;
+        this.threads = threads;
     }
 
     /** Asks the wrap to stop at its next step. */
@@ -91,7 +95,7 @@ final class WrapTask extends SwingWorker<WrapResult, WrapTask.Frame> {
                 }
                 return true;
             }
-        });
+        }, threads);
     }
 
     /** The placed triangles of tri (all of them when placedTri is null). */

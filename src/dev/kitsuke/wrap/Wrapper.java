@@ -7,6 +7,7 @@ import dev.kitsuke.cloth.ClothQuality;
 import dev.kitsuke.cloth.ClothState;
 import dev.kitsuke.cloth.CreaseMender;
 import dev.kitsuke.cloth.Relaxer;
+import dev.kitsuke.cloth.SolverThreads;
 import dev.kitsuke.io.BadInputException;
 import dev.kitsuke.pattern.Pattern;
 import dev.kitsuke.pattern.PatternMesh;
@@ -71,6 +72,21 @@ public final class Wrapper {
      * @throws CancellationException when the listener cancelled
      */
     public static WrapResult wrap(WrapRequest request, WrapListener listener) {
+        return wrap(request, listener, null);
+    }
+
+    /**
+     * {@link #wrap(WrapRequest, WrapListener)} with the relaxation on solver threads: the same garment,
+     * bit for bit, sooner where the threads have processors to run on.
+     *
+     * @param request  what to wrap
+     * @param listener progress and cancel
+     * @param threads  the threads to relax on (the caller's among them), or null for the caller's alone
+     * @return the dressed garment
+     * @throws BadInputException     when the strokes cannot give a sensible wrap (the message says why)
+     * @throws CancellationException when the listener cancelled
+     */
+    public static WrapResult wrap(WrapRequest request, WrapListener listener, SolverThreads threads) {
         long start = System.nanoTime();
         Body body = request.body();
         Pattern pattern = sorted(request.pattern());
@@ -107,8 +123,8 @@ public final class Wrapper {
         }
         if (!listener.progress("placing", 0.05, state.pos, placedTri)) throw new CancellationException();
 
-        Relaxer relaxer = new Relaxer(model, body, request.bones(), request.params());
-        grow(request, mesh, model, state, relaxer, placedVertex, placedTri, listener);
+        Relaxer relaxer = new Relaxer(model, body, request.bones(), request.params(), threads);
+        grow(request, mesh, model, state, relaxer, placedVertex, placedTri, listener, threads);
 
         // everything placed: relax the whole garment under gravity (refined half way when asked)
         int iterations = request.relaxIterations();
@@ -123,7 +139,7 @@ public final class Wrapper {
             state = r.state();
             triPiece = r.triPiece();
             cornerUv = r.cornerUv();
-            relaxer = new Relaxer(model, body, request.bones(), request.params());
+            relaxer = new Relaxer(model, body, request.bones(), request.params(), threads);
             relax(relaxer, state, before, iterations, iterations, listener);
         }
         ClothQuality quality = finish(model, state, body, request, relaxer, listener);
@@ -232,7 +248,7 @@ public final class Wrapper {
      * through their seams.
      */
     private static void grow(WrapRequest request, PatternMesh mesh, ClothModel model, ClothState state, Relaxer relaxer,
-                             boolean[] placedVertex, boolean[] placedTri, WrapListener listener) {
+                             boolean[] placedVertex, boolean[] placedTri, WrapListener listener, SolverThreads threads) {
         int nv = model.vertexCount, nf = model.triangleCount();
         SeamSplit split = SeamSplit.of(model.tri, model.restUv, mesh.triPiece());
         int nc = split.copyCount();
@@ -245,7 +261,7 @@ public final class Wrapper {
             System.arraycopy(state.pos, 3 * v, splitState.pos, 3 * copy, 3);
             placedCopy[copy] = true;
         }
-        Relaxer splitRelaxer = new Relaxer(splitModel, request.body(), request.bones(), request.params());
+        Relaxer splitRelaxer = new Relaxer(splitModel, request.body(), request.bones(), request.params(), threads);
         growPhase(request, splitModel, splitState, splitRelaxer, placedCopy, placedTri, listener, 0.05, 0.3);
         // close the seams gradually, so a gap or overlap between pieces spreads over them
         float offset = (float) Math.max(request.params().clothOffset(), request.clearance());

@@ -12,10 +12,13 @@ class BenchFiguresTest {
     @Test
     void figuresComeFromTheirBenchmarks() {
         Map<String, Double> ns = Map.of(
-                "dev.kitsuke.bench.RelaxBenchmark.iteration", 800_000.0,
+                "dev.kitsuke.bench.RelaxBenchmark.iteration:threads=1", 800_000.0,
+                "dev.kitsuke.bench.RelaxBenchmark.iteration:threads=all", 500_000.0,
                 "dev.kitsuke.bench.TrackerBenchmark.exactQuery", 30_000_000.0,
                 "dev.kitsuke.bench.TrackerBenchmark.trackerUpdate", 1_500_000.0);
         BenchFigure relax = find("relaxNsPerVertex"), speedup = find("trackerSpeedup"), ms = find("relaxIterationMs");
+        // the one-thread figure and the one on the window's threads come from the two parameter values
+        assertThat(find("relaxIterationThreadsMs").value(ns)).isCloseTo(0.5, within(1e-12));
         assertThat(relax.value(ns)).isCloseTo(800_000.0 / RelaxBenchmark.VERTICES, within(1e-9));
         assertThat(ms.value(ns)).isCloseTo(0.8, within(1e-12));
         assertThat(speedup.value(ns)).isCloseTo(20.0, within(1e-12));

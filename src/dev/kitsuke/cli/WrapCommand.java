@@ -82,7 +82,7 @@ public final class WrapCommand implements Callable<Integer> {
         }
         try (Renderer r = renderer; SolverThreads threads = SolverThreads.ofProcessors()) {
             WrapResult result = ScenarioRunner.wrap(inputs, WrapListener.NONE, threads);
-            // the steps (pins, drags, relaxation) change the garment in place; the top figures stay the wrap's
+            // the steps (pins, drags, relaxation) change the garment in place; the figures are the garment's after them
             List<StepResult> steps = StepRunner.run(inputs, result, threads);
             ScenarioMetrics m = ScenarioMetrics.of(inputs, result, steps);
             // the steps after the wrap may have changed that: check the garment as it will be written
@@ -106,11 +106,16 @@ public final class WrapCommand implements Callable<Integer> {
             // warnings only once the wrap has worked: a refusal is one line
             for (String w : inputs.warnings()) err.println("warning: " + w);
             spec.commandLine().getOut().println(String.format(Locale.ROOT,
-                    "%s: %d triangles in %d ms; %d penetrating, %d crossing, %d flipped; strain max %.2f %%, mean %.2f %%%s",
-                    out, m.clothTriangles(), m.wrapMillis(), m.penetratingVertices(), m.crossingEdges(),
+                    "%s: %d triangles in %d ms%s; %d penetrating, %d crossing, %d flipped; strain max %.2f %%, mean %.2f %%%s",
+                    out, m.clothTriangles(), m.wrapMillis(), stepsDone(steps.size()), m.penetratingVertices(), m.crossingEdges(),
                     m.flippedTriangles(), 100 * m.maxStrain(), 100 * m.meanStrain(), m.meetsQualityBars() ? "" : " (quality bars not met)"));
         }
         return 0;
+    }
+
+    /** What the summary's figures follow besides the wrap: {@code ", after 2 steps"}, or nothing. */
+    private static String stepsDone(int n) {
+        return n == 0 ? "" : ", after " + n + (n == 1 ? " step" : " steps");
     }
 
     /** Front and back views of body and garment, in metres, framed on the body. */

@@ -11,9 +11,10 @@ import dev.kitsuke.cloth.ClothQuality;
 import dev.kitsuke.wrap.WrapResult;
 
 /**
- * What {@code metrics.json} holds after a scenario's wrap: the garment's size, the quality figures of
- * {@link ClothQuality} (measured by the exact checks, not by the solver's tracker) and the settings that
- * made it. Strains are fractions (0.1 = 10 %). Fields are written in this order.
+ * What {@code metrics.json} holds after a scenario's wrap and steps: the size and quality figures of
+ * {@link ClothQuality} (measured by the exact checks, not by the solver's tracker) of the garment as
+ * written, that is after the steps, the wrap's own figures before them ({@code wrapQuality}), and the
+ * settings that made it. Strains are fractions (0.1 = 10 %). Fields are written in this order.
  *
  * @param wrapMillis          wall-clock time of the wrap (milliseconds)
  * @param clothVertices       #V
@@ -28,38 +29,41 @@ import dev.kitsuke.wrap.WrapResult;
  * @param maxAreaStrain       largest triangle area strain |A / A0 - 1|
  * @param meanAreaStrain      mean area strain
  * @param boneCrossingEdges   cloth edges through a bone capsule
- * @param meetsQualityBars    all of: 0 NaN, 0 penetrating, 0 crossing, 0 flipped, max strain ≤ 10 %, mean ≤ 2 %
+ * @param meetsQualityBars    the garment as written meets all of: 0 NaN, 0 penetrating, 0 crossing, 0 flipped,
+ *                            max strain ≤ 10 %, mean ≤ 2 %
  * @param bodyUnits           the unit the body file was read in
  * @param bones               where the bones came from
  * @param pieces              pattern pieces
  * @param strokes             stroke pairs
  * @param edgeLength          target cloth edge length (metres)
  * @param relaxIterations     relaxation iterations after growth
+ * @param wrapQuality         the wrap's own figures, before the steps (the same as the top ones without steps)
  * @param steps               one entry per scenario step run after the wrap, with the figures after it
  */
 @JsonPropertyOrder({"wrapMillis", "clothVertices", "clothTriangles", "clothEdges", "penetratingVertices", "crossingEdges",
     "flippedTriangles", "nanCount", "maxStrain", "meanStrain", "maxAreaStrain", "meanAreaStrain", "boneCrossingEdges",
-    "meetsQualityBars", "bodyUnits", "bones", "pieces", "strokes", "edgeLength", "relaxIterations", "steps"})
+    "meetsQualityBars", "bodyUnits", "bones", "pieces", "strokes", "edgeLength", "relaxIterations", "wrapQuality", "steps"})
 public record ScenarioMetrics(long wrapMillis, int clothVertices, int clothTriangles, int clothEdges, int penetratingVertices,
                               int crossingEdges, int flippedTriangles, int nanCount, double maxStrain, double meanStrain,
                               double maxAreaStrain, double meanAreaStrain, int boneCrossingEdges, boolean meetsQualityBars,
                               String bodyUnits, String bones, int pieces, int strokes, double edgeLength, int relaxIterations,
-                              List<StepResult> steps) {
+                              ClothQuality wrapQuality, List<StepResult> steps) {
     private static final ObjectMapper JSON = JsonMapper.builder().enable(SerializationFeature.INDENT_OUTPUT).build();
 
     /**
      * @param inputs the scenario's inputs
      * @param result its wrap
      * @param steps  what each of the scenario's steps did after the wrap (empty for none)
-     * @return the metrics
+     * @return the metrics, the top figures those of the garment after the last step
      */
     public static ScenarioMetrics of(ScenarioInputs inputs, WrapResult result, List<StepResult> steps) {
-        ClothQuality q = result.quality();
+        ClothQuality q = steps.isEmpty() ? result.quality() : steps.get(steps.size() - 1).quality();
         Scenario s = inputs.scenario();
         return new ScenarioMetrics(result.millis(), q.vertices(), q.triangles(), q.edges(), q.penetratingVertices(), q.crossingEdges(),
                 q.flippedTriangles(), q.nanVertices(), q.edgeStrainMax(), q.edgeStrainMean(), q.areaStrainMax(), q.areaStrainMean(),
                 q.boneCrossingEdges(), q.meetsBars(), inputs.bodyUnit().symbol(), inputs.bonesSource(),
-                inputs.request().pattern().pieces().size(), s.strokes().size(), s.edgeLength(), s.relaxIterations(), List.copyOf(steps));
+                inputs.request().pattern().pieces().size(), s.strokes().size(), s.edgeLength(), s.relaxIterations(),
+                result.quality(), List.copyOf(steps));
     }
 
     /** @return the metrics as indented JSON, fields in the documented order, ending with a newline */

@@ -112,6 +112,11 @@ public final class ScenarioRunner {
         Pattern pattern = imported.pattern().withStrokes(strokes);
         WrapRequest request = WrapRequest.of(body, bones, pattern, bodyStrokes, s.edgeLength()).withRelaxIterations(s.relaxIterations());
         List<Step> steps = StepReader.read(ScenarioReader.tree(s.file()), s.file().toString(), unit.metres());
+        try {
+            StepRunner.checkTargets(steps, body);
+        } catch (BadInputException e) {
+            throw new BadInputException(name + ": " + e.where(), e.reason());
+        }
         return new ScenarioInputs(s, body, unit, bones, bonesSource, imported, request, steps, warnings);
     }
 

@@ -2,6 +2,7 @@ package dev.kitsuke.scenario;
 
 import dev.kitsuke.body.Body;
 import dev.kitsuke.body.BoneSet;
+import dev.kitsuke.body.SurfacePoint;
 import dev.kitsuke.cloth.ClothModel;
 import dev.kitsuke.cloth.ClothQuality;
 import dev.kitsuke.cloth.ClothState;
@@ -73,6 +74,30 @@ public final class StepRunner {
         return v;
     }
 
+    /**
+     * Refuses a drag whose target lies more than {@link #MAX_OFF_CLOTH} from the body surface: the drag
+     * takes its target to the surface, so a far one is a mistake (wrong units, a typo), not a wish.
+     *
+     * @param steps the steps, points in metres
+     * @param body  the body they are for
+     * @throws BadInputException naming the step ({@code steps[2].drag.to}), without the scenario file
+     */
+    public static void checkTargets(List<Step> steps, Body body) {
+        SurfacePoint p = new SurfacePoint();
+        for (int i = 0; i < steps.size(); i++) {
+            if (!(steps.get(i) instanceof Step.Drag d)) continue;
+            float[] to = d.to();
+            body.nearest(to[0], to[1], to[2], p);
+            double off = Math.sqrt(sq(p.x - to[0]) + sq(p.y - to[1]) + sq(p.z - to[2]));
+            if (off > MAX_OFF_CLOTH) {
+                throw new BadInputException("steps[" + i + "].drag.to", String.format(Locale.ROOT,
+                        "is %s from the body surface (at most %.0f cm: a drag takes its target to the surface)",
+                        off < 1 ? String.format(Locale.ROOT, "%.1f cm", off * 100) : String.format(Locale.ROOT, "%.2f m", off),
+                        MAX_OFF_CLOTH * 100));
+            }
+        }
+    }
+
     private static boolean anyPinned(boolean[] pinned) {
         for (boolean p : pinned) {
             if (p) return true;
@@ -132,6 +157,8 @@ public final class StepRunner {
             } else if (step instanceof Step.Drag d) {
                 int v = near(state.pos, Pins.nearestVertex(state.pos, d.from()[0], d.from()[1], d.from()[2]), d.from(), 0,
                         at + ".drag.from", "cloth vertex");
+                // a pinned vertex never moves: the drag would pull the cloth around a point that stays put
+                if (state.pinned[v]) throw new BadInputException(at + ".drag.from", "the cloth vertex there is pinned and does not move; unpin it first");
                 DragStroke.perform(dragger, state, body, v, d.to(), d.mode(), PinMode.ATTENUATED, d.moves());
             } else if (step instanceof Step.Relax r) {
                 // a relax step lets the garment rest as Relax in the window does: slack gravity, hanging cloth carried

@@ -108,6 +108,40 @@ class WrapCommandTest {
     }
 
     @Test
+    void theSummaryAndTheTopFiguresAreTheGarmentsAfterTheStepsAndTheWrapsOwnAreKept() throws IOException {
+        Path s = scenario(BODY.toString(), "m", "'panel'", "[[200, 100], [200, 500]]", FRONT);
+        Files.writeString(s, Files.readString(s).replaceFirst("\\}\\s*$",
+                ", \"steps\": [ {\"drag\": {\"from\": [0, 1.0, 0.13], \"to\": [0, 1.3, 0.13], \"mode\": \"vertex\", \"moves\": 2}} ] }"));
+        Path outDir = dir.resolve("out");
+        assertThat(run("wrap", s.toString(), "--out", outDir.toString())).as(err.toString()).isZero();
+        JsonNode m = new ObjectMapper().readTree(outDir.resolve("metrics.json").toFile());
+        JsonNode last = m.get("steps").get(0).get("quality");
+        JsonNode wrap = m.get("wrapQuality");
+        // a vertex dragged 30 cm alone stretches its edges far past the wrap's strain
+        assertThat(last.get("edgeStrainMax").asDouble()).isGreaterThan(wrap.get("edgeStrainMax").asDouble() + 0.1);
+        assertThat(m.get("maxStrain").asDouble()).isEqualTo(last.get("edgeStrainMax").asDouble());
+        assertThat(m.get("crossingEdges").asInt()).isEqualTo(last.get("crossingEdges").asInt());
+        assertThat(m.get("meetsQualityBars").asBoolean()).isFalse();
+        assertThat(out.toString()).contains("after 1 step;")
+                .contains(String.format(java.util.Locale.ROOT, "strain max %.2f %%", 100 * last.get("edgeStrainMax").asDouble()))
+                .contains("(quality bars not met)");
+    }
+
+    @ParameterizedTest
+    @CsvSource(delimiter = '|', value = {
+        "{\"drag\": {\"from\": [0, 0.95, 0.13], \"to\": [0, 5, 0.13]}}|steps[0].drag.to: is 3.",
+        "{\"pin\": [[0, 1.1, 0.13]]}, {\"drag\": {\"from\": [0, 1.1, 0.13], \"to\": [0, 1.0, 0.13]}}|steps[1].drag.from: the cloth vertex there is pinned"})
+    void aDragFarFromTheBodyOrFromAPinIsRefusedAndNothingIsWritten(String steps, String message) throws IOException {
+        Path s = scenario(BODY.toString(), "m", "'panel'", "[[200, 100], [200, 500]]", FRONT);
+        Files.writeString(s, Files.readString(s).replaceFirst("\\}\\s*$", ", \"steps\": [ " + steps + " ] }"));
+        Path outDir = dir.resolve("out");
+        assertThat(run("wrap", s.toString(), "--out", outDir.toString())).isEqualTo(2);
+        assertThat(err.toString().strip()).startsWith(s + ": " + message).doesNotContain("\n");
+        assertThat(out.toString()).isEmpty();
+        assertThat(outDir).doesNotExist();
+    }
+
+    @Test
     void aStepPointFarFromTheClothIsRefusedAndNothingIsWritten() throws IOException {
         Path s = scenario(BODY.toString(), "m", "'panel'", "[[200, 100], [200, 500]]", FRONT);
         Files.writeString(s, Files.readString(s).replaceFirst("\\}\\s*$", ", \"steps\": [ {\"relax\": 2}, {\"pin\": [[0, 1.0, 0.13], [2, 2, 2]]} ] }"));

@@ -60,7 +60,8 @@ class SharedScenariosTest {
     static final Path SHARED = REPO.resolve("../shared").normalize();
     static final List<String> FIELDS = List.of("wrapMillis", "clothVertices", "clothTriangles", "clothEdges", "penetratingVertices",
             "crossingEdges", "flippedTriangles", "nanCount", "maxStrain", "meanStrain", "maxAreaStrain", "meanAreaStrain",
-            "boneCrossingEdges", "meetsQualityBars", "bodyUnits", "bones", "pieces", "strokes", "edgeLength", "relaxIterations", "steps");
+            "boneCrossingEdges", "meetsQualityBars", "bodyUnits", "bones", "pieces", "strokes", "edgeLength", "relaxIterations", "wrapQuality",
+            "steps");
     /** The quality bars beyond NaN and penetration that hold now, by scenario: these are asserted. */
     static final Set<String> HOLDING = Set.of("default-scene:crossingEdges", "default-scene:flippedTriangles", "default-scene:maxStrain",
             "default-scene:meanStrain",

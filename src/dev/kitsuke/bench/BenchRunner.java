@@ -1,19 +1,26 @@
 package dev.kitsuke.bench;
 
+import java.io.OutputStream;
 import java.io.PrintStream;
 import java.util.Collection;
 import java.util.LinkedHashMap;
+import java.util.List;
 import java.util.Map;
+import java.util.Set;
 import java.util.TreeMap;
+import java.util.TreeSet;
 import org.openjdk.jmh.infra.BenchmarkParams;
 import org.openjdk.jmh.results.Result;
 import org.openjdk.jmh.results.RunResult;
+import org.openjdk.jmh.runner.BenchmarkList;
+import org.openjdk.jmh.runner.BenchmarkListEntry;
 import org.openjdk.jmh.runner.Runner;
 import org.openjdk.jmh.runner.RunnerException;
 import org.openjdk.jmh.runner.options.ChainedOptionsBuilder;
 import org.openjdk.jmh.runner.options.OptionsBuilder;
 import org.openjdk.jmh.runner.options.TimeValue;
 import org.openjdk.jmh.runner.options.VerboseMode;
+import org.openjdk.jmh.runner.format.OutputFormat;
 import org.openjdk.jmh.runner.format.OutputFormatFactory;
 
 /** Runs the JMH benchmarks in the class path through JMH's Runner API, one thread each. */
@@ -28,7 +35,26 @@ public final class BenchRunner {
     public record Report(Map<String, Object[]> scores, Map<String, Double> nanos, Map<String, Double> figures) {
     }
 
+    private static final String PACKAGE = BenchRunner.class.getPackageName() + ".";
+
     private BenchRunner() {
+    }
+
+    /**
+     * The benchmarks in the class path whose name JMH's {@code include} finds, as {@link #run} would run
+     * them, without running any.
+     *
+     * @param include regular expression over benchmark names (found anywhere in {@code dev.kitsuke.bench.Class.method})
+     * @return their names without the package ({@code DragBenchmark.event}), sorted, each once
+     */
+    public static List<String> matching(String include) {
+        OutputFormat silent = OutputFormatFactory.createFormatInstance(new PrintStream(OutputStream.nullOutputStream()), VerboseMode.SILENT);
+        Set<String> names = new TreeSet<>();
+        for (BenchmarkListEntry e : BenchmarkList.defaultList().find(silent, List.of(include), List.of())) {
+            String n = e.getUsername();
+            names.add(n.startsWith(PACKAGE) ? n.substring(PACKAGE.length()) : n);
+        }
+        return List.copyOf(names);
     }
 
     /**

@@ -24,7 +24,8 @@ import picocli.CommandLine.Spec;
  * {@code kitsuke bench [--quick] [--include REGEX] [--json FILE]}: runs the JMH benchmarks in the jar,
  * prints a table of the named figures and raw scores, then one JSON object
  * {@code {"figures": {name: value}, "units": {name: unit}, "benchmarks": {name: {score, error, unit}}}}.
- * JMH's progress goes to stderr. Exit status 1, with one line on stderr, when JMH cannot run (another
+ * JMH's progress goes to stderr. Exit status 2, naming the benchmarks there are, when --include matches none;
+ * exit status 1, with one line on stderr, when JMH cannot run (another
  * JMH run holds its lock in the temporary folder, or a benchmark fails).
  */
 @Command(name = "bench", mixinStandardHelpOptions = true,
@@ -55,6 +56,11 @@ public final class BenchCommand implements Callable<Integer> {
         } catch (PatternSyntaxException e) {
             throw new BadInputException("--include", "not a regular expression: " + e.getDescription());
         }
+        // JMH says only that the run failed when nothing matches: say what there is, before any run
+        if (BenchRunner.matching(include).isEmpty()) {
+            throw new BadInputException("--include", "no benchmark matches '" + include + "' (benchmarks: "
+                    + String.join(", ", BenchRunner.matching(".*")) + ")");
+        }
         BenchRunner.Report r;
         try {
             r = BenchRunner.run(quick, include, System.err);
@@ -63,7 +69,6 @@ public final class BenchCommand implements Callable<Integer> {
             spec.commandLine().getErr().println("bench: " + firstLine(e.getMessage()));
             return 1;
         }
-        if (r.scores().isEmpty()) throw new BadInputException("--include", "no benchmark matches " + include);
         PrintWriter out = spec.commandLine().getOut();
         out.printf("%-22s %14s  %-10s %s%n", "figure", "value", "unit", "what");
         Map<String, Object> units = new LinkedHashMap<>();

@@ -80,7 +80,7 @@ public final class BodyLoader {
             }
         }
         double hm = h * u.metres();
-        String fault = u.heightFault(hm, LengthUnit.MIN_HEIGHT, LengthUnit.MAX_HEIGHT);
+        String fault = u.heightFault(hm);
         if (fault != null) warnings.add(name + ": " + fault);
         if (u != LengthUnit.M) mesh = mesh.scaled((float) u.metres());
         mesh = ShellReport.orient(mesh, name, warnings);

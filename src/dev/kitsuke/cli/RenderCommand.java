@@ -6,6 +6,7 @@ import dev.kitsuke.export.ExportTarget;
 import dev.kitsuke.io.BadInputException;
 import dev.kitsuke.io.FileFaults;
 import dev.kitsuke.mesh.LengthUnit;
+import dev.kitsuke.mesh.ObjReader;
 import dev.kitsuke.mesh.TriMesh;
 import dev.kitsuke.render.Camera;
 import dev.kitsuke.render.GlUnavailableException;
@@ -59,7 +60,12 @@ public final class RenderCommand implements Callable<Integer> {
         ExportTarget.check(out, ".png", "--out");
         FileFaults.checkWritable(out);
         List<String> warnings = new ArrayList<>();
-        Body loaded = BodyLoader.load(body, unit, warnings);
+        byte[] bytes = FileFaults.readAll(body);
+        LengthUnit read = unit == LengthUnit.AUTO ? LengthUnit.detect(ObjReader.read(bytes, body.toString()).mesh()) : unit;
+        Body loaded = BodyLoader.load(bytes, body.toString(), read, warnings);
+        // the same check as a scenario's: a body no person's size is a mistake in its units, not a picture to draw
+        read.checkHeight(LengthUnit.height(loaded.mesh()), unit == LengthUnit.AUTO ? body.toString() : "--units", body.toString());
+        if (read != unit && read != LengthUnit.M) warnings.add(0, body + ": its height says " + read.symbol() + " (--units auto); read as " + read.symbol());
         for (String w : warnings) System.err.println("warning: " + w);
         TriMesh mesh = loaded.mesh();
         BufferedImage image;

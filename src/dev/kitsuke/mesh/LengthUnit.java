@@ -20,10 +20,15 @@ public enum LengthUnit {
     /** Detect from the body's height. */
     AUTO(Double.NaN);
 
-    /** Shortest plausible human height, metres. */
+    /** Shortest plausible human height, metres: {@link #detect} looks for a unit giving this to {@link #MAX_HEIGHT}. */
     public static final double MIN_HEIGHT = 1.0;
     /** Tallest plausible human height, metres. */
     public static final double MAX_HEIGHT = 2.2;
+
+    /** Heights under this, metres, are no person's (checked by {@link #heightFault}). */
+    public static final double NO_PERSON_BELOW = 0.3;
+    /** Heights over this, metres, are no person's. */
+    public static final double NO_PERSON_ABOVE = 3.0;
 
     private static final double TYPICAL_HEIGHT = 1.7;
 
@@ -61,16 +66,30 @@ public enum LengthUnit {
     }
 
     /**
-     * Says whether a body read in this unit is as tall as a person may be.
+     * The one check of a body's height in the units given, for every command and the window: outside
+     * {@link #NO_PERSON_BELOW} to {@link #NO_PERSON_ABOVE} the units must be wrong (the strokes could not fit).
      *
      * @param metres the body's height in metres, as read in this unit
-     * @param min    the shortest height taken, metres
-     * @param max    the tallest height taken, metres
-     * @return null when the height is within, else why not: {@code the body is 0.00174 m tall in mm, outside a human's 1.0 to 2.2 m}
+     * @return null when the height is within, else why not:
+     *         {@code the body is 0.00174 m tall read in mm: no person is under 0.3 m or over 3.0 m}
      */
-    public String heightFault(double metres, double min, double max) {
-        if (metres >= min && metres <= max) return null;
-        return String.format(Locale.ROOT, "the body is %.3g m tall in %s, outside a human's %.1f to %.1f m", metres, symbol(), min, max);
+    public String heightFault(double metres) {
+        if (metres >= NO_PERSON_BELOW && metres <= NO_PERSON_ABOVE) return null;
+        return String.format(Locale.ROOT, "the body is %.3g m tall read in %s: no person is under %.1f m or over %.1f m",
+                metres, symbol(), NO_PERSON_BELOW, NO_PERSON_ABOVE);
+    }
+
+    /**
+     * Refuses a body whose height ({@link #heightFault}) says its units are wrong.
+     *
+     * @param metres the body's height in metres, as read in this unit
+     * @param where  what to name: the option or field that gave the unit, or the file for a detected one
+     * @param file   the body file, named in the hint
+     * @throws BadInputException when the height is no person's
+     */
+    public void checkHeight(double metres, String where, String file) {
+        String fault = heightFault(metres);
+        if (fault != null) throw new BadInputException(where, fault + " (is " + file + " in other units?)");
     }
 
     /**

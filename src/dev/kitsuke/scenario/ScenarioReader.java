@@ -6,6 +6,7 @@ import com.fasterxml.jackson.databind.DeserializationFeature;
 import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.ObjectMapper;
 import com.fasterxml.jackson.databind.json.JsonMapper;
+import dev.kitsuke.project.Settings;
 import dev.kitsuke.io.BadInputException;
 import dev.kitsuke.io.FileFaults;
 import dev.kitsuke.io.JsonFaults;
@@ -60,6 +61,9 @@ public final class ScenarioReader {
      */
     public static JsonNode tree(Path file) {
         byte[] bytes = FileFaults.readAll(file);
+        if (new String(bytes, java.nio.charset.StandardCharsets.UTF_8).isBlank()) {
+            throw new BadInputException(file.toString(), "the file is empty (a scenario is a JSON object)");
+        }
         try {
             JsonNode root = JSON.readTree(bytes);
             if (root == null || !root.isObject()) throw new BadInputException(file.toString(), "not a JSON object");
@@ -84,7 +88,9 @@ public final class ScenarioReader {
         Path pattern = path(root, "pattern", true);
         boolean unfold = bool(root, "unfoldOnFold", true);
         double edge = number(root, "edgeLength", 0.01);
-        if (!(edge >= 0.002 && edge <= 0.2)) throw bad("edgeLength", edge + " m is outside 0.002..0.2 m");
+        if (!(edge >= Settings.MIN_EDGE && edge <= Settings.MAX_EDGE)) {
+            throw bad("edgeLength", edge + " m is outside " + Settings.MIN_EDGE + ".." + Settings.MAX_EDGE + " m");
+        }
         int relax = integer(root, "relaxIterations", 200);
         if (relax < 0 || relax > 100_000) throw bad("relaxIterations", relax + " is outside 0..100000");
         return new Scenario(Path.of(name), body, units, bones, pattern, unfold, edge, strokes(root), relax);
@@ -119,7 +125,8 @@ public final class ScenarioReader {
             if (!pt.isArray() || pt.size() != dim) throw bad(at + "[" + p + "]", "needs " + dim + " numbers");
             for (int k = 0; k < dim; k++) {
                 JsonNode c = pt.get(k);
-                if (!c.isNumber() || !Double.isFinite(c.asDouble())) throw bad(at + "[" + p + "][" + k + "]", "is not a finite number");
+                if (!c.isNumber()) throw bad(at + "[" + p + "][" + k + "]", c + " is not a number");
+                if (!Double.isFinite(c.asDouble())) throw bad(at + "[" + p + "][" + k + "]", "is too large");
                 out[p * dim + k] = c.asDouble();
             }
         }

@@ -35,15 +35,15 @@ import java.util.regex.Matcher;
  *     project file ({@code .kitsuke}: its pattern, in editor layout coordinates, metres).</li>
  * <li>Stroke k (1-based, {@code strokes[k-1]}): its piece by {@link PieceResolver}; its pattern points
  *     from the file's coordinates into the piece frame ({@link ImportedPattern#toPiece}); its body points
- *     from the body file's units to metres.</li>
+ *     from the body file's units to metres, each near the body ({@link BodyPointCheck}).</li>
+ * <li>Messages name points by their JSON index from 0 ({@code strokes[0].body[0]} is the first).</li>
  * </ul>
  */
 public final class ScenarioRunner {
     /** How the wrap names a stroke pair, or the body stroke of one, in its messages. */
     private static final java.util.regex.Pattern WRAP_STROKE = java.util.regex.Pattern.compile("(body )?stroke (\\d+)");
-    /** Heights beyond these, metres, are no person's: the body's units are wrong, and the strokes cannot fit. */
-    private static final double NO_PERSON_BELOW = 0.3;
-    private static final double NO_PERSON_ABOVE = 3.0;
+    /** How the wrap names a point of a stroke (from 1) at the start of its reason. */
+    private static final java.util.regex.Pattern WRAP_POINT = java.util.regex.Pattern.compile("(body )?point (\\d+) (.*)");
 
     private ScenarioRunner() {
     }
@@ -72,8 +72,7 @@ public final class ScenarioRunner {
         }
         Body body = BodyLoader.load(bytes, bodyName, unit, warnings);
         // a body no person's size in the units given makes every stroke length fail: say why first
-        String fault = unit.heightFault(LengthUnit.height(body.mesh()), NO_PERSON_BELOW, NO_PERSON_ABOVE);
-        if (fault != null) throw new BadInputException(name + ": bodyUnits", fault + " (is " + bodyName + " in other units?)");
+        unit.checkHeight(LengthUnit.height(body.mesh()), name + ": bodyUnits", bodyName);
         BoneSet bones;
         String bonesSource;
         Path sidecar = s.bones() != null ? s.bones() : sidecar(s.body());
@@ -106,6 +105,7 @@ public final class ScenarioRunner {
             }
             float[] onBody = new float[pair.body().length];
             for (int i = 0; i < onBody.length; i++) onBody[i] = finite(pair.body()[i] * unit.metres(), at + ".body[" + i / 3 + "]");
+            BodyPointCheck.check(body, pair.body(), unit, at + ".body");
             strokes.add(new Stroke2D(piece, pts, k + 1));
             bodyStrokes.add(onBody);
         }
@@ -146,7 +146,14 @@ public final class ScenarioRunner {
         try {
             return Wrapper.wrap(inputs.request(), listener, threads);
         } catch (BadInputException e) {
-            throw new BadInputException(inputs.scenario().file() + ": " + inFileTerms(e.where()), e.reason());
+            String where = inFileTerms(e.where()), reason = e.reason();
+            Matcher p = WRAP_POINT.matcher(reason);
+            if (where.startsWith("strokes[") && p.matches()) {
+                // one convention in a scenario's messages: the point's JSON index, strokes[0].pattern[0] for the first
+                where += (p.group(1) != null ? ".body[" : ".pattern[") + (Integer.parseInt(p.group(2)) - 1) + "]";
+                reason = p.group(3);
+            }
+            throw new BadInputException(inputs.scenario().file() + ": " + where, reason);
         }
     }
 

@@ -81,7 +81,8 @@ public final class StepReader {
     }
 
     private float[] points(JsonNode arr, String at) {
-        if (!arr.isArray() || arr.isEmpty()) throw bad(at, "needs an array of points [[x, y, z], ...]");
+        if (!arr.isArray()) throw bad(at, "needs an array of points [[x, y, z], ...]");
+        if (arr.isEmpty()) throw bad(at, "needs at least one point [[x, y, z], ...], has none");
         float[] out = new float[3 * arr.size()];
         for (int p = 0; p < arr.size(); p++) System.arraycopy(point(arr.get(p), at + "[" + p + "]"), 0, out, 3 * p, 3);
         return out;
@@ -92,7 +93,8 @@ public final class StepReader {
         float[] out = new float[3];
         for (int k = 0; k < 3; k++) {
             JsonNode c = pt.get(k);
-            if (!c.isNumber() || !Double.isFinite(c.asDouble())) throw bad(at + "[" + k + "]", "is not a finite number");
+            if (!c.isNumber()) throw bad(at + "[" + k + "]", c + " is not a number");
+            if (!Double.isFinite(c.asDouble())) throw bad(at + "[" + k + "]", "is too large");
             out[k] = (float) (c.asDouble() * scale);
         }
         return out;

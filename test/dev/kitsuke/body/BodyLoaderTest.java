@@ -65,7 +65,7 @@ class BodyLoaderTest {
         ObjWriter.write(metres.scaled(100), copy, new String[] {"in cm"}, null);
         List<String> warnings = new ArrayList<>();
         BodyLoader.load(copy, LengthUnit.M, warnings);
-        assertThat(warnings).anyMatch(w -> w.contains("163 m tall in m, outside a human's 1.0 to 2.2 m"));
+        assertThat(warnings).anyMatch(w -> w.contains("163 m tall read in m: no person is under 0.3 m or over 3.0 m"));
     }
 
     @Test

@@ -34,6 +34,16 @@ class RenderCommandTest {
     }
 
     @Test
+    void aBodyNoPersonsSizeInTheUnitsGivenIsRefusedAsAScenarioRefusesIt(@TempDir Path dir) {
+        String body = "models/makehuman-default-apose.obj";
+        Path png = dir.resolve("x.png");
+        assertThat(run("render", "--body", body, "--out", png.toString(), "--units", "cm")).isEqualTo(2);
+        assertThat(err.toString()).isEqualTo("--units: the body is 0.0163 m tall read in cm: no person is under 0.3 m or over 3.0 m"
+                + " (is " + body + " in other units?)\n");
+        assertThat(png).doesNotExist();
+    }
+
+    @Test
     void badArgumentsExitWithStatus2(@TempDir Path dir) {
         assertThat(run("render", "--body", "models/makehuman-default-apose.obj", "--out", dir.resolve("x.png").toString(), "--view", "top"))
                 .isEqualTo(2);

@@ -176,8 +176,8 @@ class WrapCommandTest {
         "malformed OBJ     | BAD     | 'panel' | [[200, 100], [200, 500]] | " + FRONT + " | coordinate is nan",
         "unknown piece     | BODY    | 'sleeve' | [[200, 100], [200, 500]] | " + FRONT + " | strokes[0].piece: no piece named 'sleeve' (pieces: 0 'panel')",
         "index out of range | BODY   | 3       | [[200, 100], [200, 500]] | " + FRONT + " | piece index 3 is out of range",
-        "off the piece     | BODY    | 0       | [[200, 100], [200, 700]] | " + FRONT + " | strokes[0]: point 2 lies 10.0 cm outside piece 'panel'",
-        "off the body      | BODY    | 'panel' | [[200, 100], [200, 500]] | [[0, 1.30, 0.4], [0, 0.92, 0.117]] | strokes[0]: body point 1 is",
+        "off the piece     | BODY    | 0       | [[200, 100], [200, 700]] | " + FRONT + " | strokes[0].pattern[1]: lies 10.0 cm outside piece 'panel'",
+        "off the body      | BODY    | 'panel' | [[200, 100], [200, 500]] | [[0, 1.30, 0.08], [0, 0.92, 0.4]] | strokes[0].body[1]: is ",
         "no body stroke    | BODY    | 'panel' | [[200, 100], [200, 500]] | 'none' | strokes[0].body: needs an array of points",
         "lengths differ    | BODY    | 'panel' | [[200, 290], [200, 310]] | " + FRONT + " | differ",
     })
@@ -220,13 +220,25 @@ class WrapCommandTest {
         assertThat(o).doesNotExist();
     }
 
+    @Test
+    void bodyPointsInMetresOnABodyInCentimetresAreNamedByIndexWithTheUnitsHint() throws IOException {
+        Path cm = dir.resolve("body-cm.obj");
+        ObjWriter.write(ObjReader.read(BODY).mesh().scaled(100), cm, new String[0], null);
+        Path s = scenario(cm.toString(), "auto", "'panel'", "[[200, 100], [200, 500]]", FRONT);
+        assertThat(run("wrap", s.toString(), "--out", dir.resolve("o").toString())).isEqualTo(2);
+        assertThat(err.toString().strip()).startsWith(s + ": strokes[0].body[0]: is ")
+                .endsWith("cm from the body surface (at most 5 cm); body points are in the body file's units (cm), and read in m this one would lie on the body")
+                .doesNotContain("\n");
+        assertThat(dir.resolve("o")).doesNotExist();
+    }
+
     @ParameterizedTest
     @CsvSource({"mm, 0.00163", "cm, 0.0163"})
     void aBodyNoPersonsSizeInTheUnitsGivenIsNamedBeforeTheStrokes(String units, String metres) throws IOException {
         Path s = scenario(BODY.toString(), units, "'panel'", "[[200, 100], [200, 500]]", FRONT);
         assertThat(run("wrap", s.toString(), "--out", dir.resolve("o").toString())).isEqualTo(2);
-        assertThat(err.toString()).isEqualTo(s + ": bodyUnits: the body is " + metres + " m tall in " + units
-                + ", outside a human's 0.3 to 3.0 m (is " + BODY + " in other units?)\n");
+        assertThat(err.toString()).isEqualTo(s + ": bodyUnits: the body is " + metres + " m tall read in " + units
+                + ": no person is under 0.3 m or over 3.0 m (is " + BODY + " in other units?)\n");
         assertThat(dir.resolve("o")).doesNotExist();
     }
 

@@ -44,7 +44,10 @@ class StepReaderTest {
             {"{'steps': [{'drag': {'from': [0, 1, 0], 'to': [0, 1, 0], 'moves': 0}}]}", "s.json: steps[0].drag.moves: must be a whole number 1..10000"},
             {"{'steps': [{'drag': {'to': [0, 1, 0]}}]}", "s.json: steps[0].drag.from: missing"},
             {"{'steps': [{'drag': {'from': [0, 1, 0], 'to': [0, 1, 0], 'speed': 2}}]}", "s.json: steps[0].drag.speed: unknown field"},
-            {"{'steps': [{'pin': [[0, 1, 'a']]}]}", "s.json: steps[0].pin[0][2]: is not a finite number"},
+            {"{'steps': [{'pin': [[0, 1, 'a']]}]}", "s.json: steps[0].pin[0][2]: \"a\" is not a number"},
+            {"{'steps': [{'pin': [[0, 1, 1e999]]}]}", "s.json: steps[0].pin[0][2]: is too large"},
+            {"{'steps': [{'pin': []}]}", "s.json: steps[0].pin: needs at least one point [[x, y, z], ...], has none"},
+            {"{'steps': [{'unpin': 3}]}", "s.json: steps[0].unpin: needs an array of points"},
             {"{'steps': [{'pin': [[0, 1, 0]], 'relax': 3}]}", "s.json: steps[0]: must be an object with one of"},
         };
         for (String[] c : cases) {

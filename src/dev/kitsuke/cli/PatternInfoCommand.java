@@ -10,7 +10,9 @@ import dev.kitsuke.pattern.PatternMesh;
 import dev.kitsuke.pattern.PatternMesher;
 import dev.kitsuke.pattern.Piece;
 import dev.kitsuke.pattern.Seam;
+import dev.kitsuke.pattern.Stroke2D;
 import dev.kitsuke.pattern.io.PatternFiles;
+import dev.kitsuke.project.Settings;
 import java.io.IOException;
 import java.math.BigDecimal;
 import java.nio.file.Path;
@@ -22,17 +24,19 @@ import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
 
 /**
- * {@code kitsuke pattern-info FILE}: reads a pattern (SVG or GarmentCode JSON), meshes it, and prints
- * JSON with each piece's area, perimeter and mesh statistics and each seam's two lengths.
+ * {@code kitsuke pattern-info FILE}: reads a pattern (SVG, GarmentCode JSON or a project's), meshes it,
+ * and prints JSON with each piece's area, perimeter and mesh statistics, each stroke's piece and order,
+ * and each seam's two lengths.
  */
 @Command(name = "pattern-info", mixinStandardHelpOptions = true,
-        description = "Print a pattern's pieces (area, perimeter, mesh) and seams (both lengths) as JSON.")
+        description = "Print a pattern's pieces (area, perimeter, mesh), strokes and seams (both lengths) as JSON.")
 public final class PatternInfoCommand implements Callable<Integer> {
-    @Parameters(paramLabel = "FILE", description = "an SVG pattern (FreeSewing included) or a GarmentCode *_specification.json")
+    @Parameters(paramLabel = "FILE", description = "an SVG pattern (FreeSewing included), a GarmentCode *_specification.json"
+            + " or a project (.kitsuke: its pattern)")
     Path file;
 
     @Option(names = "--edge-length", defaultValue = "0.01", paramLabel = "M",
-            description = "target mesh edge length in metres (default: ${DEFAULT-VALUE})")
+            description = "target mesh edge length in metres, 0.002..0.2 as for a wrap (default: ${DEFAULT-VALUE})")
     double edgeLength;
 
     @Spec
@@ -40,9 +44,10 @@ public final class PatternInfoCommand implements Callable<Integer> {
 
     @Override
     public Integer call() throws IOException {
-        if (!(edgeLength >= PatternMesher.MIN_EDGE_LENGTH && edgeLength <= 1)) {
-            throw new BadInputException("--edge-length", "must be " + BigDecimal.valueOf(PatternMesher.MIN_EDGE_LENGTH).toPlainString()
-                    + "..1 m, got " + BigDecimal.valueOf(edgeLength).toPlainString());
+        // the range a scenario and a project take: the mesh figures are those a wrap would get
+        if (!(edgeLength >= Settings.MIN_EDGE && edgeLength <= Settings.MAX_EDGE)) {
+            throw new BadInputException("--edge-length", BigDecimal.valueOf(edgeLength).toPlainString() + " m is outside "
+                    + Settings.MIN_EDGE + ".." + Settings.MAX_EDGE + " m");
         }
         Pattern p = PatternFiles.read(file);
         PatternMesh m = PatternMesher.mesh(p, edgeLength);
@@ -63,6 +68,15 @@ public final class PatternInfoCommand implements Callable<Integer> {
             ms.put("triangles", m.pieceTriangleStart(i + 1) - m.pieceTriangleStart(i));
             ms.put("minAngleDegrees", m.minAngleDegrees(i));
             ms.put("area", m.restArea(i));
+        }
+        root.put("strokeCount", p.strokes().size());
+        ArrayNode strokes = root.putArray("strokes");
+        for (Stroke2D st : p.strokes()) {
+            ObjectNode n = strokes.addObject();
+            n.put("piece", p.pieces().get(st.piece()).name());
+            n.put("order", st.order());
+            n.put("points", st.pointCount());
+            n.put("length", st.length());
         }
         root.put("seamCount", p.seams().size());
         ArrayNode seams = root.putArray("seams");

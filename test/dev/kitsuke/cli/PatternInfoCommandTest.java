@@ -42,6 +42,36 @@ class PatternInfoCommandTest {
     }
 
     @Test
+    void anExportedSvgReadsBackWithItsStrokesPieceAndOrder(@TempDir Path dir) throws Exception {
+        dev.kitsuke.pattern.Pattern p = dev.kitsuke.pattern.DefaultScene.create().pattern();
+        Path svg = dir.resolve("scene.svg");
+        dev.kitsuke.pattern.io.SvgPatternWriter.write(p, svg);
+        assertThat(p.strokes()).isNotEmpty();
+        assertThat(run("pattern-info", svg.toString(), "--edge-length", "0.05")).as(err.toString()).isEqualTo(0);
+        JsonNode j = new ObjectMapper().readTree(out.toString());
+        assertThat(j.path("strokeCount").asInt()).isEqualTo(p.strokes().size());
+        for (int k = 0; k < p.strokes().size(); k++) {
+            dev.kitsuke.pattern.Stroke2D st = p.strokes().get(k);
+            JsonNode n = j.path("strokes").get(k);
+            assertThat(n.path("piece").asText()).isEqualTo(p.pieces().get(st.piece()).name());
+            assertThat(n.path("order").asInt()).isEqualTo(st.order());
+            assertThat(n.path("points").asInt()).isEqualTo(st.pointCount());
+        }
+    }
+
+    @Test
+    void theEdgeLengthRangeIsAWrapsAndTheHelpNamesProjects(@TempDir Path dir) throws Exception {
+        Path svg = Files.writeString(dir.resolve("a.svg"), "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 100 100\">"
+                + "<path id=\"a\" d=\"M0 0 H100 V100 H0 z\"/></svg>");
+        assertThat(run("pattern-info", svg.toString(), "--edge-length", "0.0001")).isEqualTo(2);
+        assertThat(err.toString()).isEqualTo("--edge-length: 0.0001 m is outside 0.002..0.2 m\n");
+        assertThat(out.toString()).isEmpty();
+        assertThat(run("pattern-info", svg.toString(), "--edge-length", "0.5")).isEqualTo(2);
+        assertThat(run("pattern-info", "--help")).isZero();
+        assertThat(out.toString()).contains(".kitsuke").contains("strokes");
+    }
+
+    @Test
     void garmentCodeShirtReportsEighteenSeamsWithBothLengths() throws Exception {
         Path shirt = Path.of(System.getProperty("user.dir")).resolve("../shared/patterns/garmentcode-shirt_specification.json");
         Assumptions.assumeTrue(Files.exists(shirt), "shared patterns absent");

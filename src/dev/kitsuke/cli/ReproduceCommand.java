@@ -77,9 +77,8 @@ public final class ReproduceCommand implements Callable<Integer> {
             if (!quick) lab.warmUp();
             reports = Reproducer.run(figures, lab, out, spec.commandLine().getOut());
         }
-        long as = reports.stream().filter(FigureReport::asPaper).count();
-        spec.commandLine().getOut().println(String.format(Locale.ROOT, "%s: %d figures, %d as the paper says, in %.1f s; open %s",
-                out, reports.size(), as, (System.nanoTime() - start) / 1e9, out.resolve("index.html")));
+        spec.commandLine().getOut().println(String.format(Locale.ROOT, "%s: %s; in %.1f s; open %s",
+                out, Reproducer.summary(reports), (System.nanoTime() - start) / 1e9, out.resolve("index.html")));
         return 0;
     }
 }

@@ -31,7 +31,8 @@ final class IndexPage {
                     .append("<p><b>").append(escape(r.title())).append("</b></p><p>Paper: ").append(escape(r.claim())).append("</p></td>\n<td>");
             for (String p : r.pictures()) b.append("<img src=\"").append(escape(p)).append("\" alt=\"").append(escape(r.title())).append("\"><br>");
             b.append("<p class=\"").append(r.asPaper() ? "yes" : "no").append("\"><b>")
-                    .append(r.asPaper() ? "As the paper says." : "Not (all) the paper's way.").append("</b></p>")
+                    .append(!r.judged() ? "Not judged: nothing drawn." : r.asPaper() ? "As the paper says." : "Not (all) the paper's way.")
+                    .append("</b></p>")
                     .append("<p>Ours: ").append(escape(r.finding())).append("</p>")
                     .append("<p><a href=\"").append(r.id()).append(".json\">").append(r.id()).append(".json</a></p></td></tr>\n");
         }

@@ -22,6 +22,26 @@ public final class Reproducer {
     }
 
     /**
+     * The verdicts in words: {@code 3 figures: 1 as the paper says, 1 not (all) the paper's way, 1 not judged (nothing drawn)}.
+     *
+     * @param reports the reports
+     * @return the summary, without the parts that count none (but always the figures the paper's way)
+     */
+    public static String summary(List<FigureReport> reports) {
+        long as = 0, not = 0, unjudged = 0;
+        for (FigureReport r : reports) {
+            if (!r.judged()) unjudged++;
+            else if (r.asPaper()) as++;
+            else not++;
+        }
+        StringBuilder s = new StringBuilder().append(reports.size()).append(reports.size() == 1 ? " figure: " : " figures: ")
+                .append(as).append(" as the paper says");
+        if (not > 0) s.append(", ").append(not).append(" not (all) the paper's way");
+        if (unjudged > 0) s.append(", ").append(unjudged).append(" not judged (nothing drawn: its claim is its picture)");
+        return s.toString();
+    }
+
+    /**
      * @param figures  the figures, in order
      * @param lab      the lab (its pictures write into {@code dir})
      * @param dir      the output folder (it must exist)
@@ -44,11 +64,12 @@ public final class Reproducer {
             doc.put("claim", r.claim());
             doc.put("finding", r.finding());
             doc.put("asPaper", r.asPaper());
+            doc.put("judged", r.judged());
             doc.put("millis", ms);
             doc.put("metrics", r.metrics());
             doc.put("pictures", r.pictures());
             AtomicFiles.write(dir.resolve(r.id() + ".json"), (json.writeValueAsString(doc) + "\n").getBytes(StandardCharsets.UTF_8));
-            progress.printf(Locale.ROOT, "%-6s %-5s %6.1f s  %s%n", r.id(), r.asPaper() ? "as" : "NOT", ms / 1000.0, r.title());
+            progress.printf(Locale.ROOT, "%-6s %-8s %6.1f s  %s%n", r.id(), r.verdict(), ms / 1000.0, r.title());
             progress.flush();
         }
         long total = (System.nanoTime() - start) / 1_000_000;

@@ -61,7 +61,8 @@ public final class ScreenFigure implements Figure {
             BufferedImage right = editorImage(p, left.getWidth() * 5 / 4, left.getHeight());
             pictures.add(lab.pictures().write(id() + ".png", Pictures.row(List.of(left, right), List.of("3D view", "pattern editor"))));
         }
-        return new FigureReport(id(), title(), claim(), finding, true, m, pictures);
+        // the claim is the picture: without one there is nothing to judge
+        return new FigureReport(id(), title(), claim(), finding, lab.draws(), lab.draws(), m, pictures);
     }
 
     /**

@@ -30,7 +30,20 @@ class ReproduceCommandTest {
         assertThat(fig.get("asPaper").isBoolean()).isTrue();
         String index = Files.readString(outDir.resolve("index.html"));
         assertThat(index).contains("Fig. 12").contains("Skin").contains("fig12.json");
-        assertThat(out.toString()).contains("1 figures");
+        assertThat(fig.get("judged").asBoolean()).isTrue();
+        assertThat(out.toString()).contains(": 1 figure: " + (fig.get("asPaper").asBoolean() ? "1" : "0") + " as the paper says");
+    }
+
+    @Test
+    void theScreenWithoutPicturesIsNotJudged(@TempDir Path dir) throws Exception {
+        Path outDir = dir.resolve("gallery");
+        assertThat(run("reproduce", "--out", outDir.toString(), "--figure", "1", "--quick", "--no-pictures")).isZero();
+        JsonNode fig = new ObjectMapper().readTree(outDir.resolve("fig1.json").toFile());
+        assertThat(fig.get("judged").asBoolean()).isFalse();
+        assertThat(fig.get("asPaper").asBoolean()).isFalse();
+        assertThat(out.toString()).contains("fig1   unjudged")
+                .contains(": 1 figure: 0 as the paper says, 1 not judged (nothing drawn: its claim is its picture); in ");
+        assertThat(Files.readString(outDir.resolve("index.html"))).contains("Not judged: nothing drawn.");
     }
 
     @Test

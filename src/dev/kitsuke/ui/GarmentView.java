@@ -31,6 +31,10 @@ final class GarmentView {
     private volatile Strain strain = Strain.NONE;
     private StrainMap legend;
     private Garment shown;
+    /** The growth is drawn at most a fifth of the time: a frame at most every this many frame times. */
+    static final int GROWTH_FRAME_SHARE = 5;
+    /** When the next growth frame may be drawn (System.nanoTime). */
+    private long nextGrowthFrame;
     /** The threads the garments shown relax on (one per processor, at most {@value SolverThreads#MOST}). */
     private final SolverThreads threads = SolverThreads.ofProcessors();
 
@@ -60,9 +64,18 @@ final class GarmentView {
         view.requestFrame();
     }
 
-    /** @param f the part of the garment a running wrap has placed */
+    /**
+     * Shows the part of the garment a running wrap has placed, leaving out frames that would come sooner
+     * than {@value #GROWTH_FRAME_SHARE} times the last frame's time after the one before: where frames are
+     * slow to draw (no GPU), watching the growth must not take the processors the wrap runs on.
+     *
+     * @param f the growth so far
+     */
     void growth(WrapTask.Frame f) {
         if (view.renderer() == null) return;
+        long now = System.nanoTime();
+        if (now < nextGrowthFrame) return;
+        nextGrowthFrame = now + GROWTH_FRAME_SHARE * view.lastFrameNanos();
         view.renderer().setCloth(f.tri(), f.pos());
         view.requestFrame();
     }

@@ -137,6 +137,7 @@ public final class MainFrame extends JFrame {
             frame[0].setVisible(true);
             frame[0].split.setDividerLocation(0.5);
         });
+        SolverWarmUp.startOnce();
         return frame[0];
     }
 

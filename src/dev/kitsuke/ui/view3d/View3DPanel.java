@@ -51,6 +51,8 @@ public final class View3DPanel extends JPanel {
     private int shownWidth;
     private int shownHeight;
     private boolean inFlight;
+    /** How long the last frame took (event thread). */
+    private long lastFrameNanos;
     private boolean disposed;
     private boolean dirty;
     private int lastX;
@@ -174,6 +176,11 @@ public final class View3DPanel extends JPanel {
         requestFrame();
     }
 
+    /** @return how long the last frame took, from the request to the image, nanoseconds (0 before the first) */
+    public long lastFrameNanos() {
+        return lastFrameNanos;
+    }
+
     /** Asks for a new frame (after changing the camera or the renderer's scene). Event thread. */
     public void requestFrame() {
         dirty = true;
@@ -214,8 +221,10 @@ public final class View3DPanel extends JPanel {
         frameCamera.set(camera.update(w, h));
         inFlight = true;
         dirty = false;
+        long start = System.nanoTime();
         renderer.render(frameCamera, drawing).whenComplete((image, failure) -> SwingUtilities.invokeLater(() -> {
             inFlight = false;
+            lastFrameNanos = System.nanoTime() - start;
             if (disposed) return;
             if (failure != null) {
                 Throwable cause = failure instanceof CompletionException && failure.getCause() != null ? failure.getCause() : failure;

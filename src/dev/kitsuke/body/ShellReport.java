@@ -10,6 +10,12 @@ import java.util.Locale;
  * warning lines what else there is (small shells inside the outer one, shells beside it, holes).
  */
 final class ShellReport {
+    private static final int INSIDE = 0, PARTLY = 1, AGAINST = 2, APART = 3;
+    /** Vertices looked at per shell. */
+    private static final int SAMPLES = 12;
+    /** A shell outside the outer one that comes this near it lies against it (in a pocket, such as the mouth), metres. */
+    private static final double AGAINST_DISTANCE = 0.02;
+
     private ShellReport() {
     }
 
@@ -81,22 +87,16 @@ final class ShellReport {
             }
             largestHole[c] = Math.max(largestHole[c], len);
         }
-        int closed = 0, open = 0, within = 0;
+        // the other shells, each by a few of its vertices: inside the outer one, partly (eyes in their sockets),
+        // against it (a mouth cavity in the mouth's pocket) or apart from it (another object in the file)
+        int open = 0;
+        int[] where = new int[4];
         for (int c = 0; c < nc; c++) {
             if (c == outer) continue;
-            if (holes[c] == 0) closed++;
-            else open++;
-            // judged by the middle of its bounds: eyes and a mouth sit in pockets of the head, partly out
-            float mx = (float) (0.5 * (box[6 * c] + box[6 * c + 3]));
-            float my = (float) (0.5 * (box[6 * c + 1] + box[6 * c + 4]));
-            float mz = (float) (0.5 * (box[6 * c + 2] + box[6 * c + 5]));
-            if (winding(mesh, comp, outer, mx, my, mz) > 0.5) within++;
+            if (holes[c] > 0) open++;
+            where[place(mesh, comp, outer, c)]++;
         }
-        if (nc > 1) {
-            warnings.add(String.format(Locale.ROOT, "%s: %d closed and %d open shell%s besides the outer one kept "
-                    + "(such as eyes or a mouth cavity; %d inside the outer shell, %d beside or in its pockets); "
-                    + "they count as body", name, closed, open, nc - 1 == 1 ? "" : "s", within, nc - 1 - within));
-        }
+        if (nc > 1) warnings.add(otherShells(name, nc - 1, open, where));
         if (holes[outer] > 0) {
             warnings.add(String.format(Locale.ROOT, "%s: the outer shell has %d hole%s (the largest %.0f mm around); "
                     + "the inside test tolerates small holes", name, holes[outer], holes[outer] == 1 ? "" : "s", 1000 * largestHole[outer]));
@@ -105,6 +105,57 @@ final class ShellReport {
             warnings.add(String.format(Locale.ROOT, "%s: %d edges have more than two triangles", name, topo.nonManifoldEdges));
         }
         return mesh;
+    }
+
+    /** Where shell c lies against the outer one: {@link #INSIDE}, {@link #PARTLY}, {@link #AGAINST} or {@link #APART}. */
+    private static int place(TriMesh mesh, int[] comp, int outer, int c) {
+        int shellTris = 0;
+        for (int f : comp) if (f == c) shellTris++;
+        int stride = Math.max(1, shellTris / SAMPLES), seen = 0, samples = 0, in = 0;
+        double nearest = Double.POSITIVE_INFINITY;
+        for (int f = 0; f < comp.length; f++) {
+            if (comp[f] != c || seen++ % stride != 0) continue;
+            int v = 3 * mesh.tri[3 * f];
+            float x = mesh.pos[v], y = mesh.pos[v + 1], z = mesh.pos[v + 2];
+            samples++;
+            if (winding(mesh, comp, outer, x, y, z) > 0.5) in++;
+            else nearest = Math.min(nearest, distance(mesh, comp, outer, x, y, z));
+        }
+        if (in == samples) return INSIDE;
+        if (in > 0) return PARTLY;
+        return nearest <= AGAINST_DISTANCE ? AGAINST : APART;
+    }
+
+    /**
+     * One line on the shells besides the outer one, what they are likely to be and what it means:
+     * {@code b.obj: besides the body's outer surface there are 3 closed shells, 2 partly inside it and 1 just outside it
+     * (as eyes in their sockets and a mouth cavity are); they are kept as body, so cloth keeps out of them too}.
+     */
+    private static String otherShells(String name, int n, int open, int[] where) {
+        List<String> parts = new java.util.ArrayList<>();
+        if (where[INSIDE] > 0) parts.add(where[INSIDE] + " inside it");
+        if (where[PARTLY] > 0) parts.add(where[PARTLY] + " partly inside it");
+        if (where[AGAINST] > 0) parts.add(where[AGAINST] + " just outside it");
+        if (where[APART] > 0) parts.add(where[APART] + " apart from it (over " + Math.round(AGAINST_DISTANCE * 100) + " cm away)");
+        String kind = open == 0 ? "closed" : open == n ? "open" : (n - open) + " closed and " + open + " open";
+        String list = parts.size() == 1 ? parts.get(0) : String.join(", ", parts.subList(0, parts.size() - 1)) + " and " + parts.get(parts.size() - 1);
+        String after = where[APART] > 0 ? ": remove from the file what is not the body" : "";
+        String like = where[APART] == 0 && where[INSIDE] == 0 ? " (as eyes in their sockets and a mouth cavity are)" : "";
+        return String.format(Locale.ROOT, "%s: besides the body's outer surface there %s %d %s shell%s, %s%s; they are kept as body, "
+                + "so cloth keeps out of them too%s", name, n == 1 ? "is" : "are", n, kind, n == 1 ? "" : "s", list, like, after);
+    }
+
+    /** Brute-force distance from a point to one shell (a handful of calls per load). */
+    private static double distance(TriMesh mesh, int[] comp, int shell, float x, float y, float z) {
+        float[] tp = new float[9];
+        SurfacePoint s = new SurfacePoint();
+        double best = Double.POSITIVE_INFINITY;
+        for (int f = 0; f < comp.length; f++) {
+            if (comp[f] != shell) continue;
+            for (int k = 0; k < 3; k++) System.arraycopy(mesh.pos, 3 * mesh.tri[3 * f + k], tp, 3 * k, 3);
+            best = Math.min(best, Triangles.closest(tp, 0, x, y, z, s));
+        }
+        return Math.sqrt(best);
     }
 
     private static double sq(double x) {

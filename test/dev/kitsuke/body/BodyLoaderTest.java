@@ -29,7 +29,9 @@ class BodyLoaderTest {
         assertThat(body.shellCount()).isEqualTo(4);
         assertThat(body.mesh().triangleCount()).isEqualTo(27420);
         assertThat(warnings).hasSize(1);
-        assertThat(warnings.get(0)).contains("3 closed and 0 open shells besides the outer one kept").contains("eyes");
+        // the eyes sit partly inside the head, in their sockets; the mouth cavity in the mouth's pocket, outside the skin
+        assertThat(warnings.get(0)).isEqualTo(DEFAULT + ": besides the body's outer surface there are 3 closed shells, 2 partly inside it"
+                + " and 1 just outside it (as eyes in their sockets and a mouth cavity are); they are kept as body, so cloth keeps out of them too");
         // points in the eyes count as inside the body
         float[] b = body.bounds(new float[6]);
         assertThat(LengthUnit.height(body.mesh())).isEqualTo(b[4] - b[1], within(1e-6));
@@ -39,6 +41,21 @@ class BodyLoaderTest {
         assertThat(builtIn.mesh().triangleCount()).isEqualTo(27420);
         assertThat(builtIn.shellCount()).isEqualTo(4);
         assertThat(again).isEmpty();
+    }
+
+    @Test
+    void aShellApartFromTheBodyIsSaidToBeApart(@TempDir Path dir) throws IOException {
+        String obj = Files.readString(DEFAULT);
+        long n = obj.lines().filter(l -> l.startsWith("v ")).count();
+        // a tetrahedron half a metre beside the body, wound outward
+        String tet = "v 0.6 1 0\nv 0.7 1 0\nv 0.6 1.1 0\nv 0.6 1 0.1\n"
+                + String.format("f %d %d %d\nf %d %d %d\nf %d %d %d\nf %d %d %d\n", n + 1, n + 3, n + 2, n + 1, n + 2, n + 4,
+                        n + 1, n + 4, n + 3, n + 2, n + 3, n + 4);
+        Path f = Files.writeString(dir.resolve("with-box.obj"), obj + "\n" + tet);
+        List<String> warnings = new ArrayList<>();
+        BodyLoader.load(f, LengthUnit.M, warnings);
+        assertThat(warnings).anyMatch(w -> w.startsWith(f + ": besides the body's outer surface there are 4 closed shells, 2 partly inside it,"
+                + " 1 just outside it and 1 apart from it (over 2 cm away); they are kept as body, so cloth keeps out of them too: remove"));
     }
 
     @ParameterizedTest

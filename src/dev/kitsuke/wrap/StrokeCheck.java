@@ -48,8 +48,8 @@ public final class StrokeCheck {
             throw new BadInputException("strokes", "none drawn: draw a stroke on the pattern and its partner on the body");
         }
         if (strokes.size() != bodyStrokes.size()) {
-            throw new BadInputException("strokes", strokes.size() + " on the pattern but " + bodyStrokes.size()
-                    + " on the body: each pattern stroke needs its partner on the body");
+            throw new BadInputException("strokes", strokes.size() + " on the pattern but " + bodyStrokes.size() + " on the body: "
+                    + unpaired(strokes.size(), bodyStrokes.size()));
         }
         for (int k = 0; k < strokes.size(); k++) {
             Stroke2D s = strokes.get(k);
@@ -135,5 +135,20 @@ public final class StrokeCheck {
                         "has no stroke and no seam path to a piece with one: draw a stroke on it or sew it to the garment");
             }
         }
+    }
+
+    /**
+     * @param onPattern how many strokes the pattern has
+     * @param onBody    how many the body has (not the same)
+     * @return which strokes of the side with more have no partner on the other, e.g. "body stroke 4 has no
+     *         partner on the pattern"
+     */
+    static String unpaired(int onPattern, int onBody) {
+        boolean bodyMore = onBody > onPattern;
+        int from = Math.min(onPattern, onBody) + 1, to = Math.max(onPattern, onBody);
+        String side = bodyMore ? "body" : "pattern";
+        String which = from == to ? side + " stroke " + from + " has"
+                : side + " strokes " + from + (to == from + 1 ? " and " : " to ") + to + " have";
+        return which + " no partner on the " + (bodyMore ? "pattern" : "body");
     }
 }

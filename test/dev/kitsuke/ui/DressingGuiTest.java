@@ -183,6 +183,7 @@ class DressingGuiTest {
         awaitWrap();
         String message = Edt.call(() -> frame.status().message());
         assertThat(message).startsWith("Cannot wrap: ").contains("1 on the pattern but " + (before + 2) + " on the body")
+                .contains("body strokes 2 " + (before + 2 == 3 ? "and" : "to") + " " + (before + 2) + " have no partner on the pattern")
                 .doesNotContain("\n").doesNotContain("Exception");
         closeDialog();
         assertThat(Edt.call(() -> frame.dressing().quality())).isSameAs(q);

@@ -139,12 +139,31 @@ public final class SewTool extends PatternTool {
     /**
      * @param p a pattern
      * @param s one of its seams
-     * @return "'front' edge 2 (30.0 cm) to 'back' edge 4 (30.0 cm), reversed"
+     * @return "'front' edge 2 (30.0 cm) to 'back' edge 4 (30.0 cm), top end to top end"
      */
     public static String describe(Pattern p, Seam s) {
-        return String.format("'%s' edge %d (%.1f cm) to '%s' edge %d (%.1f cm)%s",
+        double[] a = ends(p, s.pieceA(), s.edgeA(), s.a0(), s.a1());
+        double[] b = s.reversed() ? ends(p, s.pieceB(), s.edgeB(), s.b1(), s.b0()) : ends(p, s.pieceB(), s.edgeB(), s.b0(), s.b1());
+        return String.format("'%s' edge %d (%.1f cm) to '%s' edge %d (%.1f cm), %s end to %s end",
                 p.pieces().get(s.pieceA()).name(), s.edgeA() + 1, s.lengthA(p) * 100,
-                p.pieces().get(s.pieceB()).name(), s.edgeB() + 1, s.lengthB(p) * 100, s.reversed() ? ", ends crossed" : "");
+                p.pieces().get(s.pieceB()).name(), s.edgeB() + 1, s.lengthB(p) * 100, side(a), side(b));
+    }
+
+    /** The layout points of a span's two ends, the one that meets A's start first: [x0, y0, x1, y1]. */
+    private static double[] ends(Pattern p, int piece, int edge, double from, double to) {
+        Piece pc = p.pieces().get(piece);
+        double[] a = HitTester.pointAt(pc.outline().edge(edge), from, new double[2]);
+        double[] b = HitTester.pointAt(pc.outline().edge(edge), to, new double[2]);
+        pc.toLayout(a[0], a[1], a);
+        pc.toLayout(b[0], b[1], b);
+        return new double[] {a[0], a[1], b[0], b[1]};
+    }
+
+    /** Where a span's first end lies against its other end, as seen in the editor (y up): top, bottom, left or right. */
+    private static String side(double[] ends) {
+        double dx = ends[0] - ends[2], dy = ends[1] - ends[3];
+        if (Math.abs(dy) >= Math.abs(dx)) return dy >= 0 ? "top" : "bottom";
+        return dx < 0 ? "left" : "right";
     }
 
     @Override

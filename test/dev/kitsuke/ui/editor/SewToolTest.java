@@ -20,7 +20,7 @@ class SewToolTest {
         Pattern p = ed.current();
         assertThat(p.seams()).containsExactly(Seam.of(0, 1, 1, 3, true));
         assertThat(ed.selection()).isEqualTo(Selection.ofSeam(0));
-        assertThat(ed.messages.get(ed.messages.size() - 1)).isEqualTo("Sewn: 'front' edge 2 (30.0 cm) to 'back' edge 4 (30.0 cm), ends crossed");
+        assertThat(ed.messages.get(ed.messages.size() - 1)).isEqualTo("Sewn: 'front' edge 2 (30.0 cm) to 'back' edge 4 (30.0 cm), bottom end to bottom end");
         assertThat(t.first()).isNull();
         // clicking near the top of the one and the bottom of the other sews them twisted: not reversed
         FakeEditor ed2 = new FakeEditor(Fixtures.twoRects());
@@ -28,6 +28,7 @@ class SewToolTest {
         ed2.click(t2, 0.2, 0.25);
         ed2.click(t2, 0.3, 0.05);
         assertThat(ed2.current().seams()).containsExactly(Seam.of(0, 1, 1, 3, false));
+        assertThat(ed2.messages.get(ed2.messages.size() - 1)).endsWith("'back' edge 4 (30.0 cm), bottom end to top end");
     }
 
     @Test

@@ -26,6 +26,8 @@ import javax.swing.JFileChooser;
 import javax.swing.JMenu;
 import javax.swing.JOptionPane;
 import javax.swing.SwingWorker;
+import javax.swing.event.MenuEvent;
+import javax.swing.event.MenuListener;
 import javax.swing.filechooser.FileNameExtensionFilter;
 
 /**
@@ -60,13 +62,35 @@ final class ExportActions {
         this.status = status;
     }
 
-    /** @return the Export submenu */
+    /** @return the Export submenu; the garment OBJ is enabled while there is a garment */
     JMenu menu() {
         JMenu m = new JMenu("Export");
-        m.add(action("Garment OBJ\u2026", "The garment as Wavefront OBJ + MTL; texture coordinates are the pattern's, in metres",
-                () -> choose("Export garment OBJ", "Wavefront OBJ (*.obj)", ".obj", "garment.obj", this::exportObj)));
-        m.add(action("glTF (.glb)\u2026", "Body and garment as one glTF 2.0 binary file, metres",
-                () -> choose("Export glTF", "glTF binary (*.glb)", ".glb", "kitsuke.glb", this::exportGlb)));
+        String objTip = "The garment as Wavefront OBJ + MTL; texture coordinates are the pattern's, in metres";
+        Action obj = action("Garment OBJ\u2026", objTip, () -> {
+            if (exportable(true)) choose("Export garment OBJ", "Wavefront OBJ (*.obj)", ".obj", "garment.obj", this::exportObj);
+        });
+        m.add(obj);
+        m.add(action("glTF (.glb)\u2026", "Body and garment as one glTF 2.0 binary file, metres (the body alone before a wrap)", () -> {
+            if (exportable(false)) choose("Export glTF", "glTF binary (*.glb)", ".glb", "kitsuke.glb", this::exportGlb);
+        }));
+        m.addMenuListener(new MenuListener() {
+            @Override
+            public void menuSelected(MenuEvent e) {
+                boolean has = dressing.scene().garment() != null;
+                obj.setEnabled(has);
+                obj.putValue(Action.SHORT_DESCRIPTION, has ? objTip : "No garment to export yet: Wrap first (Ctrl+Enter)");
+            }
+
+            @Override
+            public void menuDeselected(MenuEvent e) {
+                // nothing to update
+            }
+
+            @Override
+            public void menuCanceled(MenuEvent e) {
+                // nothing to update
+            }
+        });
         m.add(action("3D view PNG\u2026", "The 3D view drawn again at the size you choose",
                 () -> {
                     ImageSize size = askSize();
@@ -75,6 +99,22 @@ final class ExportActions {
         m.add(action("Pattern SVG\u2026", "The pattern as SVG in millimetres, laid out as in the editor",
                 () -> choose("Export pattern SVG", "SVG (*.svg)", ".svg", "pattern.svg", this::exportSvg)));
         return m;
+    }
+
+    /**
+     * Says before the file dialog why the garment cannot be exported (none yet, or refined).
+     *
+     * @param needsGarment whether the export is of the garment (else the body may go alone)
+     * @return whether to ask for the file
+     */
+    private boolean exportable(boolean needsGarment) {
+        try {
+            if (garment() != null || !needsGarment) return true;
+            refuse("No garment to export yet: Wrap first");
+        } catch (BadInputException e) {
+            refuse(e.getMessage());
+        }
+        return false;
     }
 
     private void choose(String title, String filter, String ext, String suggested, java.util.function.Function<Path, SwingWorker<String, Void>> export) {

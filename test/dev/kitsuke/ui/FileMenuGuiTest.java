@@ -48,6 +48,20 @@ class FileMenuGuiTest {
         GuiFrames.close(frame);
     }
 
+    /** File &gt; Export &gt; Garment OBJ, as it shows when the menu opens (event thread). */
+    private static javax.swing.JMenuItem garmentObjItem() {
+        javax.swing.JMenu file = frame.getJMenuBar().getMenu(0);
+        for (java.awt.Component c : file.getMenuComponents()) {
+            if (c instanceof javax.swing.JMenu m && m.getText().equals("Export")) {
+                m.setSelected(false);
+                m.setSelected(true);
+                m.setSelected(false);
+                return m.getItem(0);
+            }
+        }
+        throw new AssertionError("no File > Export");
+    }
+
     private static String done(SwingWorker<String, Void> w) throws Exception {
         assertThat(w).isNotNull();
         return w.get();
@@ -58,6 +72,8 @@ class FileMenuGuiTest {
     void exportsTheWrappedGarmentInEveryFormat() throws Exception {
         assertThat(Edt.call(() -> frame.exports().exportObj(dir.resolve("early.obj")))).as("no garment before a wrap").isNull();
         assertThat(Files.exists(dir.resolve("early.obj"))).isFalse();
+        assertThat(Edt.call(() -> garmentObjItem().isEnabled())).as("Garment OBJ without a garment").isFalse();
+        assertThat(Edt.call(() -> garmentObjItem().getToolTipText())).contains("Wrap first");
 
         // 3 cm cloth edges: a quick wrap
         Edt.call(() -> {
@@ -68,6 +84,7 @@ class FileMenuGuiTest {
         assertThat(Edt.call(() -> frame.dressing().scene().garment())).as("wrapped").isNotNull();
         Garment g = Edt.call(() -> frame.dressing().scene().garment());
 
+        assertThat(Edt.call(() -> garmentObjItem().isEnabled())).as("Garment OBJ with a garment").isTrue();
         assertThat(done(Edt.call(() -> frame.exports().exportObj(dir.resolve("shirt.obj"))))).contains("shirt.mtl");
         ObjFile obj = ObjReader.read(dir.resolve("shirt.obj"));
         assertThat(obj.mesh().vertexCount()).isEqualTo(g.model().vertexCount);

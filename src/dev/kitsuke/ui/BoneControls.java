@@ -152,6 +152,7 @@ final class BoneControls {
         PaneControls.bind(pane, KeyStroke.getKeyStroke(KeyEvent.VK_PLUS, java.awt.event.InputEvent.SHIFT_DOWN_MASK), "bone-thicker", thicker);
         PaneControls.bind(pane, KeyStroke.getKeyStroke(KeyEvent.VK_EQUALS, java.awt.event.InputEvent.SHIFT_DOWN_MASK), "bone-thicker", thicker);
         for (int k : new int[] {KeyEvent.VK_MINUS, KeyEvent.VK_SUBTRACT}) PaneControls.bind(pane, KeyStroke.getKeyStroke(k, 0), "bone-thinner", thinner);
+        delete.putValue(dev.kitsuke.ui.editor.PaneKeys.KEY, KeyStroke.getKeyStroke(KeyEvent.VK_DELETE, 0));
         Action before = pane.getActionMap().get("delete");
         pane.getActionMap().put("delete", new AbstractAction("delete") {
             private static final long serialVersionUID = 1L;

@@ -16,7 +16,6 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import javax.swing.Action;
-import javax.swing.InputMap;
 import javax.swing.JButton;
 import javax.swing.JCheckBoxMenuItem;
 import javax.swing.JComponent;
@@ -171,16 +170,10 @@ final class DragControls {
      * @param pane the pane
      */
     void bindKeys(JComponent pane) {
-        InputMap in = pane.getInputMap(JComponent.WHEN_ANCESTOR_OF_FOCUSED_COMPONENT);
-        bind(pane, in, KeyStroke.getKeyStroke(KeyEvent.VK_D, 0), "drag-tool", dragTool);
-        bind(pane, in, KeyStroke.getKeyStroke(KeyEvent.VK_P, 0), "pin-tool", pinTool);
-        bind(pane, in, KeyStroke.getKeyStroke(KeyEvent.VK_P, InputEvent.SHIFT_DOWN_MASK), "naive-pins", naivePins);
-        for (int i = 0; i < modes.size(); i++) bind(pane, in, KeyStroke.getKeyStroke(KeyEvent.VK_1 + i, 0), "drag-mode-" + i, modes.get(i));
-    }
-
-    private static void bind(JComponent pane, InputMap in, KeyStroke key, String name, Action a) {
-        in.put(key, name);
-        pane.getActionMap().put(name, a);
+        PaneControls.bind(pane, KeyStroke.getKeyStroke(KeyEvent.VK_D, 0), "drag-tool", dragTool);
+        PaneControls.bind(pane, KeyStroke.getKeyStroke(KeyEvent.VK_P, 0), "pin-tool", pinTool);
+        PaneControls.bind(pane, KeyStroke.getKeyStroke(KeyEvent.VK_P, InputEvent.SHIFT_DOWN_MASK), "naive-pins", naivePins);
+        for (int i = 0; i < modes.size(); i++) PaneControls.bind(pane, KeyStroke.getKeyStroke(KeyEvent.VK_1 + i, 0), "drag-mode-" + i, modes.get(i));
     }
 
     /**
@@ -217,12 +210,14 @@ final class DragControls {
         });
         pin = new PinTool3D(body, this::clothNow, this::togglePin);
         garment = null;
+        releaseTools();
         install();
     }
 
     /**
      * The garment shown changed (a wrap, an undo, another body): a drag under way is dropped; the drag
-     * tool turns on when a garment appears and no other tool is on.
+     * tool turns on when a garment appears and no other tool is on, and the drag and pin tools come up when
+     * it goes.
      *
      * @param g the garment now, or null
      */
@@ -231,10 +226,17 @@ final class DragControls {
             worker.cancel();
             before = null;
             if (garment == null && g != null && !strokes.isOn() && !pinTool.isOn() && !elsewhere.getAsBoolean()) dragTool.putValue(Action.SELECTED_KEY, true);
+            if (g == null) releaseTools();
             garment = g;
         }
         refreshPins();
         install();
+    }
+
+    /** Without a garment, the drag and pin tools come up: they have nothing to act on. */
+    private void releaseTools() {
+        dragTool.putValue(Action.SELECTED_KEY, false);
+        pinTool.putValue(Action.SELECTED_KEY, false);
     }
 
     /**

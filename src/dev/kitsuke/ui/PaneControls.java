@@ -1,5 +1,6 @@
 package dev.kitsuke.ui;
 
+import dev.kitsuke.ui.editor.PaneKeys;
 import java.awt.event.ActionEvent;
 import javax.swing.AbstractAction;
 import javax.swing.Action;
@@ -61,7 +62,7 @@ final class PaneControls {
     }
 
     /**
-     * Binds a key while focus is inside a component.
+     * Binds a key while focus is inside a component (its menu item shows it).
      *
      * @param c    the component
      * @param key  the key
@@ -69,7 +70,6 @@ final class PaneControls {
      * @param a    what it does
      */
     static void bind(JComponent c, KeyStroke key, String name, Action a) {
-        c.getInputMap(JComponent.WHEN_ANCESTOR_OF_FOCUSED_COMPONENT).put(key, name);
-        c.getActionMap().put(name, a);
+        PaneKeys.bind(c, key, name, a);
     }
 }

@@ -16,6 +16,7 @@ import java.io.IOException;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
+import java.util.Map;
 import java.util.concurrent.ExecutionException;
 import java.util.prefs.Preferences;
 import javax.swing.AbstractAction;
@@ -246,7 +247,10 @@ public final class ProjectActions {
     private void newProject() {
         if (!confirmDiscard()) return;
         DefaultScene scene = DefaultScene.create();
-        Project p = new Project(BodyRef.defaultBody(), scene.pattern(), StrokeSet.ofBody(scene.bodyStrokes()), null, null, null, Settings.defaults());
+        // starting over turns the garment's toggles off; the view's stay as they are
+        Settings fresh = Settings.of(Settings.defaults().edgeLength(), Settings.defaults().growth(),
+                Map.of("refine", false, "strainMap", false, "areaStrainMap", false));
+        Project p = new Project(BodyRef.defaultBody(), scene.pattern(), StrokeSet.ofBody(scene.bodyStrokes()), null, null, null, fresh);
         show(p, null, null, null, false);
     }
 

@@ -1,6 +1,7 @@
 package dev.kitsuke.ui;
 
 import dev.kitsuke.render.ViewPreset;
+import dev.kitsuke.ui.editor.PaneKeys;
 import java.awt.event.InputEvent;
 import java.awt.event.KeyEvent;
 import java.io.File;
@@ -119,7 +120,7 @@ final class WindowMenus {
         g.setMnemonic(KeyEvent.VK_G);
         for (Action a : garment) {
             if (a == null) g.addSeparator();
-            else g.add(a.getValue(Action.SELECTED_KEY) != null ? new JCheckBoxMenuItem(a) : new JMenuItem(a));
+            else g.add(PaneKeys.item(a));
         }
         bar.add(file);
         bar.add(edit);

@@ -13,10 +13,11 @@ import java.util.function.DoubleConsumer;
 import javax.swing.JFormattedTextField;
 import javax.swing.JSpinner;
 import javax.swing.SpinnerNumberModel;
+import javax.swing.SwingUtilities;
 
 /**
  * The editor's cloth edge length field, centimetres: a value typed outside the range is not taken (the
- * field goes back to the value before, as a spinner does), and the refusal says the range.
+ * field goes back to the value before, on Enter as when it loses the focus), and the refusal says the range.
  */
 final class EdgeLengthField {
     /** Shortest edge length the field takes, cm. */
@@ -43,7 +44,10 @@ final class EdgeLengthField {
         // key and focus listeners run before the field's own Enter and focus-lost handling: the text is still as typed
         Runnable check = () -> {
             String why = refusal(text.getText(), ((JSpinner.NumberEditor) edge.getEditor()).getFormat(), ((Number) edge.getValue()).doubleValue());
-            if (why != null) refuse.accept(why);
+            if (why == null) return;
+            refuse.accept(why);
+            // after the field's own Enter handling, which leaves a refused text standing: show what was kept
+            SwingUtilities.invokeLater(() -> text.setValue(edge.getValue()));
         };
         text.addKeyListener(new KeyAdapter() {
             @Override

@@ -5,7 +5,6 @@ import dev.kitsuke.pattern.Piece;
 import dev.kitsuke.ui.undo.EditHistory;
 import java.awt.BorderLayout;
 import java.awt.event.ActionEvent;
-import java.awt.event.InputEvent;
 import java.awt.event.KeyEvent;
 import java.awt.event.MouseAdapter;
 import java.awt.event.MouseEvent;
@@ -21,7 +20,6 @@ import javax.swing.Action;
 import javax.swing.BorderFactory;
 import javax.swing.JLabel;
 import javax.swing.JMenu;
-import javax.swing.JMenuItem;
 import javax.swing.JOptionPane;
 import javax.swing.JPanel;
 import javax.swing.JToggleButton;
@@ -48,7 +46,13 @@ public final class PatternEditor extends JPanel implements EditorContext {
     private final JLabel message = new JLabel(" ");
     private final JLabel where = new JLabel(" ");
     private transient EditHistory undo = new EditHistory();
-    private final transient ChangeListener historyChanged = e -> updateUndoActions();
+    /** Whether this editor's own edit is being posted to the history. */
+    private boolean posting;
+    private final transient ChangeListener historyChanged = e -> {
+        updateUndoActions();
+        // an edit elsewhere (a body stroke, a wrap) makes the last hint here stale
+        if (!posting && canvas.tool() != null) status(activeTool().hint());
+    };
     private transient Selection selection = Selection.NONE;
     private transient Pattern preview;
     private final Action undoAction, redoAction;
@@ -61,7 +65,14 @@ public final class PatternEditor extends JPanel implements EditorContext {
         super(new BorderLayout());
         document = new PatternDocument(pattern);
         mesh = new MeshOverlay(this::status, canvas::repaint);
-        document.addUndoableEditListener(e -> undo.addEdit(e.getEdit()));
+        document.addUndoableEditListener(e -> {
+            posting = true;
+            try {
+                undo.addEdit(e.getEdit());
+            } finally {
+                posting = false;
+            }
+        });
         document.addChangeListener(this::changed);
         undo.addChangeListener(historyChanged);
         canvas.addLayer(new PatternLayer(this, mesh));
@@ -70,24 +81,12 @@ public final class PatternEditor extends JPanel implements EditorContext {
                 new ScaleTool(this), new SewTool(this), new StrokeTool(this))) {
             tools.put(t.label(), t);
         }
-        command("Duplicate", "<html><b>Duplicate (Ctrl+D)</b><br>Copy the selected pieces, offset by 3 cm.</html>", () -> EditCommands.duplicate(this));
-        command("Mirror left-right", "<html><b>Mirror (H)</b><br>Mirror the selected pieces left-right; Shift+H mirrors top-bottom.</html>",
-                () -> EditCommands.mirror(this, true));
-        command("Mirror top-bottom", "<html><b>Mirror top-bottom (Shift+H)</b><br>Mirror the selected pieces top-bottom.</html>",
-                () -> EditCommands.mirror(this, false));
-        command("Flip", "<html><b>Flip (F)</b><br>Turn the selected pieces over: the fill shows which side faces you<br>"
-                + "(blue: front / outer side, amber: back / inner side), as on the body.</html>", () -> EditCommands.flip(this));
-        command("Rename\u2026", "<html><b>Rename (F2)</b><br>Rename the selected piece.</html>", this::askRename);
-        command("Delete", "<html><b>Delete (Del)</b><br>Delete the selected pieces, point, seam or stroke.</html>", () -> EditCommands.deleteSelection(this));
-        command("Select all", "<html><b>Select all (Ctrl+A)</b><br>Select every piece.</html>", () -> EditCommands.selectAll(this));
-        command("Renumber strokes", "<html><b>Renumber strokes (Ctrl+R)</b><br>Number the strokes 1, 2, 3... again, closing gaps.</html>",
-                () -> EditCommands.renumberStrokes(this));
-        command("Reverse seam", "<html><b>Reverse seam (O)</b><br>Turn the selected seam so the other ends meet.</html>", () -> EditCommands.reverseSeam(this));
+        EditorControls.addCommands(this, commands);
         undoAction = action("Undo", "Undo the last edit (Ctrl+Z)", this::undo);
         redoAction = action("Redo", "Redo the edit undone (Ctrl+Shift+Z, Ctrl+Y)", this::redo);
         snapButton = new JToggleButton(new ToolIcons(ToolIcons.Glyph.SNAP), true);
         snapButton.setToolTipText("<html><b>Snap (G)</b><br>Snap points to outline points and to the grid lines.</html>");
-        snapButton.addActionListener(e -> setSnapping(snapButton.isSelected()));
+        snapButton.addActionListener(e -> switchSnapping(snapButton.isSelected()));
         wireButton = new JToggleButton(new ToolIcons(ToolIcons.Glyph.MESH));
         wireButton.setToolTipText("<html><b>Wireframe (M)</b><br>Show the triangle mesh the cloth is made of, at the edge length beside.</html>");
         wireButton.addActionListener(e -> setWireframe(wireButton.isSelected()));
@@ -122,30 +121,15 @@ public final class PatternEditor extends JPanel implements EditorContext {
         updateUndoActions();
     }
 
-    private void command(String name, String tip, Runnable r) {
-        commands.put(name, action(name, tip, r));
-    }
-
     /**
      * The editor's commands for a menu bar: Undo and Redo (with their accelerators, which work from
-     * anywhere in the window), then the commands on the selection (their keys work while the editor has
-     * the focus; the tooltips name them).
+     * anywhere in the window), then the commands on the selection (their keys, shown beside them, work while
+     * the editor has the focus).
      *
      * @return a new Edit menu
      */
     public JMenu editMenu() {
-        JMenu menu = new JMenu("Edit");
-        menu.setMnemonic(KeyEvent.VK_E);
-        JMenuItem u = menu.add(undoAction);
-        u.setAccelerator(KeyStroke.getKeyStroke(KeyEvent.VK_Z, InputEvent.CTRL_DOWN_MASK));
-        JMenuItem r = menu.add(redoAction);
-        r.setAccelerator(KeyStroke.getKeyStroke(KeyEvent.VK_Z, InputEvent.CTRL_DOWN_MASK | InputEvent.SHIFT_DOWN_MASK));
-        menu.addSeparator();
-        for (Map.Entry<String, Action> c : commands.entrySet()) {
-            if (c.getKey().equals("Select all") || c.getKey().equals("Renumber strokes")) menu.addSeparator();
-            menu.add(c.getValue());
-        }
-        return menu;
+        return EditorControls.editMenu(undoAction, redoAction, commands);
     }
 
     /** @return the commands on the selection by name, in menu order */
@@ -240,10 +224,15 @@ public final class PatternEditor extends JPanel implements EditorContext {
         if (!on) status("Wireframe hidden");
     }
 
-    /** @param on turns snapping to points and grid on or off */
+    /** @param on turns snapping to points and grid on or off (as a project says: the status bar is left alone) */
     public void setSnapping(boolean on) {
         snapper.setEnabled(on);
         snapButton.setSelected(on);
+    }
+
+    /** @param on turns snapping on or off and says so (G, the tool bar) */
+    void switchSnapping(boolean on) {
+        setSnapping(on);
         status(on ? "Snapping on" : "Snapping off");
     }
 
@@ -299,8 +288,9 @@ public final class PatternEditor extends JPanel implements EditorContext {
         status(p.pieces().size() + " pieces, " + p.seams().size() + " seams, " + p.strokes().size() + " strokes");
     }
 
-    /** Fits the view to the pattern's pieces (Home). */
+    /** Fits the view to the pattern's pieces (Home); the cursor's position goes until the mouse moves. */
     public void fitToPattern() {
+        where.setText(" ");
         Rectangle2D box = null;
         for (Piece pc : document.pattern().pieces()) {
             Rectangle2D b = HitTester.layoutPath(pc).getBounds2D();
@@ -327,6 +317,11 @@ public final class PatternEditor extends JPanel implements EditorContext {
     /** @param l told of every selection change */
     public void addSelectionListener(Consumer<Selection> l) {
         selectionListeners.add(l);
+    }
+
+    /** @return the cursor's position and the scale as the status bar shows them, blank until the mouse moves */
+    public String cursorText() {
+        return where.getText();
     }
 
     /** @return the status bar's current message */
@@ -393,5 +388,11 @@ public final class PatternEditor extends JPanel implements EditorContext {
     public void repaint() {
         super.repaint();
         if (canvas != null) canvas.repaint();
+    }
+
+    @Override
+    protected boolean processKeyBinding(KeyStroke ks, KeyEvent e, int condition, boolean pressed) {
+        // a letter typed into the edge length field is not a tool's key
+        return !PaneKeys.typing(e) && super.processKeyBinding(ks, e, condition, pressed);
     }
 }

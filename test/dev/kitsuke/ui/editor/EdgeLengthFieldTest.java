@@ -4,7 +4,14 @@ import static org.assertj.core.api.Assertions.assertThat;
 
 import java.text.DecimalFormat;
 import java.text.DecimalFormatSymbols;
+import dev.kitsuke.ui.Edt;
+import java.awt.event.KeyEvent;
+import java.awt.event.KeyListener;
+import java.util.ArrayList;
+import java.util.List;
 import java.util.Locale;
+import javax.swing.JFormattedTextField;
+import javax.swing.JSpinner;
 import org.junit.jupiter.api.Test;
 
 /** A value typed outside the edge length's range is refused with the range, not silently put back. */
@@ -21,5 +28,22 @@ class EdgeLengthFieldTest {
         // a comma where the user's numbers have one
         DecimalFormat german = new DecimalFormat("0.0", DecimalFormatSymbols.getInstance(Locale.GERMANY));
         assertThat(EdgeLengthField.refusal("0,5", german, 1.0)).isNull();
+    }
+
+    @Test
+    void afterARefusalOnEnterTheFieldShowsTheValueKept() throws Exception {
+        List<String> refused = new ArrayList<>();
+        JFormattedTextField text = Edt.call(() -> {
+            JSpinner edge = EdgeLengthField.create(m -> { }, refused::add);
+            JFormattedTextField t = ((JSpinner.DefaultEditor) edge.getEditor()).getTextField();
+            t.setText("0.1");
+            KeyEvent enter = new KeyEvent(t, KeyEvent.KEY_PRESSED, 0, 0, KeyEvent.VK_ENTER, '\n');
+            for (KeyListener l : t.getKeyListeners()) l.keyPressed(enter);
+            return t;
+        });
+        // the field puts the kept value back after its own Enter handling
+        assertThat(Edt.call(() -> text.getText())).isEqualTo(new DecimalFormat("0.0").format(1.0));
+        assertThat(refused).hasSize(1);
+        assertThat(refused.get(0)).endsWith("kept 1.0 cm");
     }
 }

@@ -133,6 +133,7 @@ public final class MainFrame extends JFrame {
         MainFrame[] frame = new MainFrame[1];
         javax.swing.SwingUtilities.invokeAndWait(() -> {
             FlatDarkLaf.setup();
+            MenuCheckIcon.install();
             frame[0] = new MainFrame(body, bodyName, pattern, strokes, warnings);
             frame[0].setVisible(true);
             frame[0].split.setDividerLocation(0.5);

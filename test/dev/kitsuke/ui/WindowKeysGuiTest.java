@@ -102,6 +102,16 @@ class WindowKeysGuiTest {
             });
             assertThat(g.get("Relax")).isInstanceOf(JCheckBoxMenuItem.class);
             assertThat(g.get("Strain map")).isInstanceOf(JCheckBoxMenuItem.class);
+            // an on/off item shows a box while off too
+            javax.swing.Icon box = javax.swing.UIManager.getIcon("CheckBoxMenuItem.checkIcon");
+            assertThat(box).isInstanceOf(MenuCheckIcon.class);
+            java.awt.image.BufferedImage img = new java.awt.image.BufferedImage(box.getIconWidth(), box.getIconHeight(), java.awt.image.BufferedImage.TYPE_INT_ARGB);
+            java.awt.Graphics2D g2 = img.createGraphics();
+            box.paintIcon(new JCheckBoxMenuItem("off", false), g2, 0, 0);
+            g2.dispose();
+            int painted = 0;
+            for (int y = 0; y < img.getHeight(); y++) for (int x = 0; x < img.getWidth(); x++) if ((img.getRGB(x, y) >>> 24) != 0) painted++;
+            assertThat(painted).as("pixels of the empty box").isGreaterThan(10);
 
             // K in the 3D view turns Draw on once (twice would leave it off), K again off
             Action draw = g.get("Draw strokes").getAction();

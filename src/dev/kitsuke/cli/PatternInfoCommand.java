@@ -46,7 +46,7 @@ public final class PatternInfoCommand implements Callable<Integer> {
     public Integer call() throws IOException {
         // the range a scenario and a project take: the mesh figures are those a wrap would get
         if (!(edgeLength >= Settings.MIN_EDGE && edgeLength <= Settings.MAX_EDGE)) {
-            throw new BadInputException("--edge-length", BigDecimal.valueOf(edgeLength).toPlainString() + " m is outside "
+            throw new BadInputException("--edge-length", BigDecimal.valueOf(edgeLength).stripTrailingZeros().toPlainString() + " m is outside "
                     + Settings.MIN_EDGE + ".." + Settings.MAX_EDGE + " m");
         }
         Pattern p = PatternFiles.read(file);

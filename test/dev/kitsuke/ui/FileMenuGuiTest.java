@@ -131,7 +131,7 @@ class FileMenuGuiTest {
         assertThat(now.strokes().count(dev.kitsuke.wrap.SurfaceStroke.Surface.BODY)).isEqualTo(4);
         // and a body the user opens is told about (its inner shells)
         assertThat(Edt.call(() -> frame.status().message())).startsWith("Opened " + tall + "; the garment and the 4 body strokes moved onto it (")
-                .contains("3 closed and 0 open shells");
+                .contains("there are 3 closed shells, 2 partly inside it and 1 just outside it");
         // one step undoes the open: the old body and its garment again
         Edt.call(() -> {
             frame.history().undoStep();

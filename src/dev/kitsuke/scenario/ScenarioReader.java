@@ -66,7 +66,10 @@ public final class ScenarioReader {
         }
         try {
             JsonNode root = JSON.readTree(bytes);
-            if (root == null || !root.isObject()) throw new BadInputException(file.toString(), "not a JSON object");
+            if (root == null || !root.isObject()) {
+                String is = root == null || root.isMissingNode() ? "nothing" : root.isArray() ? "an array" : "a " + root.getNodeType().name().toLowerCase(java.util.Locale.ROOT);
+                throw new BadInputException(file.toString(), "the top level is " + is + ", not a JSON object");
+            }
             return root;
         } catch (JsonProcessingException e) {
             throw JsonFaults.of(file.toString(), e);

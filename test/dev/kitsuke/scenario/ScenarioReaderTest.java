@@ -81,6 +81,13 @@ class ScenarioReaderTest {
     }
 
     @Test
+    void anArrayAtTheTopIsSaidToBeOne() throws IOException {
+        Path f = write("[{\"body\": \"b.obj\"}]");
+        assertThatThrownBy(() -> ScenarioReader.read(f)).isInstanceOf(BadInputException.class)
+                .hasMessage(f + ": the top level is an array, not a JSON object");
+    }
+
+    @Test
     void missingFileIsReportedByName() {
         Path f = dir.resolve("nope.json");
         assertThatThrownBy(() -> ScenarioReader.read(f)).isInstanceOf(BadInputException.class).hasMessage(f + ": no such file");

@@ -4,13 +4,14 @@ import static dev.kitsuke.ui.PaneControls.bind;
 import static dev.kitsuke.ui.PaneControls.button;
 import static dev.kitsuke.ui.PaneControls.toggleButton;
 
+import dev.kitsuke.ui.editor.ToolBarRows;
 import dev.kitsuke.wrap.StrokeSet;
-import java.awt.GridLayout;
 import java.awt.event.InputEvent;
 import java.awt.event.KeyEvent;
 import java.util.ArrayList;
 import java.util.List;
 import javax.swing.Action;
+import javax.swing.BoxLayout;
 import javax.swing.JPanel;
 import javax.swing.JToolBar;
 import javax.swing.KeyStroke;
@@ -76,7 +77,8 @@ final class DressingActions {
     }
 
     /**
-     * Two rows, so that every control shows at the window's default width: strokes and Wrap; then tools and views.
+     * Two rows, so that every control shows at the window's default width: strokes and Wrap; then tools and
+     * views. Each wraps on to another row where the pane is narrower.
      *
      * @param controls the drag and pin tools
      * @param strain   the strain maps
@@ -102,7 +104,10 @@ final class DressingActions {
         garmentBar.addSeparator();
         garmentBar.add(toggleButton(bones.edit, "Edit bones"));
         for (Action a : extra) garmentBar.add(a.getValue(Action.SELECTED_KEY) != null ? toggleButton(a, null) : button(a, null));
-        JPanel rows = new JPanel(new GridLayout(2, 1));
+        JPanel rows = new JPanel();
+        rows.setLayout(new BoxLayout(rows, BoxLayout.Y_AXIS));
+        ToolBarRows.wrap(strokesBar);
+        ToolBarRows.wrap(garmentBar);
         rows.add(strokesBar);
         rows.add(garmentBar);
         return rows;

@@ -185,4 +185,43 @@ class WindowKeysGuiTest {
             assertThat(frame.editor().cursorText()).isBlank();
         });
     }
+
+    @Test
+    @Order(3)
+    void inANarrowWindowEveryToolBarControlIsInReach() throws Exception {
+        SwingUtilities.invokeAndWait(() -> frame.setSize(800, 560));
+        // the rows settle after the new width is known
+        for (int i = 0; i < 5; i++) {
+            Thread.sleep(100);
+            SwingUtilities.invokeAndWait(frame::validate);
+        }
+        SwingUtilities.invokeAndWait(() -> {
+            java.util.List<javax.swing.JToolBar> bars = new java.util.ArrayList<>();
+            collect(frame.dressing(), javax.swing.JToolBar.class, bars);
+            collect(frame.editor(), javax.swing.JToolBar.class, bars);
+            assertThat(bars).hasSizeGreaterThanOrEqualTo(3);
+            java.awt.Rectangle window = frame.getContentPane().getBounds();
+            for (javax.swing.JToolBar bar : bars) {
+                for (Component c : bar.getComponents()) {
+                    if (!(c instanceof javax.swing.AbstractButton || c instanceof JSpinner)) continue;
+                    java.awt.Rectangle r = SwingUtilities.convertRectangle(bar, c.getBounds(), frame.getContentPane());
+                    assertThat(bar.getBounds().contains(new java.awt.Rectangle(c.getBounds().x + bar.getX(), c.getBounds().y + bar.getY(), c.getWidth(), c.getHeight())))
+                            .as("%s within its tool bar", describe(c)).isTrue();
+                    assertThat(window.contains(r)).as("%s within the window", describe(c)).isTrue();
+                }
+            }
+            assertThat(GuiFrames.button(frame.dressing(), "Bones")).as("Bones at 800 x 560").isNotNull();
+        });
+    }
+
+    private static String describe(Component c) {
+        return c instanceof javax.swing.AbstractButton b && b.getText() != null && !b.getText().isEmpty() ? b.getText() : c.getClass().getSimpleName();
+    }
+
+    private static <T> void collect(java.awt.Container c, Class<T> type, java.util.List<T> into) {
+        for (Component k : c.getComponents()) {
+            if (type.isInstance(k)) into.add(type.cast(k));
+            else if (k instanceof java.awt.Container inner) collect(inner, type, into);
+        }
+    }
 }

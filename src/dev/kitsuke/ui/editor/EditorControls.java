@@ -36,7 +36,7 @@ final class EditorControls {
      * @return the tool bar
      */
     static JToolBar toolBar(PatternEditor ed, Map<String, JToggleButton> toolButtons, Action undo, Action redo, JToggleButton snap, JToggleButton wire) {
-        JToolBar bar = new JToolBar();
+        JToolBar bar = ToolBarRows.wrap(new JToolBar());
         bar.setFloatable(false);
         ButtonGroup group = new ButtonGroup();
         for (PatternTool t : ed.tools().values()) {

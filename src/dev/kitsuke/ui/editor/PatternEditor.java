@@ -141,6 +141,8 @@ public final class PatternEditor extends JPanel implements EditorContext {
         JPanel bar = new JPanel(new BorderLayout(12, 0));
         bar.setBorder(BorderFactory.createCompoundBorder(BorderFactory.createMatteBorder(1, 0, 0, 0, UIManager.getColor("Separator.foreground")),
                 BorderFactory.createEmptyBorder(3, 8, 3, 8)));
+        // a long hint is cut short, not a reason to keep the pane wide
+        message.setMinimumSize(new java.awt.Dimension(0, 0));
         bar.add(message, BorderLayout.CENTER);
         bar.add(where, BorderLayout.EAST);
         return bar;

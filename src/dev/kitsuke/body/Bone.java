@@ -95,12 +95,29 @@ public final class Bone {
      * @return the distance, metres
      */
     public float distanceToAxis(float x, float y, float z) {
+        double[] q = fromAxis(x, y, z, new double[3]);
+        return (float) Math.sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2]);
+    }
+
+    /**
+     * The offset of a point from the nearest point of the bone's segment: the direction out of the
+     * capsule there, as long as the distance to the axis.
+     *
+     * @param x    point
+     * @param y    point
+     * @param z    point
+     * @param dest 3 doubles, receives the offset
+     * @return dest
+     */
+    public double[] fromAxis(float x, float y, float z, double[] dest) {
         double dx = bx - ax, dy = by - ay, dz = bz - az;
         double len2 = dx * dx + dy * dy + dz * dz;
         double t = len2 > 0 ? ((x - ax) * dx + (y - ay) * dy + (z - az) * dz) / len2 : 0;
         t = Math.max(0, Math.min(1, t));
-        double qx = x - (ax + t * dx), qy = y - (ay + t * dy), qz = z - (az + t * dz);
-        return (float) Math.sqrt(qx * qx + qy * qy + qz * qz);
+        dest[0] = x - (ax + t * dx);
+        dest[1] = y - (ay + t * dy);
+        dest[2] = z - (az + t * dz);
+        return dest;
     }
 
     @Override

@@ -2,6 +2,7 @@ package dev.kitsuke.cloth;
 
 import dev.kitsuke.body.Body;
 import dev.kitsuke.body.BodyContacts;
+import dev.kitsuke.body.Bone;
 import dev.kitsuke.body.BoneSet;
 import dev.kitsuke.body.SurfacePoint;
 
@@ -15,7 +16,11 @@ import dev.kitsuke.body.SurfacePoint;
  *     points into the body, i.e. makes more than 90° + {@link #FLIP_TOLERANCE_DEGREES} with the body's
  *     outward normal at the exact nearest body point to their centroid (a triangle standing on edge in
  *     the crest of a wrinkle is not inside out); 0 without a body: in free space a lone triangle has no
- *     inside</li>
+ *     inside. Where the cloth lies in a gap between two body parts (a sleeve's underside beside the
+ *     trunk) the nearest body point can belong to the other part than the one the cloth goes round, and
+ *     right-side-out cloth faces it: so with bones, when the body's normal there points toward the
+ *     nearest bone's axis instead of away from it, the triangle counts as flipped only when it faces
+ *     that bone's axis instead</li>
  * <li>edge strain: |length / rest length - 1| per edge; area strain: |area / rest area - 1| per triangle</li>
  * <li>penetratingVertices, crossingEdges: {@link BodyContacts#countInside}, {@link BodyContacts#countCrossingEdges}</li>
  * <li>boneCrossingEdges: {@link BoneSet#countEdgesThrough}</li>
@@ -91,7 +96,9 @@ public record ClothQuality(int vertices, int triangles, int edges, int nanVertic
                         gz = (pos[3 * a + 2] + pos[3 * b + 2] + pos[3 * c + 2]) / 3;
                 body.nearest(gx, gy, gz, sp);
                 double dot = nrm[0] * sp.nx + nrm[1] * sp.ny + nrm[2] * sp.nz;
-                if (sp.distance < FLIP_CHECK_DISTANCE && dot < FLIP_COS * 2 * area) flipped++;
+                if (sp.distance < FLIP_CHECK_DISTANCE && dot < FLIP_COS * 2 * area && !roundItsLimb(bones, gx, gy, gz, sp, nrm[0], nrm[1], nrm[2], 2 * area)) {
+                    flipped++;
+                }
             }
         }
         int inside = 0, crossing = 0, through = 0;
@@ -102,6 +109,35 @@ public record ClothQuality(int vertices, int triangles, int edges, int nanVertic
         if (bones != null) through = bones.countEdgesThrough(pos, model.edges, model.edgeCount());
         return new ClothQuality(n, model.triangleCount(), model.edgeCount(), nan, flipped,
                 eMax, eCount > 0 ? eSum / eCount : 0, aMax, aCount > 0 ? aSum / aCount : 0, inside, crossing, through);
+    }
+
+    /**
+     * Whether a triangle at (x, y, z) facing its nearest body point sp lies in a gap between body parts
+     * and faces out from the nearest bone, so that it is not inside out (see flippedTriangles): false
+     * without bones, or where sp's normal points away from that bone's axis (the body test holds there).
+     *
+     * @param bones the body's bones, or null
+     * @param sp    the exact nearest body point to (x, y, z)
+     * @param len   the length of the triangle's normal (nx, ny, nz)
+     * @return whether the triangle goes round its limb right side out
+     */
+    static boolean roundItsLimb(BoneSet bones, float x, float y, float z, SurfacePoint sp, double nx, double ny, double nz, double len) {
+        if (bones == null || bones.bones().isEmpty()) return false;
+        Bone nearest = null;
+        float best = Float.POSITIVE_INFINITY;
+        for (Bone b : bones.bones()) {
+            float d = b.distanceToAxis(x, y, z) - b.radius();
+            if (d < best) {
+                best = d;
+                nearest = b;
+            }
+        }
+        double[] out = nearest.fromAxis(x, y, z, new double[3]);
+        double ol = Math.sqrt(out[0] * out[0] + out[1] * out[1] + out[2] * out[2]);
+        if (!(ol > 0)) return false;
+        // the body point's normal leans toward the bone's axis: it belongs to another part
+        if (out[0] * sp.nx + out[1] * sp.ny + out[2] * sp.nz >= 0) return false;
+        return nx * out[0] + ny * out[1] + nz * out[2] >= FLIP_COS * len * ol;
     }
 
     private static double distance(float[] p, int a, int b) {

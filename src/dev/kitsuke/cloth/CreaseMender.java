@@ -1,6 +1,7 @@
 package dev.kitsuke.cloth;
 
 import dev.kitsuke.body.Body;
+import dev.kitsuke.body.BoneSet;
 import dev.kitsuke.body.SurfacePoint;
 
 /**
@@ -50,7 +51,7 @@ public final class CreaseMender {
             java.util.Arrays.fill(count, 0);
             found = 0;
             for (int f = 0; f < nf; f++) {
-                if (watchTri[f] && turn(model.tri, f, p, body, sp, move, count)) found++;
+                if (watchTri[f] && turn(model.tri, f, p, body, relaxer.bones(), sp, move, count)) found++;
             }
             for (int e = 0; e < ne; e++) {
                 if (watchEdge[e] && lift(model.edges, e, p, body, offset, sp, move, count)) found++;
@@ -122,7 +123,7 @@ public final class CreaseMender {
      *
      * @return whether f faces the body
      */
-    private static boolean turn(int[] tri, int f, float[] p, Body body, SurfacePoint sp, double[] move, int[] count) {
+    private static boolean turn(int[] tri, int f, float[] p, Body body, BoneSet bones, SurfacePoint sp, double[] move, int[] count) {
         int a = tri[3 * f], b = tri[3 * f + 1], c = tri[3 * f + 2];
         double gx = (p[3 * a] + p[3 * b] + p[3 * c]) / 3.0, gy = (p[3 * a + 1] + p[3 * b + 1] + p[3 * c + 1]) / 3.0,
                 gz = (p[3 * a + 2] + p[3 * b + 2] + p[3 * c + 2]) / 3.0;
@@ -134,6 +135,8 @@ public final class CreaseMender {
         body.nearest((float) gx, (float) gy, (float) gz, sp);
         double dot = (nx * sp.nx + ny * sp.ny + nz * sp.nz) / len;
         if (!(sp.distance < ClothQuality.FLIP_CHECK_DISTANCE && dot < FLIP_COS)) return false;
+        // in a gap between body parts, cloth going round its limb right side out faces the other part
+        if (ClothQuality.roundItsLimb(bones, (float) gx, (float) gy, (float) gz, sp, nx, ny, nz, len)) return false;
         nx /= len;
         ny /= len;
         nz /= len;

@@ -142,6 +142,11 @@ public final class Relaxer {
         return params;
     }
 
+    /** @return the bone capsules the cloth is kept out of, or null for none */
+    public BoneSet bones() {
+        return bones;
+    }
+
     /** @return the body the cloth is kept outside of, or null for cloth in free space */
     public Body body() {
         return tracker == null ? null : tracker.body();

@@ -5,8 +5,10 @@ import dev.kitsuke.drag.DragMode;
 import dev.kitsuke.drag.PinDistortion;
 import dev.kitsuke.drag.PinMode;
 import dev.kitsuke.drag.Pins;
+import dev.kitsuke.pattern.DefaultScene;
 import dev.kitsuke.render.Overlay;
 import dev.kitsuke.render.ViewPreset;
+import dev.kitsuke.wrap.WrapRequest;
 import dev.kitsuke.wrap.WrapResult;
 import java.awt.image.BufferedImage;
 import java.io.IOException;
@@ -24,6 +26,11 @@ import java.util.Map;
 public final class PinAttenuationFigure implements Figure {
     /** Radius around the pins within which the distortion is measured, metres. */
     public static final double RADIUS = 0.04;
+    /**
+     * The coarsest garment the figure drags, metres: at the quick settings' 2.5 cm only about a hundred
+     * edges lie near the pins, too few to tell one way of pinning from the other.
+     */
+    public static final double COARSEST_EDGE = 0.015;
 
     @Override
     public int[] numbers() {
@@ -41,9 +48,15 @@ public final class PinAttenuationFigure implements Figure {
                 + "drag by the distance to the pins gives the desirable effect.";
     }
 
+    /** @return the T-shirt's request at {@link #COARSEST_EDGE} */
+    private static WrapRequest fine(Lab lab) {
+        DefaultScene scene = DefaultScene.create();
+        return lab.request(scene.pattern(), scene.bodyStrokes(), COARSEST_EDGE);
+    }
+
     @Override
     public FigureReport run(Lab lab) throws IOException {
-        WrapResult r = lab.tshirt();
+        WrapResult r = lab.settings().edgeLength() <= COARSEST_EDGE ? lab.tshirt() : lab.wrap("tshirt-pins", fine(lab));
         ClothState base = r.state().copy();
         for (float x : new float[] {-0.08f, 0, 0.08f}) Pins.pin(base, x, 1.0f, 0.3f);
         int g = DragSetup.front(r, 1.18f);

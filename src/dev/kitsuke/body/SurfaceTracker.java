@@ -62,6 +62,23 @@ public final class SurfaceTracker {
     }
 
     /**
+     * A tracker of the same body sharing other's tables (a body's worth of memory), with scratch of its own:
+     * one per thread.
+     *
+     * @param other the tracker to share with
+     */
+    public SurfaceTracker(SurfaceTracker other) {
+        body = other.body;
+        bodyTri = other.bodyTri;
+        neighbors = other.neighbors;
+        vertexTriStart = other.vertexTriStart;
+        vertexTris = other.vertexTris;
+        table = other.table;
+        triangleCount = other.triangleCount;
+        face = other.face;
+    }
+
+    /**
      * For each triangle a, b, c with edges e1 = b - a, e2 = c - a and normal m = e1 x e2: a, then
      * (e2 x m) / |m|^2 and (m x e1) / |m|^2, whose dot products with p - a are the barycentrics of b and c
      * of p's projection onto the plane (NaN for a degenerate triangle, so no projection lies inside it).

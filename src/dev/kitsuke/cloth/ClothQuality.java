@@ -20,7 +20,8 @@ import dev.kitsuke.body.SurfacePoint;
  *     trunk) the nearest body point can belong to the other part than the one the cloth goes round, and
  *     right-side-out cloth faces it: so with bones, when the body's normal there points toward the
  *     nearest bone's axis instead of away from it, the triangle counts as flipped only when it faces
- *     that bone's axis instead</li>
+ *     that bone's axis instead. The rule cannot tell which part the cloth goes round: trunk cloth turned
+ *     inside out in the same gap, facing the trunk, is not counted either</li>
  * <li>edge strain: |length / rest length - 1| per edge; area strain: |area / rest area - 1| per triangle</li>
  * <li>penetratingVertices, crossingEdges: {@link BodyContacts#countInside}, {@link BodyContacts#countCrossingEdges}</li>
  * <li>boneCrossingEdges: {@link BoneSet#countEdgesThrough}</li>
@@ -132,6 +133,7 @@ public record ClothQuality(int vertices, int triangles, int edges, int nanVertic
                 nearest = b;
             }
         }
+        if (nearest == null) return false;
         double[] out = nearest.fromAxis(x, y, z, new double[3]);
         double ol = Math.sqrt(out[0] * out[0] + out[1] * out[1] + out[2] * out[2]);
         if (!(ol > 0)) return false;

@@ -73,7 +73,7 @@ final class ParallelPhases {
         trackers = new SurfaceTracker[parts];
         for (int k = 0; k < parts; k++) {
             this.lanes[k] = k == 0 ? lanes : new ShapeMatcher.Scratch(lanes);
-            trackers[k] = body == null ? null : k == 0 ? tracker : new SurfaceTracker(body);
+            trackers[k] = tracker == null ? null : k == 0 ? tracker : new SurfaceTracker(tracker);
         }
         pushed = new float[parts];
     }

@@ -19,8 +19,12 @@ import java.util.function.IntConsumer;
  * sharing a team) take turns, one run at a time.
  */
 public final class SolverThreads implements AutoCloseable {
-    /** Spins before a waiting thread parks: about as long as a short phase, so back-to-back phases do not park. */
-    private static final int SPINS = 20_000;
+    /**
+     * How long a waiting thread spins before it parks, nanoseconds: long enough for the phases that follow
+     * each other within an iteration, short enough that the workers do not spin through the phases that
+     * stay on one thread (a processor is left for the window and the renderer).
+     */
+    private static final long SPIN_NANOS = 50_000;
     private final Thread[] workers;
     /** The run's generation (high 32 bits) and the next part to claim (low 32 bits). */
     private final AtomicLong claim = new AtomicLong();
@@ -92,10 +96,20 @@ public final class SolverThreads implements AutoCloseable {
         claim.set(((claim.get() >>> 32) + 1) << 32);
         for (Thread t : workers) LockSupport.unpark(t);
         claimParts();
-        for (int spin = 0; done.get() < parts; spin++) {
-            if (spin < SPINS) Thread.onSpinWait();
-            else LockSupport.park(this);
+        // an interrupt would make park return at once: wait it out, then set it again
+        boolean interrupted = false;
+        long until = System.nanoTime() + SPIN_NANOS;
+        while (done.get() < parts) {
+            if (System.nanoTime() < until) {
+                Thread.onSpinWait();
+            } else {
+                LockSupport.park(this);
+                interrupted |= Thread.interrupted();
+            }
         }
+        // the task holds the solver's arrays: let them go with the garment
+        task = null;
+        if (interrupted) Thread.currentThread().interrupt();
         Throwable f = failure;
         if (f instanceof RuntimeException r) throw r;
         if (f instanceof Error e) throw e;
@@ -122,8 +136,9 @@ public final class SolverThreads implements AutoCloseable {
     private void work() {
         long seen = 0;
         while (true) {
-            for (int spin = 0; (claim.get() >>> 32) == seen && !closed; spin++) {
-                if (spin < SPINS) Thread.onSpinWait();
+            long until = System.nanoTime() + SPIN_NANOS;
+            while ((claim.get() >>> 32) == seen && !closed) {
+                if (System.nanoTime() < until) Thread.onSpinWait();
                 else LockSupport.park(this);
             }
             if (closed) return;

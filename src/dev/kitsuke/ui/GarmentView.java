@@ -33,6 +33,8 @@ final class GarmentView {
     private Garment shown;
     /** The growth is drawn at most a fifth of the time: a frame at most every this many frame times. */
     static final int GROWTH_FRAME_SHARE = 5;
+    /** The longest a growth frame waits after the one before, nanoseconds. */
+    static final long MAX_GROWTH_PAUSE = 1_000_000_000L;
     /** When the next growth frame may be drawn (System.nanoTime). */
     private long nextGrowthFrame;
     /** The threads the garments shown relax on (one per processor, at most {@value SolverThreads#MOST}). */
@@ -75,7 +77,8 @@ final class GarmentView {
         if (view.renderer() == null) return;
         long now = System.nanoTime();
         if (now < nextGrowthFrame) return;
-        nextGrowthFrame = now + GROWTH_FRAME_SHARE * view.lastFrameNanos();
+        // one slow frame (a pause, the first upload of a mesh) holds the growth back a second at most
+        nextGrowthFrame = now + Math.min(GROWTH_FRAME_SHARE * view.lastFrameNanos(), MAX_GROWTH_PAUSE);
         view.renderer().setCloth(f.tri(), f.pos());
         view.requestFrame();
     }

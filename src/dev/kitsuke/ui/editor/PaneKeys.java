@@ -26,11 +26,11 @@ public final class PaneKeys {
 
     /**
      * @param e a key event on its way to a pane's key bindings
-     * @return whether a text field has the focus and the key has no Ctrl, Alt or Meta: it is typing, not a
-     *         shortcut
+     * @return whether an editable text field has the focus and the key has no Ctrl, Alt or Meta: it is
+     *         typing, not a shortcut
      */
     public static boolean typing(KeyEvent e) {
-        return e.getComponent() instanceof JTextComponent && (e.getModifiersEx() & COMMAND_MASK) == 0;
+        return e.getComponent() instanceof JTextComponent t && t.isEditable() && (e.getModifiersEx() & COMMAND_MASK) == 0;
     }
 
     /**

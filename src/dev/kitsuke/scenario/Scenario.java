@@ -1,5 +1,6 @@
 package dev.kitsuke.scenario;
 
+import dev.kitsuke.wrap.GrowthMode;
 import java.nio.file.Path;
 import java.util.List;
 
@@ -16,9 +17,11 @@ import java.util.List;
  * @param edgeLength      target cloth edge length in metres
  * @param strokes         the stroke pairs, in order (pair k is pattern stroke k with body stroke k)
  * @param relaxIterations relaxation iterations after the wrap
+ * @param growth          how the garment grows from the cloth placed under the strokes (default along the body)
+ * @param refine          whether the wrap refines the cloth (adaptive √3) where its edges may cut into the body
  */
 public record Scenario(Path file, Path body, String bodyUnits, Path bones, Path pattern, boolean unfoldOnFold,
-                       double edgeLength, List<StrokePair> strokes, int relaxIterations) {
+                       double edgeLength, List<StrokePair> strokes, int relaxIterations, GrowthMode growth, boolean refine) {
 
     /**
      * One pair of corresponding strokes.

@@ -10,12 +10,14 @@ import dev.kitsuke.project.Settings;
 import dev.kitsuke.io.BadInputException;
 import dev.kitsuke.io.FileFaults;
 import dev.kitsuke.io.JsonFaults;
+import dev.kitsuke.wrap.GrowthMode;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.Iterator;
 import java.util.List;
+import java.util.Map;
 import java.util.Set;
 
 /**
@@ -24,7 +26,7 @@ import java.util.Set;
  */
 public final class ScenarioReader {
     private static final Set<String> FIELDS = Set.of("version", "body", "bodyUnits", "bones", "pattern",
-            "unfoldOnFold", "edgeLength", "strokes", "relaxIterations", "steps");
+            "unfoldOnFold", "edgeLength", "strokes", "relaxIterations", "growth", "refine", "steps");
     private static final Set<String> STROKE_FIELDS = Set.of("piece", "pattern", "body");
     private static final Set<String> UNITS = Set.of("m", "cm", "mm", "dm", "auto");
     private static final ObjectMapper JSON = JsonMapper.builder()
@@ -78,6 +80,10 @@ public final class ScenarioReader {
         }
     }
 
+    /** The values of "growth": along the body (the default) or flat from the cloth (the paper's, Fig. 8). */
+    private static final Map<String, GrowthMode> GROWTH = Map.of("along-body", GrowthMode.ALONG_BODY, "from-cloth",
+            GrowthMode.FROM_CLOTH);
+
     private Scenario parse(JsonNode root) {
         unknownFields(root, FIELDS, "");
         if (root.has("version") && (!root.get("version").isInt() || root.get("version").asInt() != 1)) {
@@ -96,7 +102,10 @@ public final class ScenarioReader {
         }
         int relax = integer(root, "relaxIterations", 200);
         if (relax < 0 || relax > 100_000) throw bad("relaxIterations", relax + " is outside 0..100000");
-        return new Scenario(Path.of(name), body, units, bones, pattern, unfold, edge, strokes(root), relax);
+        String growth = text(root, "growth", "along-body");
+        if (!GROWTH.containsKey(growth)) throw bad("growth", "'" + growth + "' is not one of along-body, from-cloth");
+        boolean refine = bool(root, "refine", false);
+        return new Scenario(Path.of(name), body, units, bones, pattern, unfold, edge, strokes(root), relax, GROWTH.get(growth), refine);
     }
 
     private List<Scenario.StrokePair> strokes(JsonNode root) {

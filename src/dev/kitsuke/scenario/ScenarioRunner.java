@@ -110,7 +110,8 @@ public final class ScenarioRunner {
             bodyStrokes.add(onBody);
         }
         Pattern pattern = imported.pattern().withStrokes(strokes);
-        WrapRequest request = WrapRequest.of(body, bones, pattern, bodyStrokes, s.edgeLength()).withRelaxIterations(s.relaxIterations());
+        WrapRequest request = WrapRequest.of(body, bones, pattern, bodyStrokes, s.edgeLength()).withRelaxIterations(s.relaxIterations())
+                .withGrowth(s.growth()).withRefine(s.refine());
         List<Step> steps = StepReader.read(ScenarioReader.tree(s.file()), s.file().toString(), unit.metres());
         try {
             StepRunner.checkTargets(steps, body);

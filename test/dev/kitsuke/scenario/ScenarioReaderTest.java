@@ -4,6 +4,7 @@ import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.api.Assertions.assertThatThrownBy;
 
 import dev.kitsuke.io.BadInputException;
+import dev.kitsuke.wrap.GrowthMode;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -36,11 +37,20 @@ class ScenarioReaderTest {
         assertThat(s.unfoldOnFold()).isTrue();
         assertThat(s.edgeLength()).isEqualTo(0.01);
         assertThat(s.relaxIterations()).isEqualTo(200);
+        assertThat(s.growth()).isEqualTo(GrowthMode.ALONG_BODY);
+        assertThat(s.refine()).isFalse();
         assertThat(s.strokes()).hasSize(2);
         assertThat(s.strokes().get(0).piece()).isEqualTo("front");
         assertThat(s.strokes().get(1).piece()).isEqualTo("2");
         assertThat(s.strokes().get(1).pattern()).containsExactly(1, 2, 3, 4, 5, 6);
         assertThat(s.strokes().get(0).body()).containsExactly(0, 1.4, 0.1, 0, 1.0, 0.1);
+    }
+
+    @Test
+    void readsTheGrowthAndRefinement() throws IOException {
+        Scenario s = ScenarioReader.read(write("{ \"body\": \"b.obj\", \"pattern\": \"p.svg\", \"growth\": \"from-cloth\", \"refine\": true }"));
+        assertThat(s.growth()).isEqualTo(GrowthMode.FROM_CLOTH);
+        assertThat(s.refine()).isTrue();
     }
 
     @ParameterizedTest
@@ -50,6 +60,8 @@ class ScenarioReaderTest {
         "{ 'body': 'b.obj', 'pattern': 'p.svg', 'edgeLength': 0 }   | edgeLength: 0.0 m is outside",
         "{ 'body': 'b.obj', 'pattern': 'p.svg', 'colour': 1 }       | colour: unknown field",
         "{ 'body': 'b.obj', 'pattern': 'p.svg', 'version': 2 }      | version: unsupported version 2",
+        "{ 'body': 'b.obj', 'pattern': 'p.svg', 'growth': 'up' }    | growth: 'up' is not one of along-body, from-cloth",
+        "{ 'body': 'b.obj', 'pattern': 'p.svg', 'refine': 'yes' }   | refine: must be true or false",
         "{ 'body': 'b.obj', 'pattern': 'p.svg', 'strokes': [ { 'piece': 'a', 'pattern': [[0,0],[1,1]], 'body': [[0,0,0],[1,1]] } ] } | strokes[0].body[1]: needs 3 numbers",
         "{ 'body': 'b.obj', 'pattern': 'p.svg', 'strokes': [ { 'pattern': [[0,0],[1,1]], 'body': [[0,0,0],[1,1,1]] } ] } | strokes[0].piece: needs a piece name",
         "{ 'body': 'b.obj', 'pattern': 'p.svg', 'strokes': [ { 'piece': 0, 'pattern': [[0,0]], 'body': [[0,0,0],[1,1,1]] } ] } | strokes[0].pattern: needs at least 2 points",

@@ -52,7 +52,8 @@ class StepRunnerTest {
         float[] pin = onCloth(0.12f, 0.95f, -0.3f), from = onCloth(0, 1.1f, 0.3f);
         Files.writeString(file, "{\"steps\": [{\"pin\": [" + cm(pin) + "]}, {\"drag\": {\"from\": " + cm(from)
                 + ", \"to\": [0, 106, 30], \"moves\": 4}}]}");
-        Scenario sc = new Scenario(file, dir.resolve("body.obj"), "cm", null, dir.resolve("p.svg"), true, 0.02, List.of(), 20);
+        Scenario sc = new Scenario(file, dir.resolve("body.obj"), "cm", null, dir.resolve("p.svg"), true, 0.02, List.of(), 20,
+                dev.kitsuke.wrap.GrowthMode.ALONG_BODY, false);
         List<Step> read = StepReader.read(ScenarioReader.tree(file), file.toString(), LengthUnit.CM.metres());
         ScenarioInputs in = new ScenarioInputs(sc, body, LengthUnit.CM, BoneSet.none(), "none", null, req, read, List.of());
         ClothState s = dressed.state().copy();

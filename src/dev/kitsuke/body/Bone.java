@@ -95,8 +95,9 @@ public final class Bone {
      * @return the distance, metres
      */
     public float distanceToAxis(float x, float y, float z) {
-        double[] q = fromAxis(x, y, z, new double[3]);
-        return (float) Math.sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2]);
+        double t = axisParameter(x, y, z);
+        double qx = x - (ax + t * (bx - ax)), qy = y - (ay + t * (by - ay)), qz = z - (az + t * (bz - az));
+        return (float) Math.sqrt(qx * qx + qy * qy + qz * qz);
     }
 
     /**
@@ -110,14 +111,19 @@ public final class Bone {
      * @return dest
      */
     public double[] fromAxis(float x, float y, float z, double[] dest) {
+        double t = axisParameter(x, y, z);
+        dest[0] = x - (ax + t * (bx - ax));
+        dest[1] = y - (ay + t * (by - ay));
+        dest[2] = z - (az + t * (bz - az));
+        return dest;
+    }
+
+    /** Where along the segment, in [0, 1] from a to b, its point nearest to (x, y, z) lies (0 for a point bone). */
+    private double axisParameter(float x, float y, float z) {
         double dx = bx - ax, dy = by - ay, dz = bz - az;
         double len2 = dx * dx + dy * dy + dz * dz;
         double t = len2 > 0 ? ((x - ax) * dx + (y - ay) * dy + (z - az) * dz) / len2 : 0;
-        t = Math.max(0, Math.min(1, t));
-        dest[0] = x - (ax + t * dx);
-        dest[1] = y - (ay + t * dy);
-        dest[2] = z - (az + t * dz);
-        return dest;
+        return Math.max(0, Math.min(1, t));
     }
 
     @Override

@@ -45,21 +45,7 @@ final class VertexMover {
 
     /** p += ws * accS * scaleS + wb * accB * scaleB per free vertex; clears both accumulators. */
     static void apply(float[] p, float[] accS, float[] scaleS, float ws, float[] accB, float[] scaleB, float wb, boolean[] pinned, int n) {
-        for (int v = 0; v < n; v++) {
-            int i = 3 * v;
-            if (!pinned[v]) {
-                float ks = ws * scaleS[v], kb = wb * scaleB[v];
-                p[i] += ks * accS[i] + kb * accB[i];
-                p[i + 1] += ks * accS[i + 1] + kb * accB[i + 1];
-                p[i + 2] += ks * accS[i + 2] + kb * accB[i + 2];
-            }
-            accS[i] = 0;
-            accS[i + 1] = 0;
-            accS[i + 2] = 0;
-            accB[i] = 0;
-            accB[i + 1] = 0;
-            accB[i + 2] = 0;
-        }
+        gather(p, accS, null, null, null, null, null, scaleS, ws, accB, null, null, null, null, null, scaleB, wb, pinned, 0, n);
     }
 
     /**
@@ -68,12 +54,13 @@ final class VertexMover {
      * accumulators would have added them, so the result is the same bit for bit; the others take the
      * accumulators. Clears the accumulators of v0..v1-1.
      *
-     * @param sharedS     #V whether a vertex's stretch pulls are in the slots
+     * @param sharedS     #V whether a vertex's stretch pulls are in the slots, or null for none (then the
+     *                    other stretch slot arrays are not read)
      * @param cornerStart #V+1: vertex v's corners are corners[cornerStart[v] .. cornerStart[v+1]), ascending
      * @param corners     #F*3 corner indices 3f + k
      * @param triSlots    #F*9 pulls, corner c's at 3c ({@link ShapeMatcher#match})
      * @param activeTri   #F triangles taking part (the others wrote no slots), or null for all
-     * @param sharedB     #V whether a vertex's bending corrections are in the slots
+     * @param sharedB     #V whether a vertex's bending corrections are in the slots, or null for none
      * @param hingeStart  #V+1: vertex v's hinges are hingeRefs[hingeStart[v] .. hingeStart[v+1]), ascending
      * @param hingeRefs   4e + r: hinge e with the vertex as its r-th of (a, b, c, d)
      * @param hingeSlots  #B*9 corrections of c, d, and a and b ({@link HingeFlattener#flatten})
@@ -85,7 +72,7 @@ final class VertexMover {
         for (int v = v0; v < v1; v++) {
             int i = 3 * v;
             float sx = accS[i], sy = accS[i + 1], sz = accS[i + 2], bx = accB[i], by = accB[i + 1], bz = accB[i + 2];
-            if (sharedS[v]) {
+            if (sharedS != null && sharedS[v]) {
                 for (int k = cornerStart[v]; k < cornerStart[v + 1]; k++) {
                     int c = corners[k];
                     if (activeTri != null && !activeTri[c / 3]) continue;
@@ -94,7 +81,7 @@ final class VertexMover {
                     sz += triSlots[3 * c + 2];
                 }
             }
-            if (sharedB[v]) {
+            if (sharedB != null && sharedB[v]) {
                 for (int k = hingeStart[v]; k < hingeStart[v + 1]; k++) {
                     int ref = hingeRefs[k], e = ref >> 2, role = ref & 3;
                     if (!hingeDone[e]) continue;

@@ -262,7 +262,7 @@ public final class Wrapper {
             placedCopy[copy] = true;
         }
         Relaxer splitRelaxer = new Relaxer(splitModel, request.body(), request.bones(), request.params(), threads);
-        growPhase(request, splitModel, splitState, splitRelaxer, placedCopy, placedTri, listener, 0.05, 0.3);
+        growPhase(request, splitModel, splitState, splitRelaxer, placedCopy, placedTri, listener, 0.05, 0.3, split.vertexOf, nv);
         // close the seams gradually, so a gap or overlap between pieces spreads over them
         float offset = (float) Math.max(request.params().clothOffset(), request.clearance());
         SeamSewer.sew(split, splitState, placedCopy, placedTri, splitRelaxer, request.body(), offset, SEW_STEPS, SEW_ITERATIONS);
@@ -280,7 +280,7 @@ public final class Wrapper {
             placedVertex[v] = count[v] > 0;
             for (int k = 0; k < 3 && count[v] > 1; k++) state.pos[3 * v + k] /= count[v];
         }
-        growPhase(request, model, state, relaxer, placedVertex, placedTri, listener, 0.35, 0.15);
+        growPhase(request, model, state, relaxer, placedVertex, placedTri, listener, 0.35, 0.15, null, nv);
         for (int v = 0; v < nv; v++) {
             if (!placedVertex[v]) {
                 throw new BadInputException("pattern", "part of the garment is joined to no stroked piece by a seam: sew it or draw a stroke on it");
@@ -288,12 +288,19 @@ public final class Wrapper {
         }
     }
 
-    /** One phase of growth; vertices not yet placed are held still while the placed part relaxes. */
+    /**
+     * One phase of growth; vertices not yet placed are held still while the placed part relaxes.
+     *
+     * @param vertexOf #C the welded vertex of each of the state's vertices when it grows the split cloth
+     *                 (the listener is shown the welded garment), or null when the state is the welded cloth
+     * @param nv       the welded garment's vertex count
+     */
     private static void growPhase(WrapRequest request, ClothModel model, ClothState state, Relaxer relaxer, boolean[] placedVertex,
-                                  boolean[] placedTri, WrapListener listener, double from, double span) {
+                                  boolean[] placedTri, WrapListener listener, double from, double span, int[] vertexOf, int nv) {
         Body body = request.body();
         float offset = (float) Math.max(request.params().clothOffset(), request.clearance());
-        int nv = model.vertexCount, nf = model.triangleCount();
+        int nc = model.vertexCount, nf = model.triangleCount();
+        float[] shown = vertexOf == null ? state.pos : new float[3 * nv];
         SurfacePoint sp = new SurfacePoint();
         ClothGrower.Projector projector = (pos, v, onto) -> {
             body.nearest(pos[3 * v], pos[3 * v + 1], pos[3 * v + 2], sp);
@@ -306,30 +313,22 @@ public final class Wrapper {
             }
         };
         ClothGrower.RingListener ring = (ptri, pvert, placed) -> {
-            for (int v = 0; v < nv; v++) state.pinned[v] = !pvert[v];
+            for (int v = 0; v < nc; v++) state.pinned[v] = !pvert[v];
             relaxer.setActive(ptri, pvert);
             relaxer.relax(state, RING_ITERATIONS);
-            return listener.progress("growing", from + span * placed / nf, state.pos, ptri);
+            if (vertexOf != null) {
+                // a welded vertex is shown where one of its placed copies is
+                for (int c = 0; c < nc; c++) {
+                    if (pvert[c]) System.arraycopy(state.pos, 3 * c, shown, 3 * vertexOf[c], 3);
+                }
+            }
+            return listener.progress("growing", from + span * placed / nf, shown, ptri);
         };
         int placed = ClothGrower.grow(model.tri, model.restUv, model.topology, state.pos, placedVertex, placedTri,
                 request.growth(), RING_EDGES * request.edgeLength(), projector, ring);
         Arrays.fill(state.pinned, false);
         relaxer.setActive(null, null);
         if (placed < 0) throw new CancellationException();
-    }
-
-    /**
-     * Puts every unplaced vertex on the first placed one: they are held still until placed, and there
-     * the tracker's walk for them ends at once instead of searching from nowhere each iteration.
-     */
-    private static void parkUnplaced(ClothState state, boolean[] placedVertex) {
-        int anchor = 0;
-        while (anchor < placedVertex.length && !placedVertex[anchor]) anchor++;
-        if (anchor == placedVertex.length) return;
-        for (int v = 0; v < placedVertex.length; v++) {
-            if (placedVertex[v]) continue;
-            System.arraycopy(state.pos, 3 * anchor, state.pos, 3 * v, 3);
-        }
     }
 
     private static boolean anyOf(boolean[] placedTri, PatternMesh mesh, int piece) {

@@ -115,6 +115,51 @@ class WrapperTest {
         assertThat(b).containsExactly(a);
     }
 
+    /**
+     * While the pieces grow apart (their seams cut open), the positions shown are still the garment's own,
+     * one per welded vertex: the placed triangles the listener is shown keep their shape, but for those along
+     * a seam not yet closed (a welded vertex is shown at one side's copy).
+     */
+    @Test
+    void theGrowthShownHasThePlacedTrianglesInShape() {
+        int[][] tri = new int[1][];
+        float[][] rest = new float[1][];
+        int[] shown = {0, 0};
+        Wrapper.wrap(request(scene.pattern(), scene.bodyStrokes()), new WrapListener() {
+            @Override
+            public void meshed(PatternMesh mesh) {
+                tri[0] = mesh.tri();
+                rest[0] = mesh.cornerUv();
+            }
+
+            @Override
+            public boolean progress(String phase, double fraction, float[] pos, boolean[] placed) {
+                if (!phase.equals("growing")) return true;
+                for (int f = 0; f < placed.length; f++) {
+                    if (!placed[f]) continue;
+                    shown[0]++;
+                    if (longestStretch(tri[0], rest[0], pos, f) > 2) shown[1]++;
+                }
+                return true;
+            }
+        });
+        assertThat(shown[0]).isGreaterThan(1000);
+        assertThat(shown[1]).isLessThan(shown[0] / 50);
+    }
+
+    /** The largest ratio of an edge's length to its rest length in triangle f. */
+    private static double longestStretch(int[] tri, float[] rest, float[] pos, int f) {
+        double worst = 0;
+        for (int k = 0; k < 3; k++) {
+            int a = tri[3 * f + k], b = tri[3 * f + (k + 1) % 3];
+            double l = Math.sqrt(Math.pow(pos[3 * a] - pos[3 * b], 2) + Math.pow(pos[3 * a + 1] - pos[3 * b + 1], 2)
+                    + Math.pow(pos[3 * a + 2] - pos[3 * b + 2], 2));
+            double r = Math.hypot(rest[6 * f + 2 * k] - rest[6 * f + 2 * ((k + 1) % 3)], rest[6 * f + 2 * k + 1] - rest[6 * f + 2 * ((k + 1) % 3) + 1]);
+            worst = Math.max(worst, l / r);
+        }
+        return worst;
+    }
+
     @Test
     void cancellingStopsTheWrap() {
         assertThatThrownBy(() -> Wrapper.wrap(request(scene.pattern(), scene.bodyStrokes()), (phase, f, pos, placed) -> !phase.equals("growing")))

@@ -24,6 +24,7 @@ import dev.kitsuke.render.GlUnavailableException;
 import dev.kitsuke.render.PngCapture;
 import dev.kitsuke.render.Renderer;
 import dev.kitsuke.render.ViewPreset;
+import dev.kitsuke.scenario.Dressed;
 import dev.kitsuke.scenario.ScenarioInputs;
 import dev.kitsuke.scenario.ScenarioOutputs;
 import dev.kitsuke.scenario.ScenarioReader;
@@ -170,14 +171,14 @@ public final class ExportCommand implements Callable<Integer> {
 
     /** Dresses the scenario's body (its wrap, then its steps); null when that left positions that are not finite. */
     private ExportScene dress(ScenarioInputs inputs) {
-        WrapResult result;
+        Dressed dressed;
         try (SolverThreads threads = SolverThreads.ofProcessors()) {
-            result = ScenarioRunner.wrap(inputs, WrapListener.NONE, threads);
-            StepRunner.run(inputs, result, threads);
+            dressed = StepRunner.run(inputs, ScenarioRunner.wrap(inputs, WrapListener.NONE, threads), threads);
         }
+        WrapResult result = dressed.garment();
         if (ScenarioOutputs.nonFinite(result.state().pos) > 0) return null;
         for (String w : inputs.warnings()) spec.commandLine().getErr().println("warning: " + w);
-        GarmentSurface g = GarmentSurface.of(result.mesh(), result.model().tri, result.state().pos, inputs.request().pattern());
-        return new ExportScene(inputs.body().mesh(), inputs.bodyUnit(), g, inputs.request().pattern(), null);
+        GarmentSurface g = GarmentSurface.of(result.mesh(), result.model().tri, result.state().pos, dressed.pattern());
+        return new ExportScene(inputs.body().mesh(), inputs.bodyUnit(), g, dressed.pattern(), null);
     }
 }

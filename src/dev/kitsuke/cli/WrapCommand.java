@@ -9,13 +9,13 @@ import dev.kitsuke.render.GlUnavailableException;
 import dev.kitsuke.render.PngCapture;
 import dev.kitsuke.render.Renderer;
 import dev.kitsuke.render.ViewPreset;
+import dev.kitsuke.scenario.Dressed;
 import dev.kitsuke.scenario.Scenario;
 import dev.kitsuke.scenario.ScenarioInputs;
 import dev.kitsuke.scenario.ScenarioMetrics;
 import dev.kitsuke.scenario.ScenarioOutputs;
 import dev.kitsuke.scenario.ScenarioReader;
 import dev.kitsuke.scenario.ScenarioRunner;
-import dev.kitsuke.scenario.StepResult;
 import dev.kitsuke.scenario.StepRunner;
 import dev.kitsuke.wrap.WrapListener;
 import dev.kitsuke.wrap.WrapResult;
@@ -81,10 +81,10 @@ public final class WrapCommand implements Callable<Integer> {
             }
         }
         try (Renderer r = renderer; SolverThreads threads = SolverThreads.ofProcessors()) {
-            WrapResult result = ScenarioRunner.wrap(inputs, WrapListener.NONE, threads);
-            // the steps (pins, drags, relaxation) change the garment in place; the figures are the garment's after them
-            List<StepResult> steps = StepRunner.run(inputs, result, threads);
-            ScenarioMetrics m = ScenarioMetrics.of(inputs, result, steps);
+            // the steps (pins, drags, relaxation, wraps again) change the garment; the figures are the garment's after them
+            Dressed dressed = StepRunner.run(inputs, ScenarioRunner.wrap(inputs, WrapListener.NONE, threads), threads);
+            WrapResult result = dressed.garment();
+            ScenarioMetrics m = ScenarioMetrics.of(inputs, dressed);
             // the steps after the wrap may have changed that: check the garment as it will be written
             int nan = ScenarioOutputs.nonFinite(result.state().pos);
             if (nan > 0) {
@@ -92,7 +92,7 @@ public final class WrapCommand implements Callable<Integer> {
                 return EXIT_SOLVER_FAULT;
             }
             try (OutputFolder folder = OutputFolder.stage(out)) {
-                ScenarioOutputs.write(inputs, result, steps, folder.staging());
+                ScenarioOutputs.write(inputs, dressed, folder.staging());
                 if (r != null) render(r, inputs, result, folder);
                 folder.commit();
                 // pictures of an earlier run beside this run's garment would show another garment
@@ -107,7 +107,7 @@ public final class WrapCommand implements Callable<Integer> {
             for (String w : inputs.warnings()) err.println("warning: " + w);
             spec.commandLine().getOut().println(String.format(Locale.ROOT,
                     "%s: %d triangles in %d ms%s; %d penetrating, %d crossing, %d flipped; strain max %.2f %%, mean %.2f %%%s",
-                    out, m.clothTriangles(), m.wrapMillis(), stepsDone(steps.size()), m.penetratingVertices(), m.crossingEdges(),
+                    out, m.clothTriangles(), m.wrapMillis(), stepsDone(dressed.steps().size()), m.penetratingVertices(), m.crossingEdges(),
                     m.flippedTriangles(), 100 * m.maxStrain(), 100 * m.meanStrain(), m.meetsQualityBars() ? "" : " (quality bars not met)"));
         }
         return 0;

@@ -51,19 +51,19 @@ public record ScenarioMetrics(long wrapMillis, int clothVertices, int clothTrian
     private static final ObjectMapper JSON = JsonMapper.builder().enable(SerializationFeature.INDENT_OUTPUT).build();
 
     /**
-     * @param inputs the scenario's inputs
-     * @param result its wrap
-     * @param steps  what each of the scenario's steps did after the wrap (empty for none)
+     * @param inputs  the scenario's inputs
+     * @param dressed its garment after its wrap and steps ({@link StepRunner#run(ScenarioInputs, WrapResult)})
      * @return the metrics, the top figures those of the garment after the last step
      */
-    public static ScenarioMetrics of(ScenarioInputs inputs, WrapResult result, List<StepResult> steps) {
-        ClothQuality q = steps.isEmpty() ? result.quality() : steps.get(steps.size() - 1).quality();
+    public static ScenarioMetrics of(ScenarioInputs inputs, Dressed dressed) {
+        List<StepResult> steps = dressed.steps();
+        ClothQuality q = steps.isEmpty() ? dressed.wrapQuality() : steps.get(steps.size() - 1).quality();
         Scenario s = inputs.scenario();
-        return new ScenarioMetrics(result.millis(), q.vertices(), q.triangles(), q.edges(), q.penetratingVertices(), q.crossingEdges(),
+        return new ScenarioMetrics(dressed.wrapMillis(), q.vertices(), q.triangles(), q.edges(), q.penetratingVertices(), q.crossingEdges(),
                 q.flippedTriangles(), q.nanVertices(), q.edgeStrainMax(), q.edgeStrainMean(), q.areaStrainMax(), q.areaStrainMean(),
                 q.boneCrossingEdges(), q.meetsBars(), inputs.bodyUnit().symbol(), inputs.bonesSource(),
                 inputs.request().pattern().pieces().size(), s.strokes().size(), s.edgeLength(), s.relaxIterations(),
-                result.quality(), List.copyOf(steps));
+                dressed.wrapQuality(), steps);
     }
 
     /** @return the metrics as indented JSON, fields in the documented order, ending with a newline */

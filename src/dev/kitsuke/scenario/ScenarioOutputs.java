@@ -38,24 +38,24 @@ public final class ScenarioOutputs {
     }
 
     /**
-     * @param inputs the scenario's inputs
-     * @param result its wrap (after its steps)
-     * @param steps  what the scenario's steps did
-     * @param folder where to write
+     * @param inputs  the scenario's inputs
+     * @param dressed its garment after its wrap and steps
+     * @param folder  where to write
      * @return the metrics written
      * @throws IOException when a file cannot be written
      * @throws IllegalStateException when the garment has vertices that are not finite (a solver fault;
      *                               nothing is written then)
      */
-    public static ScenarioMetrics write(ScenarioInputs inputs, WrapResult result, List<StepResult> steps, Path folder) throws IOException {
-        ScenarioMetrics m = ScenarioMetrics.of(inputs, result, steps);
+    public static ScenarioMetrics write(ScenarioInputs inputs, Dressed dressed, Path folder) throws IOException {
+        ScenarioMetrics m = ScenarioMetrics.of(inputs, dressed);
+        WrapResult result = dressed.garment();
         int nan = nonFinite(result.state().pos);
         if (nan > 0) throw new IllegalStateException("the garment has " + nan + " vertices that are not finite");
         float[] pos = result.state().pos.clone();
         float scale = (float) (1 / inputs.bodyUnit().metres());
         if (scale != 1) for (int i = 0; i < pos.length; i++) pos[i] *= scale;
         List<String> groups = new ArrayList<>();
-        for (Piece p : inputs.request().pattern().pieces()) groups.add(p.name());
+        for (Piece p : dressed.pattern().pieces()) groups.add(p.name());
         String[] header = {
             "Kitsuke wrap of " + inputs.scenario().file().getFileName(),
             "v: body file coordinates in " + inputs.bodyUnit().symbol() + "; vt: pattern rest coordinates in metres (piece frames)",

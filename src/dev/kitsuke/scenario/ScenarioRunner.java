@@ -115,6 +115,7 @@ public final class ScenarioRunner {
         List<Step> steps = StepReader.read(ScenarioReader.tree(s.file()), s.file().toString(), unit.metres());
         try {
             StepRunner.checkTargets(steps, body);
+            StepRewrapper.checkBodyPoints(steps, body, unit);
         } catch (BadInputException e) {
             throw new BadInputException(name + ": " + e.where(), e.reason());
         }

@@ -2,6 +2,7 @@ package dev.kitsuke.scenario;
 
 import dev.kitsuke.drag.DragMode;
 import java.util.List;
+import java.util.OptionalInt;
 
 /**
  * One entry of a scenario's {@code "steps"}, run in order after the wrap (README, "Scenario format").
@@ -45,14 +46,42 @@ public sealed interface Step {
     record Relax(int iterations) implements Step {
     }
 
-    /** @return the step's name in the file: pin, unpin, drag or relax */
+    /**
+     * {@code {"wrap": {"strokes": [{"cloth": [[x,y,z], ...], "body": [[x,y,z], ...]}, ...], "relaxIterations": n}}}:
+     * wraps the garment again with strokes drawn on the dressed cloth paired with strokes on the body (Fig. 3;
+     * Wrap with strokes on the garment in the window).
+     *
+     * @param strokes         the stroke pairs in order (at least one)
+     * @param relaxIterations relaxation after growth, or empty for the scenario's {@code relaxIterations}
+     */
+    record Wrap(List<ClothStroke> strokes, OptionalInt relaxIterations) implements Step {
+        /**
+         * @param strokes         the pairs (copied)
+         * @param relaxIterations the relaxation, or empty
+         */
+        public Wrap {
+            strokes = List.copyOf(strokes);
+        }
+    }
+
+    /**
+     * One pair of a {@link Wrap} step: a stroke on the dressed cloth and its partner on the body.
+     *
+     * @param cloth #P*3 packed xyz, each point taken to the nearest point of the garment's surface, P &gt;= 2
+     * @param body  #Q*3 packed xyz, each point taken to the nearest body surface point, Q &gt;= 2
+     */
+    record ClothStroke(float[] cloth, float[] body) {
+    }
+
+    /** @return the step's name in the file: pin, unpin, drag, relax or wrap */
     default String kind() {
         if (this instanceof Pin) return "pin";
         if (this instanceof Unpin) return "unpin";
         if (this instanceof Drag) return "drag";
+        if (this instanceof Wrap) return "wrap";
         return "relax";
     }
 
     /** The names a scenario file uses for steps. */
-    List<String> KINDS = List.of("pin", "unpin", "drag", "relax");
+    List<String> KINDS = List.of("pin", "unpin", "drag", "relax", "wrap");
 }

@@ -6,6 +6,7 @@ import dev.kitsuke.io.BadInputException;
 import java.util.ArrayList;
 import java.util.Iterator;
 import java.util.List;
+import java.util.OptionalInt;
 import java.util.Set;
 
 /**
@@ -18,6 +19,8 @@ public final class StepReader {
     /** Most iterations one relax step may ask for. */
     public static final int MAX_RELAX = 100_000;
     private static final Set<String> DRAG_FIELDS = Set.of("from", "to", "mode", "moves");
+    private static final Set<String> WRAP_FIELDS = Set.of("strokes", "relaxIterations");
+    private static final Set<String> STROKE_FIELDS = Set.of("cloth", "body");
     /** Mouse events of a drag that does not say. */
     public static final int DEFAULT_MOVES = 20;
 
@@ -56,6 +59,7 @@ public final class StepReader {
                 case "unpin" -> out.add(new Step.Unpin(points(v, here)));
                 case "relax" -> out.add(new Step.Relax(count(v, here, 0, MAX_RELAX)));
                 case "drag" -> out.add(drag(v, here));
+                case "wrap" -> out.add(wrap(v, here));
                 default -> throw bad(at + "." + kind, "unknown step (known: " + String.join(", ", Step.KINDS) + ")");
             }
         }
@@ -64,10 +68,7 @@ public final class StepReader {
 
     private Step.Drag drag(JsonNode d, String at) {
         if (!d.isObject()) throw bad(at, "must be an object with from, to, mode and moves");
-        for (Iterator<String> it = d.fieldNames(); it.hasNext(); ) {
-            String f = it.next();
-            if (!DRAG_FIELDS.contains(f)) throw bad(at + "." + f, "unknown field (known: from, mode, moves, to)");
-        }
+        known(d, DRAG_FIELDS, at);
         if (!d.has("from")) throw bad(at + ".from", "missing (a point [x, y, z] on the cloth)");
         if (!d.has("to")) throw bad(at + ".to", "missing (a point [x, y, z] to drag to)");
         DragMode mode = DragMode.SURFACE;
@@ -78,6 +79,39 @@ public final class StepReader {
         }
         int moves = d.has("moves") ? count(d.get("moves"), at + ".moves", 1, MAX_MOVES) : DEFAULT_MOVES;
         return new Step.Drag(point(d.get("from"), at + ".from"), point(d.get("to"), at + ".to"), mode, moves);
+    }
+
+    private Step.Wrap wrap(JsonNode w, String at) {
+        if (!w.isObject()) throw bad(at, "must be an object with strokes and, optionally, relaxIterations");
+        known(w, WRAP_FIELDS, at);
+        JsonNode arr = w.get("strokes");
+        if (arr == null) throw bad(at + ".strokes", "missing (stroke pairs [{\"cloth\": [[x, y, z], ...], \"body\": [[x, y, z], ...]}, ...])");
+        if (!arr.isArray() || arr.isEmpty()) throw bad(at + ".strokes", "needs at least one stroke pair {\"cloth\": [...], \"body\": [...]}");
+        List<Step.ClothStroke> strokes = new ArrayList<>();
+        for (int k = 0; k < arr.size(); k++) {
+            String here = at + ".strokes[" + k + "]";
+            JsonNode s = arr.get(k);
+            if (!s.isObject()) throw bad(here, "must be an object with cloth and body");
+            known(s, STROKE_FIELDS, here);
+            strokes.add(new Step.ClothStroke(stroke(s.get("cloth"), here + ".cloth", "on the cloth"), stroke(s.get("body"), here + ".body", "on the body")));
+        }
+        OptionalInt relax = w.has("relaxIterations") ? OptionalInt.of(count(w.get("relaxIterations"), at + ".relaxIterations", 0, MAX_RELAX))
+                : OptionalInt.empty();
+        return new Step.Wrap(strokes, relax);
+    }
+
+    /** A stroke's points: at least 2, as the scenario's strokes need. */
+    private float[] stroke(JsonNode arr, String at, String on) {
+        if (arr == null) throw bad(at, "missing (the stroke's points " + on + ", [[x, y, z], ...])");
+        if (arr.isArray() && arr.size() < 2) throw bad(at, "needs at least 2 points, has " + arr.size());
+        return points(arr, at);
+    }
+
+    private void known(JsonNode obj, Set<String> fields, String at) {
+        for (Iterator<String> it = obj.fieldNames(); it.hasNext(); ) {
+            String f = it.next();
+            if (!fields.contains(f)) throw bad(at + "." + f, "unknown field (known: " + String.join(", ", fields.stream().sorted().toList()) + ")");
+        }
     }
 
     private float[] points(JsonNode arr, String at) {

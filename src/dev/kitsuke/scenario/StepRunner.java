@@ -14,6 +14,8 @@ import dev.kitsuke.drag.Dragger;
 import dev.kitsuke.drag.PinMode;
 import dev.kitsuke.drag.Pins;
 import dev.kitsuke.io.BadInputException;
+import dev.kitsuke.pattern.Pattern;
+import dev.kitsuke.wrap.WrapRequest;
 import dev.kitsuke.wrap.WrapResult;
 import java.util.ArrayList;
 import java.util.List;
@@ -22,8 +24,8 @@ import java.util.Locale;
 /**
  * Runs a scenario's {@link Step}s in order on a dressed garment (PAPER.md Technique 2 headless): pins,
  * unpins, drags ({@link DragStroke} with the paper's attenuated pins and
- * {@link Dragger#DEFAULT_RELAX_ITERATIONS} between events) and relaxations, measuring the cloth after
- * each step.
+ * {@link Dragger#DEFAULT_RELAX_ITERATIONS} between events), relaxations and wraps again with strokes on
+ * the cloth (Fig. 3), measuring the cloth after each step.
  */
 public final class StepRunner {
     /** Farthest a step's point may lie from the cloth vertex (or pin) it names, metres. */
@@ -38,9 +40,9 @@ public final class StepRunner {
      *
      * @param inputs the scenario's inputs ({@link ScenarioRunner#load})
      * @param result its wrap ({@link ScenarioRunner#wrap}); its state is changed in place
-     * @return one result per step, in order (empty when the scenario has no steps)
+     * @return the garment after the steps, with one result per step (none when the scenario has no steps)
      */
-    public static List<StepResult> run(ScenarioInputs inputs, WrapResult result) {
+    public static Dressed run(ScenarioInputs inputs, WrapResult result) {
         return run(inputs, result, null);
     }
 
@@ -50,11 +52,11 @@ public final class StepRunner {
      * @param inputs  the scenario's inputs ({@link ScenarioRunner#load})
      * @param result  its wrap; its state is changed in place
      * @param threads the threads, or null for the caller's alone
-     * @return one result per step, in order
+     * @return the garment after the steps, with one result per step
      */
-    public static List<StepResult> run(ScenarioInputs inputs, WrapResult result, SolverThreads threads) {
+    public static Dressed run(ScenarioInputs inputs, WrapResult result, SolverThreads threads) {
         try {
-            return run(inputs.steps(), inputs.body(), inputs.bones(), result.model(), result.state(), inputs.request().params(), threads);
+            return run(inputs.steps(), inputs.request(), result, threads);
         } catch (BadInputException e) {
             throw new BadInputException(inputs.scenario().file() + ": " + e.where(), e.reason());
         }
@@ -111,26 +113,24 @@ public final class StepRunner {
 
 
     /**
-     * @param steps  the steps
-     * @param body   the body the garment is on
-     * @param bones  its bones
-     * @param model  the garment
-     * @param state  its state, changed in place
-     * @param params the relaxation weights (those of the wrap)
-     * @return one result per step, in order
-     */
-    public static List<StepResult> run(List<Step> steps, Body body, BoneSet bones, ClothModel model, ClothState state, RelaxParams params) {
-        return run(steps, body, bones, model, state, params, null);
-    }
-
-    /**
-     * {@link #run(List, Body, BoneSet, ClothModel, ClothState, RelaxParams)} relaxing on solver threads.
+     * Runs steps on a dressed garment.
      *
+     * @param steps   the steps, points in metres
+     * @param request the wrap's request: body, bones and relaxation weights for every step, and what a
+     *                {@link Step.Wrap} wraps again with (its pattern, edge length, growth, refinement)
+     * @param result  the garment; its state is changed in place
      * @param threads the threads, or null for the caller's alone
-     * @return one result per step, in order
+     * @return the garment after the steps, with one result per step
+     * @throws BadInputException naming the step ({@code steps[2].drag.from}), without the scenario file
      */
-    public static List<StepResult> run(List<Step> steps, Body body, BoneSet bones, ClothModel model, ClothState state, RelaxParams params,
-                                       SolverThreads threads) {
+    public static Dressed run(List<Step> steps, WrapRequest request, WrapResult result, SolverThreads threads) {
+        Body body = request.body();
+        BoneSet bones = request.bones();
+        RelaxParams params = request.params();
+        WrapResult garment = result;
+        Pattern pattern = request.pattern();
+        ClothModel model = garment.model();
+        ClothState state = garment.state();
         Relaxer relaxer = new Relaxer(model, body, bones, params, threads);
         Dragger dragger = new Dragger(model, relaxer);
         Relaxer resting = null;
@@ -139,8 +139,8 @@ public final class StepRunner {
         boolean[] wasPinned = new boolean[state.vertexCount()];
         for (int i = 0; i < steps.size(); i++) {
             Step step = steps.get(i);
-            System.arraycopy(state.pos, 0, before, 0, before.length);
-            System.arraycopy(state.pinned, 0, wasPinned, 0, wasPinned.length);
+            before = copy(state.pos, before);
+            wasPinned = copy(state.pinned, wasPinned);
             String at = "steps[" + i + "]";
             if (step instanceof Step.Pin p) {
                 for (int k = 0; k < p.points().length; k += 3) {
@@ -164,15 +164,46 @@ public final class StepRunner {
                 // a relax step lets the garment rest as Relax in the window does: slack gravity, hanging cloth carried
                 if (resting == null) resting = new Relaxer(model, body, bones, params.withSlackGravity(true), threads);
                 resting.relax(state, r.iterations());
+            } else if (step instanceof Step.Wrap w) {
+                WrapRequest again = StepRewrapper.request(w, request, pattern, garment, at + ".wrap");
+                WrapResult next = StepRewrapper.wrap(again, threads, at + ".wrap");
+                // a new garment: no pins (as in the window), and solvers of its own
+                out.add(measure(i, step, garment.mesh().vertexCount(), next.model(), next.state(), before, wasPinned, body, bones));
+                garment = next;
+                pattern = again.pattern();
+                model = garment.model();
+                state = garment.state();
+                relaxer = new Relaxer(model, body, bones, params, threads);
+                dragger = new Dragger(model, relaxer);
+                resting = null;
+                continue;
             }
-            out.add(measure(i, step, model, state, before, wasPinned, body, bones));
+            out.add(measure(i, step, state.vertexCount(), model, state, before, wasPinned, body, bones));
         }
-        return out;
+        return new Dressed(result.quality(), result.millis(), garment, pattern, out);
     }
 
-    private static StepResult measure(int i, Step step, ClothModel model, ClothState s, float[] before, boolean[] wasPinned, Body body, BoneSet bones) {
+    /** src into dest, or into a new array when dest is not src's size (after a wrap step). */
+    private static float[] copy(float[] src, float[] dest) {
+        float[] d = dest.length == src.length ? dest : new float[src.length];
+        System.arraycopy(src, 0, d, 0, src.length);
+        return d;
+    }
+
+    private static boolean[] copy(boolean[] src, boolean[] dest) {
+        boolean[] d = dest.length == src.length ? dest : new boolean[src.length];
+        System.arraycopy(src, 0, d, 0, src.length);
+        return d;
+    }
+
+    /**
+     * The cloth's figures after a step; displacements over its first n vertices (all of them, or for a
+     * wrap step the pattern mesh's, which the old and the new garment share: refinement appends its vertices).
+     */
+    private static StepResult measure(int i, Step step, int n, ClothModel model, ClothState s, float[] before, boolean[] wasPinned,
+                                      Body body, BoneSet bones) {
         double sum = 0, max = 0, pinnedMoved = 0;
-        int n = s.vertexCount();
+        n = Math.min(n, Math.min(s.vertexCount(), before.length / 3));
         for (int v = 0; v < n; v++) {
             double dx = s.pos[3 * v] - before[3 * v], dy = s.pos[3 * v + 1] - before[3 * v + 1], dz = s.pos[3 * v + 2] - before[3 * v + 2];
             double d = Math.sqrt(dx * dx + dy * dy + dz * dz);

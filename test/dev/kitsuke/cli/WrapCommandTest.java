@@ -141,6 +141,44 @@ class WrapCommandTest {
         assertThat(outDir).doesNotExist();
     }
 
+    /** A stroke down the panel as it hangs on the chest, paired with one 5 cm lower on the body. */
+    private static final String REWRAP = "{\"wrap\": {\"strokes\": [{\"cloth\": [[0, 1.25, 0.13], [0, 1.0, 0.135]], "
+            + "\"body\": [[0, 1.20, 0.11], [0, 0.95, 0.117]]}], \"relaxIterations\": 20}}";
+
+    @Test
+    void aWrapStepWrapsAgainWithStrokesOnTheClothAndGetsAnEntryInTheMetrics() throws IOException {
+        Path s = scenario(BODY.toString(), "m", "'panel'", "[[200, 100], [200, 500]]", FRONT);
+        Files.writeString(s, Files.readString(s).replaceFirst("\\}\\s*$", ", \"steps\": [ " + REWRAP + ", {\"relax\": 3} ] }"));
+        Path outDir = dir.resolve("out");
+        assertThat(run("wrap", s.toString(), "--out", outDir.toString())).as(err.toString()).isZero();
+        JsonNode m = new ObjectMapper().readTree(outDir.resolve("metrics.json").toFile());
+        JsonNode steps = m.get("steps");
+        assertThat(steps).hasSize(2);
+        assertThat(steps.get(0).get("kind").asText()).isEqualTo("wrap");
+        // the panel moves down with its new body stroke
+        assertThat(steps.get(0).get("meanDisplacement").asDouble()).isBetween(0.02, 0.1);
+        assertThat(steps.get(0).get("quality").get("nanVertices").asInt()).isZero();
+        assertThat(m.get("clothVertices").asInt()).isEqualTo(steps.get(1).get("quality").get("vertices").asInt());
+        assertThat(out.toString()).contains("after 2 steps;");
+    }
+
+    @ParameterizedTest
+    @CsvSource(delimiter = '|', value = {
+        "[[0, 1.25, 0.13], [0, 1.0, 0.5]]|[[0, 1.20, 0.11], [0, 0.95, 0.117]]|steps[0].wrap.strokes[0].cloth[1]: is ",
+        "[[0, 1.25, 0.13], [0, 1.0, 0.135]]|[[0, 1.20, 0.11], [0, 0.95, 0.9]]|steps[0].wrap.strokes[0].body[1]: is ",
+        "[[0, 1.25, 0.13]]|[[0, 1.20, 0.11], [0, 0.95, 0.117]]|steps[0].wrap.strokes[0].cloth: needs at least 2 points, has 1"})
+    void aWrapStepsStrokeOffTheClothOrBodyOrTooShortIsRefusedAndNothingIsWritten(String cloth, String onBody, String message)
+            throws IOException {
+        Path s = scenario(BODY.toString(), "m", "'panel'", "[[200, 100], [200, 500]]", FRONT);
+        Files.writeString(s, Files.readString(s).replaceFirst("\\}\\s*$", ", \"steps\": [ {\"wrap\": {\"strokes\": [{\"cloth\": "
+                + cloth + ", \"body\": " + onBody + "}]}} ] }"));
+        Path outDir = dir.resolve("out");
+        assertThat(run("wrap", s.toString(), "--out", outDir.toString())).isEqualTo(2);
+        assertThat(err.toString().strip()).startsWith(s + ": " + message).doesNotContain("\n");
+        assertThat(out.toString()).isEmpty();
+        assertThat(outDir).doesNotExist();
+    }
+
     @Test
     void aStepPointFarFromTheClothIsRefusedAndNothingIsWritten() throws IOException {
         Path s = scenario(BODY.toString(), "m", "'panel'", "[[200, 100], [200, 500]]", FRONT);

@@ -8,6 +8,7 @@ import com.fasterxml.jackson.databind.ObjectMapper;
 import dev.kitsuke.drag.DragMode;
 import dev.kitsuke.io.BadInputException;
 import java.util.List;
+import java.util.OptionalInt;
 import org.junit.jupiter.api.Test;
 
 class StepReaderTest {
@@ -31,6 +32,47 @@ class StepReaderTest {
         assertThat(dflt.moves()).isEqualTo(StepReader.DEFAULT_MOVES);
         assertThat(((Step.Relax) steps.get(4)).iterations()).isEqualTo(100);
         assertThat(StepReader.read(json("{'version': 1}"), "s.json", 1)).isEmpty();
+    }
+
+    @Test
+    void readsAWrapStepsStrokePairsScaledToMetres() throws Exception {
+        List<Step> steps = StepReader.read(json("{'steps': [{'wrap': {'strokes': [{'cloth': [[0, 130, 10], [0, 100, 12]],"
+                + " 'body': [[0, 124, 8], [0, 110, 12], [0, 94, 11]]}], 'relaxIterations': 50}}, {'wrap': {'strokes': ["
+                + "{'cloth': [[0, 1, 2], [0, 3, 4]], 'body': [[0, 1, 1], [0, 2, 2]]}, {'cloth': [[1, 1, 2], [1, 3, 4]], 'body': [[1, 1, 1], [1, 2, 2]]}]}}]}"),
+                "s.json", 0.01);
+        assertThat(steps).extracting(Step::kind).containsExactly("wrap", "wrap");
+        Step.Wrap w = (Step.Wrap) steps.get(0);
+        assertThat(w.strokes()).hasSize(1);
+        assertThat(w.strokes().get(0).cloth()).containsExactly(0f, 1.3f, 0.1f, 0f, 1f, 0.12f);
+        assertThat(w.strokes().get(0).body()).hasSize(9);
+        assertThat(w.relaxIterations()).isEqualTo(OptionalInt.of(50));
+        Step.Wrap dflt = (Step.Wrap) steps.get(1);
+        assertThat(dflt.strokes()).hasSize(2);
+        assertThat(dflt.relaxIterations()).isEmpty();
+    }
+
+    @Test
+    void badWrapStepsAreRefusedNamingTheStepStrokeAndField() {
+        String pair = "{'cloth': [[0, 1, 0], [0, 2, 0]], 'body': [[0, 1, 0], [0, 2, 0]]}";
+        String[][] cases = {
+            {"{'steps': [{'wrap': 3}]}", "s.json: steps[0].wrap: must be an object with strokes"},
+            {"{'steps': [{'wrap': {}}]}", "s.json: steps[0].wrap.strokes: missing"},
+            {"{'steps': [{'wrap': {'strokes': []}}]}", "s.json: steps[0].wrap.strokes: needs at least one stroke pair"},
+            {"{'steps': [{'wrap': {'strokes': [" + pair + "], 'edgeLength': 0.01}}]}", "s.json: steps[0].wrap.edgeLength: unknown field (known: relaxIterations, strokes)"},
+            {"{'steps': [{'wrap': {'strokes': [" + pair + ", {'cloth': [[0, 1, 0], [0, 2, 0]], 'body': [[0, 1, 0], [0, 2, 0]], 'piece': 'front'}]}}]}",
+                "s.json: steps[0].wrap.strokes[1].piece: unknown field (known: body, cloth)"},
+            {"{'steps': [{'relax': 1}, {'wrap': {'strokes': [{'cloth': [[0, 1, 0]], 'body': [[0, 1, 0], [0, 2, 0]]}]}}]}",
+                "s.json: steps[1].wrap.strokes[0].cloth: needs at least 2 points, has 1"},
+            {"{'steps': [{'wrap': {'strokes': [{'cloth': [[0, 1, 0], [0, 2, 0]]}]}}]}", "s.json: steps[0].wrap.strokes[0].body: missing"},
+            {"{'steps': [{'wrap': {'strokes': [{'cloth': [[0, 1, 0], [0, 2, 0]], 'body': [[0, 1, 0], [0, 2]]}]}}]}",
+                "s.json: steps[0].wrap.strokes[0].body[1]: needs 3 numbers [x, y, z]"},
+            {"{'steps': [{'wrap': {'strokes': ['x']}}]}", "s.json: steps[0].wrap.strokes[0]: must be an object with cloth and body"},
+            {"{'steps': [{'wrap': {'strokes': [" + pair + "], 'relaxIterations': -3}}]}", "s.json: steps[0].wrap.relaxIterations: must be a whole number 0..100000"},
+        };
+        for (String[] c : cases) {
+            assertThatThrownBy(() -> StepReader.read(json(c[0]), "s.json", 1)).as(c[0])
+                    .isInstanceOf(BadInputException.class).hasMessageStartingWith(c[1]);
+        }
     }
 
     @Test

@@ -17,6 +17,7 @@ import dev.kitsuke.scenario.ScenarioOutputs;
 import dev.kitsuke.scenario.ScenarioReader;
 import dev.kitsuke.scenario.ScenarioRunner;
 import dev.kitsuke.scenario.StepRunner;
+import dev.kitsuke.wrap.UnstrokedPieceCheck;
 import dev.kitsuke.wrap.WrapListener;
 import dev.kitsuke.wrap.WrapResult;
 import java.io.IOException;
@@ -82,7 +83,10 @@ public final class WrapCommand implements Callable<Integer> {
         }
         try (Renderer r = renderer; SolverThreads threads = SolverThreads.ofProcessors()) {
             // the steps (pins, drags, relaxation, wraps again) change the garment; the figures are the garment's after them
-            Dressed dressed = StepRunner.run(inputs, ScenarioRunner.wrap(inputs, WrapListener.NONE, threads), threads);
+            WrapResult wrapped = ScenarioRunner.wrap(inputs, WrapListener.NONE, threads);
+            // of the wrap itself: a drag in the steps may stretch a piece on purpose
+            String twisted = UnstrokedPieceCheck.hint(inputs.request().pattern(), wrapped);
+            Dressed dressed = StepRunner.run(inputs, wrapped, threads);
             WrapResult result = dressed.garment();
             ScenarioMetrics m = ScenarioMetrics.of(inputs, dressed);
             // the steps after the wrap may have changed that: check the garment as it will be written
@@ -105,6 +109,7 @@ public final class WrapCommand implements Callable<Integer> {
             }
             // warnings only once the wrap has worked: a refusal is one line
             for (String w : inputs.warnings()) err.println("warning: " + w);
+            if (twisted != null) err.println("warning: " + twisted);
             spec.commandLine().getOut().println(String.format(Locale.ROOT,
                     "%s: %d triangles in %d ms%s; %d penetrating, %d crossing, %d flipped; strain max %.2f %%, mean %.2f %%%s",
                     out, m.clothTriangles(), m.wrapMillis(), stepsDone(dressed.steps().size()), m.penetratingVertices(), m.crossingEdges(),

@@ -10,6 +10,7 @@ import dev.kitsuke.wrap.ClothStrokeConverter;
 import dev.kitsuke.wrap.GrowthMode;
 import dev.kitsuke.wrap.StrokeSet;
 import dev.kitsuke.wrap.SurfaceStroke.Surface;
+import dev.kitsuke.wrap.UnstrokedPieceCheck;
 import dev.kitsuke.wrap.WrapRequest;
 import dev.kitsuke.wrap.WrapResult;
 import java.awt.Component;
@@ -230,7 +231,9 @@ final class WrapRunner {
         // Refine only splits where an edge may cut into the body: at fine edge lengths that can be nowhere
         String refined = !refine ? "" : split > 0 ? String.format(Locale.ROOT, " (+%,d from refining)", split) : ", none refined (no edge can cut into the body)";
         String line = wrapped(again ? "Wrapped again" : "Wrapped", g.result().millis(), q, refined);
-        if (q.meetsBars()) status.show(line);
+        String twisted = UnstrokedPieceCheck.hint(g.pattern(), g.result());
+        if (twisted != null) status.warning(line + "; " + twisted);
+        else if (q.meetsBars()) status.show(line);
         else status.warning(line);
     }
 

@@ -11,6 +11,7 @@ import java.awt.GraphicsEnvironment;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.prefs.Preferences;
+import javax.swing.JSpinner;
 import javax.swing.SwingUtilities;
 import org.junit.jupiter.api.AfterAll;
 import org.junit.jupiter.api.Assumptions;
@@ -109,6 +110,22 @@ class ProjectGuiTest {
         assertThat(Edt.call(frame::isDisplayable)).isTrue();
     }
 
+    /** The editor's edge length field (call on the event thread). */
+    private static JSpinner edgeField(java.awt.Container c) {
+        for (java.awt.Component k : c.getComponents()) {
+            if (k instanceof JSpinner s && s.getToolTipText() != null && s.getToolTipText().contains("Mesh edge length")) return s;
+            if (k instanceof java.awt.Container inner) {
+                JSpinner s = edgeField(inner);
+                if (s != null) return s;
+            }
+        }
+        return null;
+    }
+
+    private static double edgeCentimetres() {
+        return ((Number) edgeField(frame).getValue()).doubleValue();
+    }
+
     private static void awaitTitle(String title) throws Exception {
         for (int i = 0; i < 200 && !Edt.call(frame::getTitle).equals(title); i++) Thread.sleep(100);
         assertThat(Edt.call(frame::getTitle)).isEqualTo(title);
@@ -137,6 +154,11 @@ class ProjectGuiTest {
         float[] saved = ProjectReader.read(c).garment().positions();
         assertThat(ProjectReader.read(c).body().file()).isEqualTo("../bodies/me.obj");
 
+        // the edge length field shows the length in use: set by the field here, then the opened project's
+        assertThat(Edt.call(() -> edgeCentimetres())).isCloseTo(4.0, org.assertj.core.data.Offset.offset(1e-9));
+        SwingUtilities.invokeAndWait(() -> edgeField(frame).setValue(2.0));
+        assertThat(Edt.call(() -> frame.editor().meshOverlay().edgeLength())).isEqualTo(0.02);
+
         // the body file moves: opening asks where it went, and the project then has unsaved changes
         SCRIPTED.movedBody = Files.move(body, Files.createDirectories(dir.resolve("elsewhere")).resolve("me.obj"));
         try {
@@ -145,6 +167,8 @@ class ProjectGuiTest {
             assertThat(e.getCause()).isInstanceOf(dev.kitsuke.project.ProjectBodyLoader.MissingBodyException.class);
         }
         awaitTitle("Kitsuke \u2014 c.kitsuke \u2022");
+        assertThat(Edt.call(() -> frame.editor().meshOverlay().edgeLength())).isEqualTo(0.04);
+        assertThat(Edt.call(() -> edgeCentimetres())).isCloseTo(4.0, org.assertj.core.data.Offset.offset(1e-9));
         for (int i = 0; i < 100 && Edt.call(() -> frame.dressing().quality()) == null; i++) Thread.sleep(100);
         assertThat(Edt.call(() -> frame.dressing().scene().garment().positions())).containsExactly(saved);
         assertThat(Edt.call(() -> frame.dressing().scene().bodyFile())).isEqualTo(SCRIPTED.movedBody);

@@ -1,6 +1,6 @@
 package dev.kitsuke.ui.editor;
 
-import dev.kitsuke.pattern.PatternMesher;
+import dev.kitsuke.pattern.Pattern;
 import java.awt.event.FocusAdapter;
 import java.awt.event.FocusEvent;
 import java.awt.event.KeyAdapter;
@@ -10,6 +10,7 @@ import java.text.ParsePosition;
 import java.util.Locale;
 import java.util.function.Consumer;
 import java.util.function.DoubleConsumer;
+import java.util.function.Supplier;
 import javax.swing.JFormattedTextField;
 import javax.swing.JSpinner;
 import javax.swing.SpinnerNumberModel;
@@ -24,22 +25,43 @@ final class EdgeLengthField {
     static final double MIN_CM = 0.2;
     /** Longest edge length the field takes, cm. */
     static final double MAX_CM = 10.0;
+    /** Client property set while {@link #show} sets the value. */
+    private static final String SHOWING = "kitsuke.edgeLength.showing";
 
     private EdgeLengthField() {
     }
 
     /**
-     * @param changed told the new edge length, metres
+     * The field of the editor's edge length: it sets the overlay's, and shows the overlay's whenever that
+     * is set elsewhere (a project opened), so the field always says what a wrap will use.
+     *
+     * @param overlay the editor's mesh overlay, which holds the edge length
+     * @param pattern the editor's pattern, meshed again at a new edge length when the wireframe is shown
      * @param refuse  told why a typed value was not taken, one line
      * @return the spinner
      */
-    static JSpinner create(DoubleConsumer changed, Consumer<String> refuse) {
-        JSpinner edge = new JSpinner(new SpinnerNumberModel(PatternMesher.DEFAULT_EDGE_LENGTH * 100, MIN_CM, MAX_CM, 0.1));
+    static JSpinner create(MeshOverlay overlay, Supplier<Pattern> pattern, Consumer<String> refuse) {
+        JSpinner edge = create(overlay.edgeLength(), m -> overlay.setEdgeLength(m, pattern.get()), refuse);
+        overlay.onEdgeLength(m -> show(edge, m));
+        return edge;
+    }
+
+    /**
+     * @param metres  the edge length shown first
+     * @param changed told the new edge length, metres, when the user changes it
+     * @param refuse  told why a typed value was not taken, one line
+     * @return the spinner
+     */
+    static JSpinner create(double metres, DoubleConsumer changed, Consumer<String> refuse) {
+        JSpinner edge = new JSpinner(new SpinnerNumberModel(metres * 100, MIN_CM, MAX_CM, 0.1));
         edge.setEditor(new JSpinner.NumberEditor(edge, "0.0"));
         edge.setToolTipText(String.format(Locale.ROOT, "<html><b>Mesh edge length</b><br>Target triangle edge length of the cloth mesh, "
                 + "%.1f to %.0f cm (default 1 cm).</html>", MIN_CM, MAX_CM));
         edge.setMaximumSize(edge.getPreferredSize());
-        edge.addChangeListener(e -> changed.accept(((Number) edge.getValue()).doubleValue() / 100));
+        edge.addChangeListener(e -> {
+            // a value shown by show() is the editor's already: passed back through centimetres it could differ in its last bit
+            if (edge.getClientProperty(SHOWING) == null) changed.accept(((Number) edge.getValue()).doubleValue() / 100);
+        });
         JFormattedTextField text = ((JSpinner.DefaultEditor) edge.getEditor()).getTextField();
         // key and focus listeners run before the field's own Enter and focus-lost handling: the text is still as typed
         Runnable check = () -> {
@@ -62,6 +84,21 @@ final class EdgeLengthField {
             }
         });
         return edge;
+    }
+
+    /**
+     * Shows an edge length set elsewhere, without telling it back as a change.
+     *
+     * @param edge   the field
+     * @param metres the edge length
+     */
+    private static void show(JSpinner edge, double metres) {
+        edge.putClientProperty(SHOWING, Boolean.TRUE);
+        try {
+            edge.setValue(metres * 100);
+        } finally {
+            edge.putClientProperty(SHOWING, null);
+        }
     }
 
     /**

@@ -63,7 +63,7 @@ final class EditorControls {
         wire.setFocusable(false);
         bar.add(snap);
         bar.add(wire);
-        JSpinner edge = EdgeLengthField.create(m -> ed.meshOverlay().setEdgeLength(m, ed.document().pattern()), ed::refuse);
+        JSpinner edge = EdgeLengthField.create(ed.meshOverlay(), () -> ed.document().pattern(), ed::refuse);
         JLabel edgeLabel = new JLabel(" edge ");
         edgeLabel.setToolTipText(edge.getToolTipText());
         bar.add(edgeLabel);

@@ -10,6 +10,7 @@ import java.awt.Graphics2D;
 import java.awt.geom.Path2D;
 import java.util.concurrent.ExecutionException;
 import java.util.function.Consumer;
+import java.util.function.DoubleConsumer;
 import javax.swing.SwingWorker;
 
 /**
@@ -26,6 +27,7 @@ public final class MeshOverlay implements CanvasLayer {
     private Path2D.Double path;
     private final Consumer<String> status;
     private final Runnable repaint;
+    private DoubleConsumer edgeLengthChanged = s -> { };
 
     /**
      * @param status  receives a line for the status bar after each meshing (counts, or why it failed)
@@ -75,6 +77,13 @@ public final class MeshOverlay implements CanvasLayer {
         edgeLength = s;
         meshed = null;
         if (enabled) update(pattern);
+        // the field shows what the wrap will use, however it was set (a project opened, a test)
+        edgeLengthChanged.accept(s);
+    }
+
+    /** @param listener told each new edge length, metres (the one listener: the editor's field) */
+    public void onEdgeLength(DoubleConsumer listener) {
+        edgeLengthChanged = listener;
     }
 
     /**

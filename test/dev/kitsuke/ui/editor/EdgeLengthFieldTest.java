@@ -4,6 +4,9 @@ import static org.assertj.core.api.Assertions.assertThat;
 
 import java.text.DecimalFormat;
 import java.text.DecimalFormatSymbols;
+import dev.kitsuke.pattern.DefaultScene;
+import dev.kitsuke.pattern.Pattern;
+import dev.kitsuke.pattern.PatternMesher;
 import dev.kitsuke.ui.Edt;
 import java.awt.event.KeyEvent;
 import java.awt.event.KeyListener;
@@ -31,10 +34,33 @@ class EdgeLengthFieldTest {
     }
 
     @Test
+    void theFieldSetsTheEditorsEdgeLengthAndShowsOneSetElsewhere() throws Exception {
+        Pattern p = DefaultScene.create().pattern();
+        double[] after = Edt.call(() -> {
+            MeshOverlay overlay = new MeshOverlay(s -> { }, () -> { });
+            JSpinner edge = EdgeLengthField.create(overlay, () -> p, s -> { });
+            double[] seen = new double[4];
+            seen[0] = ((Number) edge.getValue()).doubleValue();
+            // set elsewhere (a project opened): the field follows, and its centimetres do not come back changed
+            overlay.setEdgeLength(0.007, p);
+            seen[1] = ((Number) edge.getValue()).doubleValue();
+            seen[2] = overlay.edgeLength();
+            // the user's change reaches the editor
+            edge.setValue(2.5);
+            seen[3] = overlay.edgeLength();
+            return seen;
+        });
+        assertThat(after[0]).isEqualTo(PatternMesher.DEFAULT_EDGE_LENGTH * 100);
+        assertThat(after[1]).isCloseTo(0.7, org.assertj.core.data.Offset.offset(1e-12));
+        assertThat(after[2]).isEqualTo(0.007);
+        assertThat(after[3]).isEqualTo(0.025);
+    }
+
+    @Test
     void afterARefusalOnEnterTheFieldShowsTheValueKept() throws Exception {
         List<String> refused = new ArrayList<>();
         JFormattedTextField text = Edt.call(() -> {
-            JSpinner edge = EdgeLengthField.create(m -> { }, refused::add);
+            JSpinner edge = EdgeLengthField.create(0.01, m -> { }, refused::add);
             JFormattedTextField t = ((JSpinner.DefaultEditor) edge.getEditor()).getTextField();
             t.setText("0.1");
             KeyEvent enter = new KeyEvent(t, KeyEvent.KEY_PRESSED, 0, 0, KeyEvent.VK_ENTER, '\n');

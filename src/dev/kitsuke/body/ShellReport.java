@@ -87,14 +87,32 @@ final class ShellReport {
             }
             largestHole[c] = Math.max(largestHole[c], len);
         }
-        // the other shells, each by a few of its vertices: inside the outer one, partly (eyes in their sockets),
+        // the other shells, each by a few of its vertices (SAMPLES): inside the outer one, partly (eyes in their sockets),
         // against it (a mouth cavity in the mouth's pocket) or apart from it (another object in the file)
         int open = 0;
         int[] where = new int[4];
+        Body skin = nc > 1 ? shell(mesh, comp, outer) : null;
+        int[] shellTris = new int[nc];
+        for (int c : comp) shellTris[c]++;
+        int[] seen = new int[nc];
+        int[] samples = new int[nc];
+        int[] in = new int[nc];
+        double[] nearest = new double[nc];
+        java.util.Arrays.fill(nearest, Double.POSITIVE_INFINITY);
+        SurfacePoint sp = new SurfacePoint();
+        for (int f = 0; f < nf; f++) {
+            int c = comp[f];
+            if (c == outer || seen[c]++ % Math.max(1, shellTris[c] / SAMPLES) != 0) continue;
+            int v = 3 * mesh.tri[3 * f];
+            float x = mesh.pos[v], y = mesh.pos[v + 1], z = mesh.pos[v + 2];
+            samples[c]++;
+            if (skin.windingNumber(x, y, z) > 0.5) in[c]++;
+            else nearest[c] = Math.min(nearest[c], skin.nearest(x, y, z, sp).distance);
+        }
         for (int c = 0; c < nc; c++) {
             if (c == outer) continue;
             if (holes[c] > 0) open++;
-            where[place(mesh, comp, outer, c)]++;
+            where[in[c] == samples[c] ? INSIDE : in[c] > 0 ? PARTLY : nearest[c] <= AGAINST_DISTANCE ? AGAINST : APART]++;
         }
         if (nc > 1) warnings.add(otherShells(name, nc - 1, open, where));
         if (holes[outer] > 0) {
@@ -105,25 +123,6 @@ final class ShellReport {
             warnings.add(String.format(Locale.ROOT, "%s: %d edges have more than two triangles", name, topo.nonManifoldEdges));
         }
         return mesh;
-    }
-
-    /** Where shell c lies against the outer one: {@link #INSIDE}, {@link #PARTLY}, {@link #AGAINST} or {@link #APART}. */
-    private static int place(TriMesh mesh, int[] comp, int outer, int c) {
-        int shellTris = 0;
-        for (int f : comp) if (f == c) shellTris++;
-        int stride = Math.max(1, shellTris / SAMPLES), seen = 0, samples = 0, in = 0;
-        double nearest = Double.POSITIVE_INFINITY;
-        for (int f = 0; f < comp.length; f++) {
-            if (comp[f] != c || seen++ % stride != 0) continue;
-            int v = 3 * mesh.tri[3 * f];
-            float x = mesh.pos[v], y = mesh.pos[v + 1], z = mesh.pos[v + 2];
-            samples++;
-            if (winding(mesh, comp, outer, x, y, z) > 0.5) in++;
-            else nearest = Math.min(nearest, distance(mesh, comp, outer, x, y, z));
-        }
-        if (in == samples) return INSIDE;
-        if (in > 0) return PARTLY;
-        return nearest <= AGAINST_DISTANCE ? AGAINST : APART;
     }
 
     /**
@@ -145,19 +144,6 @@ final class ShellReport {
                 + "so cloth keeps out of them too%s", name, n == 1 ? "is" : "are", n, kind, n == 1 ? "" : "s", list, like, after);
     }
 
-    /** Brute-force distance from a point to one shell (a handful of calls per load). */
-    private static double distance(TriMesh mesh, int[] comp, int shell, float x, float y, float z) {
-        float[] tp = new float[9];
-        SurfacePoint s = new SurfacePoint();
-        double best = Double.POSITIVE_INFINITY;
-        for (int f = 0; f < comp.length; f++) {
-            if (comp[f] != shell) continue;
-            for (int k = 0; k < 3; k++) System.arraycopy(mesh.pos, 3 * mesh.tri[3 * f + k], tp, 3 * k, 3);
-            best = Math.min(best, Triangles.closest(tp, 0, x, y, z, s));
-        }
-        return Math.sqrt(best);
-    }
-
     private static double sq(double x) {
         return x * x;
     }
@@ -166,15 +152,15 @@ final class ShellReport {
         return sq(box[6 * c + 3] - box[6 * c]) + sq(box[6 * c + 4] - box[6 * c + 1]) + sq(box[6 * c + 5] - box[6 * c + 2]);
     }
 
-    /** Brute-force winding number of one shell at a point (a handful of calls per load). */
-    private static double winding(TriMesh mesh, int[] comp, int shell, float x, float y, float z) {
-        float[] tp = new float[9];
-        double w = 0;
+    /** The outer shell alone as a body, for its inside test and nearest points (hierarchical, so many shells load quickly). */
+    private static Body shell(TriMesh mesh, int[] comp, int outer) {
+        int count = 0;
+        for (int c : comp) if (c == outer) count++;
+        int[] tri = new int[3 * count];
+        int k = 0;
         for (int f = 0; f < comp.length; f++) {
-            if (comp[f] != shell) continue;
-            for (int k = 0; k < 3; k++) System.arraycopy(mesh.pos, 3 * mesh.tri[3 * f + k], tp, 3 * k, 3);
-            w += Triangles.solidAngle(tp, 0, x, y, z);
+            if (comp[f] == outer) System.arraycopy(mesh.tri, 3 * f, tri, 3 * k++, 3);
         }
-        return w / (4 * Math.PI);
+        return new Body(new TriMesh(mesh.pos, tri));
     }
 }

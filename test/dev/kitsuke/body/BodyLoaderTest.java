@@ -58,6 +58,29 @@ class BodyLoaderTest {
                 + " 1 just outside it and 1 apart from it (over 2 cm away); they are kept as body, so cloth keeps out of them too: remove"));
     }
 
+    /** Many small shells (a body exported with its buttons, teeth or hair clumps): each is placed against the outer one. */
+    @Test
+    void manyShellsAreEachPlaced(@TempDir Path dir) throws IOException {
+        String obj = Files.readString(DEFAULT);
+        long n = obj.lines().filter(l -> l.startsWith("v ")).count();
+        StringBuilder more = new StringBuilder("\n");
+        // 200 centimetre tetrahedra inside the trunk, 30 a metre beside the body
+        for (int k = 0; k < 230; k++) {
+            float x = k < 200 ? -0.05f + 0.01f * (k % 10) : 1.0f + 0.02f * (k - 200), y = k < 200 ? 1.0f + 0.01f * (k / 10) : 1, z = 0;
+            more.append(String.format(java.util.Locale.ROOT, "v %f %f %f%nv %f %f %f%nv %f %f %f%nv %f %f %f%n",
+                    x, y, z, x + 0.005f, y, z, x, y + 0.005f, z, x, y, z + 0.005f));
+            long b = n + 4L * k;
+            more.append(String.format("f %d %d %d%nf %d %d %d%nf %d %d %d%nf %d %d %d%n", b + 1, b + 3, b + 2, b + 1, b + 2, b + 4,
+                    b + 1, b + 4, b + 3, b + 2, b + 3, b + 4));
+        }
+        Path f = Files.writeString(dir.resolve("with-buttons.obj"), obj + more);
+        List<String> warnings = new ArrayList<>();
+        Body body = BodyLoader.load(f, LengthUnit.M, warnings);
+        assertThat(body.shellCount()).isEqualTo(234);
+        assertThat(warnings).anyMatch(w -> w.startsWith(f + ": besides the body's outer surface there are 233 closed shells, 200 inside it,"
+                + " 2 partly inside it, 1 just outside it and 30 apart from it (over 2 cm away)"));
+    }
+
     @ParameterizedTest
     @CsvSource({"100, CM, cm", "1000, MM, mm", "10, DM, dm"})
     void scaledCopiesAreDetectedAndBroughtBackToMetres(float scale, LengthUnit unit, String symbol, @TempDir Path dir) throws IOException {

@@ -3,8 +3,6 @@ package dev.kitsuke.ui;
 import dev.kitsuke.pattern.DefaultScene;
 import dev.kitsuke.project.BodyRef;
 import dev.kitsuke.project.Project;
-import dev.kitsuke.project.ProjectBodyLoader;
-import dev.kitsuke.project.ProjectReader;
 import dev.kitsuke.project.ProjectWriter;
 import dev.kitsuke.project.RecoveryFiles;
 import dev.kitsuke.project.Settings;
@@ -17,7 +15,6 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Map;
-import java.util.concurrent.ExecutionException;
 import java.util.prefs.Preferences;
 import javax.swing.AbstractAction;
 import javax.swing.Action;
@@ -30,7 +27,7 @@ import javax.swing.undo.UndoableEdit;
  * The File menu's project commands: New, Open, Open Recent, Save, Save As; the dirty flag in the
  * title ("Kitsuke — shirt.kitsuke •"), "Save changes?" before New, Open and closing, and autosave to a
  * recovery file, offered back at the next start. The window is clean while the edit history's last
- * edit is the one it was saved after.
+ * edit is the one it was saved after. Projects are read in the background by {@link ProjectLoader}.
  */
 public final class ProjectActions {
     /** The mark the title gets while there are unsaved changes. */
@@ -48,6 +45,7 @@ public final class ProjectActions {
     /** The recovery file this window took over from a recovered unsaved project, or null. */
     private Path adoptedRecovery;
     private final RecentProjects recent;
+    private final ProjectLoader loader;
     final Action newProject = action("New", "Start over on the default character and T-shirt",
             KeyStroke.getKeyStroke(KeyEvent.VK_N, InputEvent.CTRL_DOWN_MASK), this::newProject);
     final Action open = action("Open\u2026", "Open a project (.kitsuke)",
@@ -84,6 +82,7 @@ public final class ProjectActions {
                 return state.gather(frame, target);
             }
         }, this::recoveryFile, frame.status()::error);
+        loader = new ProjectLoader(frame.status(), () -> dialogs, this::shown);
         frame.history().addChangeListener(e -> updateTitle());
         recent = new RecentProjects(prefs, f -> {
             if (confirmDiscard()) open(f);
@@ -251,7 +250,7 @@ public final class ProjectActions {
         Settings fresh = Settings.of(Settings.defaults().edgeLength(), Settings.defaults().growth(),
                 Map.of("refine", false, "strainMap", false, "areaStrainMap", false));
         Project p = new Project(BodyRef.defaultBody(), scene.pattern(), StrokeSet.ofBody(scene.bodyStrokes()), null, null, null, fresh);
-        show(p, null, null, null, false);
+        loader.show(p, null, null, null, false);
     }
 
     private void chooseImport() {
@@ -294,70 +293,7 @@ public final class ProjectActions {
     public SwingWorker<?, ?> open(Path f) {
         frame.status().show("Opening " + f.getFileName() + "\u2026");
         Path abs = f.toAbsolutePath().normalize();
-        return load(abs, abs, null, false);
-    }
-
-    /**
-     * Reads a project and shows it, with {@code file} as its project file.
-     *
-     * @param readFrom the file to read (a project, or a recovery file)
-     * @param asFile   the project file it becomes, or null for an unsaved project
-     * @param bodyFile where its body is instead of where it says, or null
-     * @param dirty    whether it starts with unsaved changes
-     */
-    private SwingWorker<?, ?> load(Path readFrom, Path asFile, Path bodyFile, boolean dirty) {
-        SwingWorker<ProjectState.Loaded, Void> w = new SwingWorker<>() {
-            @Override
-            protected ProjectState.Loaded doInBackground() {
-                return ProjectState.load(ProjectReader.read(readFrom), readFrom, bodyFile);
-            }
-
-            @Override
-            protected void done() {
-                try {
-                    ProjectState.Loaded l = get();
-                    shown(l, asFile, readFrom, dirty || bodyFile != null);
-                } catch (ExecutionException e) {
-                    failed(readFrom, asFile, dirty, e.getCause());
-                } catch (InterruptedException e) {
-                    Thread.currentThread().interrupt();
-                }
-            }
-        };
-        w.execute();
-        return w;
-    }
-
-    private void failed(Path readFrom, Path asFile, boolean dirty, Throwable cause) {
-        if (cause instanceof ProjectBodyLoader.MissingBodyException m) {
-            frame.status().error(m.getMessage());
-            Path found = dialogs.locateBody(m.expected());
-            if (found != null) load(readFrom, asFile, found, dirty);
-            return;
-        }
-        String line = FailureLines.reading(readFrom.toString(), cause);
-        frame.status().error(line);
-        dialogs.error("Cannot open project", line);
-    }
-
-    private void show(Project p, Path asFile, Path readFrom, Path bodyFile, boolean dirty) {
-        new SwingWorker<ProjectState.Loaded, Void>() {
-            @Override
-            protected ProjectState.Loaded doInBackground() {
-                return ProjectState.load(p, readFrom == null ? Path.of("untitled.kitsuke") : readFrom, bodyFile);
-            }
-
-            @Override
-            protected void done() {
-                try {
-                    shown(get(), asFile, readFrom, dirty);
-                } catch (ExecutionException e) {
-                    failed(readFrom, asFile, dirty, e.getCause());
-                } catch (InterruptedException e) {
-                    Thread.currentThread().interrupt();
-                }
-            }
-        }.execute();
+        return loader.load(abs, abs, null, false);
     }
 
     /** A project loaded: show it, forget the old history, and take its file as this window's. */
@@ -399,7 +335,7 @@ public final class ProjectActions {
             RecoveryFiles.delete(r);
             return;
         }
-        load(r, project, null, true);
+        loader.load(r, project, null, true);
     }
 
     private static Action action(String name, String tip, KeyStroke key, Runnable run) {

@@ -10,8 +10,8 @@ import java.util.Locale;
 /**
  * Says when pieces that had no stroke, reached only through seams, dressed far more stretched than the
  * stroked ones: the sign of a garment that went on twisted because too few of its pieces were stroked.
- * The GarmentCode shirt with strokes on its two front torso panels only: unstroked panels and sleeves
- * at 110-740 % edge strain against 20-60 % on the stroked panels. A garment merely not relaxed enough is
+ * The GarmentCode shirt with strokes on its two front torso panels only (2 cm, 100 or 300 iterations):
+ * the worst unstroked panels and sleeves at 110-740 % edge strain against 20-45 % on the stroked panels. A garment merely not relaxed enough is
  * strained on its stroked pieces as much (the same shirt with its four torso panels stroked, after 100
  * iterations: 30-80 % everywhere), so the comparison is with the stroked pieces, not with a bar alone.
  * Flipped triangles are no signal of their own: a well-dressed garment has a few on stroked pieces too.

@@ -109,6 +109,7 @@ public final class WrapCommand implements Callable<Integer> {
             // warnings only once the wrap has worked: a refusal is one line
             for (String w : inputs.warnings()) err.println("warning: " + w);
             if (twisted != null) err.println("warning: " + twisted);
+            for (String w : dressed.warnings()) err.println("warning: " + inputs.scenario().file() + ": " + w);
             spec.commandLine().getOut().println(String.format(Locale.ROOT,
                     "%s: %d triangles in %d ms%s; %d penetrating, %d crossing, %d flipped; strain max %.2f %%, mean %.2f %%%s",
                     out, m.clothTriangles(), m.wrapMillis(), stepsDone(dressed.steps().size()), m.penetratingVertices(), m.crossingEdges(),

@@ -14,17 +14,20 @@ import java.util.List;
  *                    relaxation, or the one the last {@link Step.Wrap} made
  * @param pattern     the pattern the garment was made from (its strokes those of the last wrap)
  * @param steps       what each step did, in order
+ * @param warnings    lines worth telling the user, each naming its step ({@code steps[2].wrap: 2 pieces without a stroke …})
  */
 public record Dressed(ClothQuality wrapQuality, long wrapMillis, WrapResult garment, Pattern pattern,
-                      List<StepResult> steps) {
+                      List<StepResult> steps, List<String> warnings) {
     /**
      * @param wrapQuality the wrap's figures
      * @param wrapMillis  its time
      * @param garment     the garment after the steps
      * @param pattern     its pattern
      * @param steps       the step results (copied)
+     * @param warnings    the warning lines (copied)
      */
     public Dressed {
         steps = List.copyOf(steps);
+        warnings = List.copyOf(warnings);
     }
 }

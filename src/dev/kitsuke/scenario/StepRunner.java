@@ -15,6 +15,7 @@ import dev.kitsuke.drag.PinMode;
 import dev.kitsuke.drag.Pins;
 import dev.kitsuke.io.BadInputException;
 import dev.kitsuke.pattern.Pattern;
+import dev.kitsuke.wrap.UnstrokedPieceCheck;
 import dev.kitsuke.wrap.WrapRequest;
 import dev.kitsuke.wrap.WrapResult;
 import java.util.ArrayList;
@@ -135,6 +136,7 @@ public final class StepRunner {
         Dragger dragger = new Dragger(model, relaxer);
         Relaxer resting = null;
         List<StepResult> out = new ArrayList<>();
+        List<String> warnings = new ArrayList<>();
         float[] before = new float[state.pos.length];
         boolean[] wasPinned = new boolean[state.vertexCount()];
         for (int i = 0; i < steps.size(); i++) {
@@ -167,6 +169,8 @@ public final class StepRunner {
             } else if (step instanceof Step.Wrap w) {
                 WrapRequest again = StepRewrapper.request(w, request, pattern, garment, at + ".wrap");
                 WrapResult next = StepRewrapper.wrap(again, threads, at + ".wrap");
+                String twisted = UnstrokedPieceCheck.hint(again.pattern(), next);
+                if (twisted != null) warnings.add(at + ".wrap: " + twisted);
                 // a new garment: no pins (as in the window), and solvers of its own
                 out.add(measure(i, step, garment.mesh().vertexCount(), next.model(), next.state(), before, wasPinned, body, bones));
                 garment = next;
@@ -180,7 +184,7 @@ public final class StepRunner {
             }
             out.add(measure(i, step, state.vertexCount(), model, state, before, wasPinned, body, bones));
         }
-        return new Dressed(result.quality(), result.millis(), garment, pattern, out);
+        return new Dressed(result.quality(), result.millis(), garment, pattern, out, warnings);
     }
 
     /** src into dest, or into a new array when dest is not src's size (after a wrap step). */

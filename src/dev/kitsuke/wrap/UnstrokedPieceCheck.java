@@ -8,19 +8,18 @@ import java.util.List;
 import java.util.Locale;
 
 /**
- * Says when pieces that had no stroke, reached only through seams, dressed far more stretched than the
- * stroked ones: the sign of a garment that went on twisted because too few of its pieces were stroked.
- * The GarmentCode shirt with strokes on its two front torso panels only (2 cm, 100 or 300 iterations):
- * the worst unstroked panels and sleeves at 110-740 % edge strain against 20-45 % on the stroked panels. A garment merely not relaxed enough is
- * strained on its stroked pieces as much (the same shirt with its four torso panels stroked, after 100
- * iterations: 30-80 % everywhere), so the comparison is with the stroked pieces, not with a bar alone.
- * Flipped triangles are no signal of their own: a well-dressed garment has a few on stroked pieces too.
+ * Says when a garment with pieces that had no stroke, reached only through seams, dressed badly
+ * stretched, and names those pieces: the sign of a garment that went on twisted because too few of its
+ * pieces were stroked. Measured (2 cm cloth): the GarmentCode shirt with strokes on two of its four torso
+ * panels, 250-740 % edge strain; the default T-shirt wrapped again with strokes down its centre front and
+ * back only, 280-700 %; the shirt with its four torso panels stroked but not its sleeves, 81 % after 100
+ * iterations. With every piece stroked the same wraps stay at 8-13 %, and the torso-only shirt is at
+ * 8-9 % after 200-300 iterations (no hint then). Flipped triangles are no
+ * signal of their own: a well-dressed garment has a few on stroked pieces too.
  */
 public final class UnstrokedPieceCheck {
-    /** Edge strain past which an unstroked piece may be called badly stretched: 2.5 times the quality bar's 10 %. */
+    /** Edge strain past which the garment is called badly stretched: 2.5 times the quality bar's 10 %. */
     public static final double TWISTED_STRAIN = 0.25;
-    /** How many times the stroked pieces' strain an unstroked piece's must reach to be named. */
-    public static final double TIMES_STROKED = 2;
     /** Pieces named in the hint before "and n more". */
     private static final int NAMED = 4;
 
@@ -30,9 +29,9 @@ public final class UnstrokedPieceCheck {
     /**
      * @param pattern the pattern the garment was wrapped from, with the strokes of that wrap
      * @param garment the dressed garment
-     * @return one line naming the unstroked pieces whose edges are strained past {@link #TWISTED_STRAIN} and
-     *         past {@link #TIMES_STROKED} times any stroked piece's (worst first), and what to do; null when
-     *         there is none
+     * @return one line, when some edge is strained past {@link #TWISTED_STRAIN} and some piece had no
+     *         stroke, naming those pieces (the most strained first, with their strain) and what to do;
+     *         null otherwise
      */
     public static String hint(Pattern pattern, WrapResult garment) {
         int np = pattern.pieces().size();
@@ -41,29 +40,25 @@ public final class UnstrokedPieceCheck {
             if (s.piece() >= 0 && s.piece() < np) stroked[s.piece()] = true;
         }
         double[] worst = worstStrain(garment, np, new double[np]);
-        double onStroked = 0;
+        double max = 0;
+        List<Integer> bare = new ArrayList<>();
         for (int p = 0; p < np; p++) {
-            if (stroked[p]) onStroked = Math.max(onStroked, worst[p]);
+            max = Math.max(max, worst[p]);
+            if (!stroked[p]) bare.add(p);
         }
-        double limit = Math.max(TWISTED_STRAIN, TIMES_STROKED * onStroked);
-        List<Integer> bad = new ArrayList<>();
-        for (int p = 0; p < np; p++) {
-            if (!stroked[p] && worst[p] > limit) bad.add(p);
-        }
-        if (bad.isEmpty()) return null;
-        // worst first, then by index: deterministic
-        bad.sort((a, b) -> worst[a] != worst[b] ? Double.compare(worst[b], worst[a]) : Integer.compare(a, b));
+        if (bare.isEmpty() || !(max > TWISTED_STRAIN)) return null;
+        // the most strained first, then by index: deterministic
+        bare.sort((a, b) -> worst[a] != worst[b] ? Double.compare(worst[b], worst[a]) : Integer.compare(a, b));
         List<String> named = new ArrayList<>();
-        for (int i = 0; i < Math.min(NAMED, bad.size()); i++) {
-            int p = bad.get(i);
-            named.add(String.format(Locale.ROOT, "%.0f %% on '%s'", 100 * worst[p], pattern.pieces().get(p).name()));
+        for (int i = 0; i < Math.min(NAMED, bare.size()); i++) {
+            int p = bare.get(i);
+            named.add(String.format(Locale.ROOT, "'%s' (%.0f %%)", pattern.pieces().get(p).name(), 100 * worst[p]));
         }
-        String more = bad.size() > NAMED ? " and " + (bad.size() - NAMED) + " more" : "";
-        boolean one = bad.size() == 1;
-        return String.format(Locale.ROOT, "%s without a stroke dressed far more stretched than the stroked ones (strain max %s%s; "
-                + "%.0f %% at most on the stroked pieces): reached only through seams, %s may have gone on twisted; draw a stroke on %s "
-                + "and its partner on the body", one ? "a piece" : bad.size() + " pieces", String.join(", ", named), more, 100 * onStroked,
-                one ? "it" : "they", one ? "it" : "each");
+        String more = bare.size() > NAMED ? " and " + (bare.size() - NAMED) + " more" : "";
+        boolean one = bare.size() == 1;
+        return String.format(Locale.ROOT, "strain up to %.0f %% with %s reached only through seams, without a stroke: %s%s; "
+                + "a garment so stretched may have gone on twisted: draw a stroke on %s and its partner on the body", 100 * max,
+                one ? "a piece" : bare.size() + " pieces", String.join(", ", named), more, one ? "it" : "each");
     }
 
     /**

@@ -148,6 +148,20 @@ class StepRunnerTest {
         assertThat(d.steps().get(1).quality().vertices()).isEqualTo(d.garment().model().vertexCount);
         // the wrap's own figures are kept for metrics.json's wrapQuality
         assertThat(d.wrapQuality()).isSameAs(dressed.quality());
+        assertThat(d.warnings()).isEmpty();
+    }
+
+    @Test
+    void aWrapStepThatLeavesTheSleevesToTheSeamsAndDressesTwistedSaysSo() {
+        WrapResult r = new WrapResult(dressed.mesh(), dressed.model(), dressed.state().copy(), dressed.quality(), 0);
+        List<Step.ClothStroke> pairs = new ArrayList<>();
+        // only the centre front and back: the sleeves reached through seams, and the garment goes on twisted
+        for (float[] line : DefaultScene.create().bodyStrokes().subList(0, 2)) pairs.add(new Step.ClothStroke(clothOver(line), lowered(line, 0.06f)));
+        Dressed d = StepRunner.run(List.of(new Step.Wrap(pairs, OptionalInt.empty())), req, r, null);
+        assertThat(d.steps().get(0).quality().edgeStrainMax()).isGreaterThan(0.25);
+        assertThat(d.warnings()).hasSize(1);
+        assertThat(d.warnings().get(0)).startsWith("steps[0].wrap: strain up to ")
+                .contains(" % with 2 pieces reached only through seams, without a stroke: ").contains("'left sleeve'").contains("'right sleeve'");
     }
 
     @Test

@@ -5,6 +5,10 @@ import static org.assertj.core.api.Assertions.assertThat;
 import com.fasterxml.jackson.databind.ObjectMapper;
 import com.fasterxml.jackson.databind.node.ArrayNode;
 import com.fasterxml.jackson.databind.node.ObjectNode;
+import dev.kitsuke.body.Body;
+import dev.kitsuke.body.BodyLoader;
+import dev.kitsuke.body.BoneSet;
+import dev.kitsuke.pattern.DefaultScene;
 import dev.kitsuke.pattern.Pattern;
 import dev.kitsuke.pattern.Stroke2D;
 import dev.kitsuke.scenario.ScenarioInputs;
@@ -13,15 +17,18 @@ import dev.kitsuke.scenario.ScenarioRunner;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.ArrayList;
 import java.util.Arrays;
+import java.util.List;
+import java.util.Locale;
 import org.junit.jupiter.api.Assumptions;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
 /**
  * The GarmentCode shirt of {@code ../shared} on the default body, with strokes on its two front torso
- * panels only, dresses twisted; the hint names the unstroked pieces that are badly stretched. With every
- * panel stroked there is none.
+ * panels only, dresses twisted, and the hint names the pieces without a stroke; a garment that went on
+ * well, or one with every piece stroked, gets none.
  */
 class UnstrokedPieceCheckTest {
     private static final Path SHARED = Path.of(System.getProperty("user.dir")).resolve("../shared").normalize();
@@ -46,45 +53,51 @@ class UnstrokedPieceCheckTest {
     }
 
     @Test
-    void unstrokedPiecesReachedOnlyThroughSeamsThatDressBadlyStretchedAreNamed() throws IOException {
+    void aBadlyStretchedShirtWithUnstrokedPiecesNamesThemMostStrainedFirst() throws IOException {
         Pattern[] p = new Pattern[1];
-        // left_ftorso and right_ftorso
+        // left_ftorso and right_ftorso: six pieces reached only through seams
         WrapResult r = wrap(new int[] {0, 1}, p);
         int np = p[0].pieces().size();
         double[] worst = UnstrokedPieceCheck.worstStrain(r, np, new double[np]);
+        assertThat(Arrays.stream(worst).max().orElse(-1)).isEqualTo(r.quality().edgeStrainMax()).isGreaterThan(UnstrokedPieceCheck.TWISTED_STRAIN);
         String hint = UnstrokedPieceCheck.hint(p[0], r);
-        assertThat(hint).isNotNull().contains("without a stroke dressed far more stretched than the stroked ones")
-                .endsWith("reached only through seams, they may have gone on twisted; draw a stroke on each and its partner on the body");
-        double onStroked = 0;
-        for (Stroke2D st : p[0].strokes()) onStroked = Math.max(onStroked, worst[st.piece()]);
-        int named = 0;
+        assertThat(hint).startsWith(String.format(Locale.ROOT, "strain up to %.0f %% with 6 pieces reached only through seams, without a stroke: ",
+                100 * r.quality().edgeStrainMax())).contains(" and 2 more; ").endsWith("draw a stroke on each and its partner on the body");
+        assertThat(hint).doesNotContain("'left_ftorso'").doesNotContain("'right_ftorso'");
+        // the four named are the most strained of the six
+        double named = Double.POSITIVE_INFINITY, left = 0;
         for (int k = 0; k < np; k++) {
-            int piece = k;
-            boolean stroked = p[0].strokes().stream().mapToInt(Stroke2D::piece).anyMatch(s -> s == piece);
             String name = "'" + p[0].pieces().get(k).name() + "'";
-            // named when it has no stroke and is strained past the threshold and twice the stroked pieces (at most 4 by name)
-            if (!stroked && worst[k] > UnstrokedPieceCheck.TWISTED_STRAIN && worst[k] > UnstrokedPieceCheck.TIMES_STROKED * onStroked) named++;
-            else assertThat(hint).doesNotContain(name);
+            if (name.contains("_ftorso")) continue;
+            if (hint.contains(name)) named = Math.min(named, worst[k]);
+            else left = Math.max(left, worst[k]);
         }
-        assertThat(named).isGreaterThanOrEqualTo(2);
-        assertThat(hint).startsWith(named + " pieces without a stroke");
-        assertThat(Arrays.stream(worst).max().orElse(-1)).isEqualTo(r.quality().edgeStrainMax());
+        assertThat(named).isGreaterThanOrEqualTo(left);
     }
 
     @Test
-    void aShirtWithEveryTorsoPanelStrokedGetsNoHintThoughItsSleevesAreStrained() throws IOException {
-        Pattern[] p = new Pattern[1];
-        WrapResult r = wrap(new int[] {0, 1, 2, 3}, p);
-        assertThat(UnstrokedPieceCheck.hint(p[0], r)).isNull();
-        int np = p[0].pieces().size();
-        // not relaxed enough after 100 iterations: unstroked sleeves past the threshold, but the stroked panels as strained
-        double[] worst = UnstrokedPieceCheck.worstStrain(r, np, new double[np]);
-        double unstroked = 0;
-        for (int k = 0; k < np; k++) {
-            int piece = k;
-            if (p[0].strokes().stream().noneMatch(s -> s.piece() == piece)) unstroked = Math.max(unstroked, worst[k]);
-        }
-        assertThat(unstroked).isGreaterThan(UnstrokedPieceCheck.TWISTED_STRAIN);
-        assertThat(Arrays.stream(worst).max().orElse(-1)).isEqualTo(r.quality().edgeStrainMax());
+    void aWellDressedGarmentWithUnstrokedPiecesOrOneWithEveryPieceStrokedGetsNoHint() {
+        Body body = BodyLoader.loadDefault(new ArrayList<>());
+        DefaultScene scene = DefaultScene.create();
+        // the default T-shirt by its centre front and back alone: its sleeves, reached through seams, go on well
+        Pattern two = scene.pattern().withStrokes(scene.pattern().strokes().subList(0, 2));
+        WrapResult r = Wrapper.wrap(WrapRequest.of(body, BoneSet.none(), two, scene.bodyStrokes().subList(0, 2), 0.02)
+                .withRelaxIterations(20), WrapListener.NONE);
+        assertThat(r.quality().edgeStrainMax()).isLessThan(UnstrokedPieceCheck.TWISTED_STRAIN);
+        assertThat(UnstrokedPieceCheck.hint(two, r)).isNull();
+        // every piece stroked: nothing to name, however stretched
+        assertThat(UnstrokedPieceCheck.hint(two.withStrokes(List.of(two.strokes().get(0), two.strokes().get(1),
+                new Stroke2D(2, new float[] {0, 0, 0, 0.1f}, 3), new Stroke2D(3, new float[] {0, 0, 0, 0.1f}, 4))), stretched(r))).isNull();
+        assertThat(UnstrokedPieceCheck.hint(two, stretched(r))).startsWith("strain up to ")
+                .contains(" % with 2 pieces reached only through seams, without a stroke: ").contains("'left sleeve'").contains("'right sleeve'");
+    }
+
+    /** The garment with its first vertex moved far off: one edge strained past the threshold. */
+    private static WrapResult stretched(WrapResult r) {
+        dev.kitsuke.cloth.ClothState s = r.state().copy();
+        int a = r.model().edges[0], b = r.model().edges[1];
+        // move a away from b along the edge: the edge doubles in length
+        for (int k = 0; k < 3; k++) s.pos[3 * a + k] += s.pos[3 * a + k] - s.pos[3 * b + k];
+        return new WrapResult(r.mesh(), r.model(), s, r.quality(), 0);
     }
 }

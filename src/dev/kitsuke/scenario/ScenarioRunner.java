@@ -21,6 +21,7 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
+import java.util.function.Supplier;
 import java.util.regex.Matcher;
 
 /**
@@ -49,6 +50,20 @@ public final class ScenarioRunner {
     }
 
     /**
+     * Reads a file the scenario names; a fault of the file as a whole (missing, unreadable, not a file)
+     * also names the scenario and its field, as {@code scene.json: body: /x/nope.obj: no such file}. A
+     * fault inside the file (at a line or element) is told as it is: it names the file and the place.
+     */
+    private static <T> T reading(String field, Path file, Supplier<T> read) {
+        try {
+            return read.get();
+        } catch (BadInputException e) {
+            if (!e.where().equals(file.toString())) throw e;
+            throw new BadInputException(field, e.getMessage());
+        }
+    }
+
+    /**
      * Reads and checks a scenario's inputs.
      *
      * @param s the scenario
@@ -64,7 +79,7 @@ public final class ScenarioRunner {
         }
         List<String> warnings = new ArrayList<>();
         LengthUnit unit = LengthUnit.parse(s.bodyUnits(), name + ": bodyUnits");
-        byte[] bytes = FileFaults.readAll(s.body());
+        byte[] bytes = reading(name + ": body", s.body(), () -> FileFaults.readAll(s.body()));
         String bodyName = s.body().toString();
         if (unit == LengthUnit.AUTO) {
             unit = LengthUnit.detect(ObjReader.read(bytes, bodyName).mesh());
@@ -77,7 +92,7 @@ public final class ScenarioRunner {
         String bonesSource;
         Path sidecar = s.bones() != null ? s.bones() : sidecar(s.body());
         if (s.bones() != null || Files.isRegularFile(sidecar)) {
-            bones = BoneSet.load(sidecar);
+            bones = reading(name + ": bones", sidecar, () -> BoneSet.load(sidecar));
             bonesSource = sidecar.getFileName().toString();
         } else {
             try {
@@ -89,7 +104,7 @@ public final class ScenarioRunner {
                 bonesSource = "none";
             }
         }
-        ImportedPattern imported = PatternFiles.readImported(s.pattern(), s.unfoldOnFold());
+        ImportedPattern imported = reading(name + ": pattern", s.pattern(), () -> PatternFiles.readImported(s.pattern(), s.unfoldOnFold()));
         List<Stroke2D> strokes = new ArrayList<>();
         List<float[]> bodyStrokes = new ArrayList<>();
         double[] xy = new double[2];

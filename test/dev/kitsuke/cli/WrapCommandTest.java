@@ -242,6 +242,15 @@ class WrapCommandTest {
         }
     }
 
+    /** A file the scenario names that is not there: the message says which scenario and which of its fields. */
+    @Test
+    void aMissingFileIsNamedWithTheScenarioAndItsField() throws IOException {
+        Path missing = dir.resolve("gone.obj");
+        Path s = scenario(missing.toString(), "auto", "'panel'", "[[200, 100], [200, 500]]", FRONT);
+        assertThat(run("wrap", s.toString(), "--out", dir.resolve("o").toString())).isEqualTo(2);
+        assertThat(err.toString().strip()).isEqualTo(s + ": body: " + missing + ": no such file");
+    }
+
     @Test
     void noOpenGlForPicturesExitsWith3AndWritesNothing() throws IOException {
         Path s = scenario(BODY.toString(), "m", "'panel'", "[[200, 100], [200, 500]]", FRONT);
@@ -321,7 +330,7 @@ class WrapCommandTest {
     void aMissingProjectAndOtherPatternKindsAreRefusedClearly() throws IOException {
         Path s = Files.writeString(dir.resolve("s.json"), "{ \"body\": \"" + BODY + "\", \"pattern\": \"shirt.kitsuke\" }");
         assertThat(run("wrap", s.toString(), "--out", dir.resolve("o").toString())).isEqualTo(2);
-        assertThat(err.toString().strip()).isEqualTo(dir.resolve("shirt.kitsuke") + ": no such file");
+        assertThat(err.toString().strip()).isEqualTo(s + ": pattern: " + dir.resolve("shirt.kitsuke") + ": no such file");
         Path t = Files.writeString(dir.resolve("t.json"), "{ \"body\": \"" + BODY + "\", \"pattern\": \"shirt.dxf\" }");
         err.getBuffer().setLength(0);
         assertThat(run("wrap", t.toString(), "--out", dir.resolve("o").toString())).isEqualTo(2);

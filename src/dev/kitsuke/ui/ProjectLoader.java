@@ -103,13 +103,14 @@ final class ProjectLoader {
     }
 
     private void failed(Path readFrom, Path asFile, boolean dirty, Throwable cause) {
-        if (cause instanceof ProjectBodyLoader.MissingBodyException m) {
+        if (cause instanceof ProjectBodyLoader.MissingBodyException m && readFrom != null) {
             status.error(m.getMessage());
             Path found = dialogs.get().locateBody(m.expected());
             if (found != null) load(readFrom, asFile, found, dirty);
             return;
         }
-        String line = FailureLines.reading(readFrom.toString(), cause);
+        // a project made in place (New) was read from no file: name what it could not load
+        String line = FailureLines.reading(readFrom != null ? readFrom.toString() : "the new project", cause);
         status.error(line);
         dialogs.get().error("Cannot open project", line);
     }

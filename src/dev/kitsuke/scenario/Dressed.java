@@ -14,7 +14,8 @@ import java.util.List;
  *                    relaxation, or the one the last {@link Step.Wrap} made
  * @param pattern     the pattern the garment was made from (its strokes those of the last wrap)
  * @param steps       what each step did, in order
- * @param warnings    lines worth telling the user, each naming its step ({@code steps[2].wrap: 2 pieces without a stroke …})
+ * @param warnings    lines worth telling the user, each naming its step (a wrap step's unstroked-pieces hint:
+ *                    {@code steps[2].wrap: strain up to 287 % with 2 pieces reached only through seams, …})
  */
 public record Dressed(ClothQuality wrapQuality, long wrapMillis, WrapResult garment, Pattern pattern,
                       List<StepResult> steps, List<String> warnings) {

@@ -105,10 +105,12 @@ final class EdgeLengthField {
      * @param typed  what the field holds
      * @param format the field's number format (the user's decimal separator)
      * @param kept   the value it goes back to, cm
-     * @return why the typed text is not taken, or null when it is a length in range
+     * @return why the typed text is not taken, or null when it is a length in range or the value kept
      */
     static String refusal(String typed, NumberFormat format, double kept) {
         String t = typed.trim();
+        // the value kept, as the field shows it: nothing typed to refuse (a project's length past the field's range)
+        if (t.equals(format.format(kept))) return null;
         ParsePosition at = new ParsePosition(0);
         Number n = format.parse(t, at);
         double v = n == null || at.getIndex() != t.length() ? Double.NaN : n.doubleValue();

@@ -28,6 +28,9 @@ class EdgeLengthFieldTest {
         assertThat(EdgeLengthField.refusal("1cm", ROOT, 1.0)).isEqualTo("Edge length must be a number, 0.2 to 10 cm; kept 1.0 cm");
         assertThat(EdgeLengthField.refusal(" 0.2 ", ROOT, 1.0)).isNull();
         assertThat(EdgeLengthField.refusal("10", ROOT, 1.0)).isNull();
+        // a project may hold up to 20 cm: shown and left as it is, it is not refused; changed, it is
+        assertThat(EdgeLengthField.refusal("15.0", ROOT, 0.15 * 100)).isNull();
+        assertThat(EdgeLengthField.refusal("15.5", ROOT, 0.15 * 100)).isEqualTo("Edge length must be 0.2 to 10 cm; kept 15.0 cm");
         // a comma where the user's numbers have one
         DecimalFormat german = new DecimalFormat("0.0", DecimalFormatSymbols.getInstance(Locale.GERMANY));
         assertThat(EdgeLengthField.refusal("0,5", german, 1.0)).isNull();

@@ -65,12 +65,23 @@ final class DressingHistory {
     }
 
     /**
+     * A relaxation run has begun to change the garment: until it ends, the history holds it as a pending
+     * step, so that Undo can end and undo it and the project counts as changed.
+     *
+     * @param end ends the run (Relax off), which posts it
+     */
+    void relaxing(Runnable end) {
+        if (history.pending() == null) history.setPending(RELAX, end);
+    }
+
+    /**
      * Posts a relaxation run that ended (the {@link RelaxLoop.Recorder}).
      *
      * @param g    the garment relaxed
      * @param from a snapshot where the run started
      */
     void relaxed(Garment g, Garment.Snapshot from) {
+        history.clearPending();
         post(RELAX, g, from, g.snapshot());
     }
 

@@ -380,7 +380,7 @@ public final class DressingPane extends JPanel {
         }
         shown.startRelaxing(garment, () -> {
             if (strokes().count(Surface.CLOTH) > 0) editing.show(strokes(), null);
-        }, this::showQuality);
+        }, this::showQuality, () -> history.relaxing(() -> actions.relax.setOn(false)));
         status.show(RELAXING + " (Ctrl+Space stops)");
     }
 

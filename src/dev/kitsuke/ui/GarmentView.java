@@ -112,12 +112,19 @@ final class GarmentView {
      * @param g        the garment (shown)
      * @param moved    run on the event thread after bursts, at most once per frame (cloth strokes follow)
      * @param measured gets the quality figures on the event thread, about twice a second
+     * @param changed  run on the event thread once, after the first burst, while the run goes on
      */
-    void startRelaxing(Garment g, Runnable moved, Consumer<ClothQuality> measured) {
+    void startRelaxing(Garment g, Runnable moved, Consumer<ClothQuality> measured, Runnable changed) {
+        AtomicBoolean first = new AtomicBoolean(true);
         loop.start(g, new RelaxLoop.Sink() {
             @Override
             public void positions(float[] pos) {
                 moved(g, pos, moved);
+                if (first.getAndSet(false)) {
+                    SwingUtilities.invokeLater(() -> {
+                        if (loop.running() && shown == g) changed.run();
+                    });
+                }
             }
 
             @Override

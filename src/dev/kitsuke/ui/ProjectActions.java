@@ -69,7 +69,8 @@ public final class ProjectActions {
         autosave = new Autosaver(new Autosaver.Source() {
             @Override
             public Object version() {
-                return frame.history().lastEdit();
+                // work under way (a Relax run) changes with every tick
+                return frame.history().pending() != null ? new Object() : frame.history().lastEdit();
             }
 
             @Override
@@ -119,7 +120,7 @@ public final class ProjectActions {
 
     /** @return whether there are unsaved changes */
     public boolean isDirty() {
-        return forcedDirty || frame.history().lastEdit() != savedAt;
+        return forcedDirty || frame.history().lastEdit() != savedAt || frame.history().pending() != null;
     }
 
     /** @return this window's recovery file: beside the project, or in the per-user folder */
@@ -216,11 +217,13 @@ public final class ProjectActions {
     }
 
     /**
-     * Asks "Save changes?" when there are unsaved changes.
+     * Asks "Save changes?" when there are unsaved changes, after ending work under way (a Relax run,
+     * which becomes its undo step).
      *
      * @return whether to go on (saved, or the changes dropped)
      */
     boolean confirmDiscard() {
+        frame.history().endPending();
         if (!isDirty()) return true;
         return switch (dialogs.askSave(name())) {
             case SAVE -> save();

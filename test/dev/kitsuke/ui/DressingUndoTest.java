@@ -208,6 +208,34 @@ class DressingUndoTest {
     }
 
     @Test
+    void aRelaxRunIsAPendingStepAsSoonAsItChangesTheGarment() throws Exception {
+        EditHistory h = new EditHistory();
+        DressingPane p = pane(h);
+        Garment.Snapshot dressed = wrapped(p);
+        Garment g = Edt.call(p::garment);
+        // as after opening a project: nothing to undo before the run
+        Edt.call(() -> {
+            h.discardAllEdits();
+            ((ToggleAction) action(p, "Relax")).setOn(true);
+            return null;
+        });
+        for (int i = 0; i < 200 && Edt.call(h::pending) == null; i++) Thread.sleep(50);
+        assertThat(Edt.call(h::canUndo)).isFalse();
+        assertThat(Edt.call(h::canUndoStep)).as("Undo is possible while Relax runs").isTrue();
+        assertThat(Edt.call(h::undoStepName)).isEqualTo("Undo " + DressingHistory.RELAX);
+        // ending it (as Quit, New and Open do) posts the run and turns Relax off
+        Edt.call(() -> {
+            h.endPending();
+            return null;
+        });
+        assertThat(Edt.call(h::pending)).isNull();
+        assertThat(action(p, "Relax").getValue(Action.SELECTED_KEY)).isEqualTo(false);
+        assertThat(Edt.call(h::getUndoPresentationName)).isEqualTo("Undo " + DressingHistory.RELAX);
+        Edt.call(h::undoStep);
+        assertSame(Edt.call(g::snapshot), dressed);
+    }
+
+    @Test
     void aDragWhileRelaxingSplitsTheRunIntoStepsAroundIt() throws Exception {
         EditHistory h = new EditHistory();
         DressingPane p = pane(h);

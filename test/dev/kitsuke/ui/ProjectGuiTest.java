@@ -181,6 +181,33 @@ class ProjectGuiTest {
 
     @Test
     @Order(3)
+    void aRelaxRunIsAnUnsavedChangeThatClosingEndsFirst() throws Exception {
+        // d.kitsuke, just saved: clean, with nothing to undo
+        awaitTitle("Kitsuke \u2014 d.kitsuke");
+        javax.swing.JMenuItem undo = Edt.call(() -> frame.getJMenuBar().getMenu(1).getItem(0));
+        assertThat(Edt.call(undo::isEnabled)).isFalse();
+        javax.swing.Action relax = Edt.call(() -> frame.dressing().menuActions().stream()
+                .filter(a -> a != null && "Relax".equals(a.getValue(javax.swing.Action.NAME))).findFirst().orElseThrow());
+        SwingUtilities.invokeAndWait(() -> ((ToggleAction) relax).setOn(true));
+        // as soon as the run changes the garment: the dirty mark, and Undo names the run
+        awaitTitle("Kitsuke \u2014 d.kitsuke \u2022");
+        assertThat(Edt.call(undo::isEnabled)).isTrue();
+        assertThat(Edt.call(undo::getText)).isEqualTo("Undo Relax");
+        // closing ends the run, which becomes the step, then asks; Cancel keeps the window
+        SCRIPTED.answers.push(ProjectDialogs.Answer.CANCEL);
+        SwingUtilities.invokeAndWait(frame.projects()::closeWindow);
+        assertThat(SCRIPTED.answers).isEmpty();
+        assertThat(Edt.call(frame::isDisplayable)).isTrue();
+        assertThat(relax.getValue(javax.swing.Action.SELECTED_KEY)).isEqualTo(false);
+        assertThat(Edt.call(() -> frame.history().getUndoPresentationName())).isEqualTo("Undo Relax");
+        assertThat(Edt.call(frame::getTitle)).isEqualTo("Kitsuke \u2014 d.kitsuke \u2022");
+        // undoing the run is clean again
+        SwingUtilities.invokeAndWait(() -> frame.history().undoStep());
+        assertThat(Edt.call(frame::getTitle)).isEqualTo("Kitsuke \u2014 d.kitsuke");
+    }
+
+    @Test
+    @Order(4)
     void aProjectThatCannotBeSavedIsOneLineNamingTheFileInWords() throws Exception {
         ScriptedDialogs noting = new ScriptedDialogs(ProjectDialogs.Answer.CANCEL, false);
         SwingUtilities.invokeAndWait(() -> frame.projects().useSurroundings(noting, prefs, dir.resolve("user")));

@@ -267,9 +267,9 @@ public final class PatternEditor extends JPanel implements EditorContext {
     }
 
     private void updateUndoActions() {
-        undoAction.setEnabled(undo.canUndo());
+        undoAction.setEnabled(undo.canUndoStep());
         redoAction.setEnabled(undo.canRedo());
-        undoAction.putValue(Action.NAME, undo.getUndoPresentationName());
+        undoAction.putValue(Action.NAME, undo.undoStepName());
         redoAction.putValue(Action.NAME, undo.getRedoPresentationName());
     }
 

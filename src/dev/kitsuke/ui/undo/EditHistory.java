@@ -4,6 +4,7 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.function.Consumer;
 import java.util.function.Supplier;
+import javax.swing.UIManager;
 import javax.swing.event.ChangeEvent;
 import javax.swing.event.ChangeListener;
 import javax.swing.undo.UndoManager;
@@ -17,6 +18,8 @@ import javax.swing.undo.UndoableEdit;
  * <p>
  * Before an undo or redo through {@link #undoStep} or {@link #redoStep}, each gate runs: it may finish
  * work under way (Relax turned off records its run as an edit first) or refuse the step with a reason.
+ * Such work, once it has changed something, is a {@linkplain #setPending pending step}: Undo is possible
+ * and names it, and the window has unsaved changes, before its edit is posted.
  */
 public class EditHistory extends UndoManager {
     private static final long serialVersionUID = 1L;
@@ -26,6 +29,9 @@ public class EditHistory extends UndoManager {
     private final transient List<ChangeListener> listeners = new ArrayList<>();
     private final transient List<Supplier<String>> gates = new ArrayList<>();
     private final transient List<Consumer<String>> reporters = new ArrayList<>();
+    /** The step that work under way becomes when it ends, or null; and what ends it. */
+    private transient String pending;
+    private transient Runnable endPending;
 
     /** An empty history keeping {@value #LEVELS} edits. */
     public EditHistory() {
@@ -58,6 +64,47 @@ public class EditHistory extends UndoManager {
     /** @return the edit an undo would undo now (null when none): the identity a saved file remembers */
     public UndoableEdit lastEdit() {
         return editToBeUndone();
+    }
+
+    /**
+     * Says that work under way has changed something and becomes an edit when it ends (a Relax run).
+     *
+     * @param name what its edit will be called ("Relax")
+     * @param end  ends the work, which posts its edit and {@linkplain #clearPending clears} this
+     */
+    public void setPending(String name, Runnable end) {
+        pending = name;
+        endPending = end;
+        fire();
+    }
+
+    /** The work under way ended (its edit, if it changed anything, is posted or about to be). */
+    public void clearPending() {
+        if (pending == null) return;
+        pending = null;
+        endPending = null;
+        fire();
+    }
+
+    /** @return the name of the step that work under way becomes when it ends, or null when there is none */
+    public String pending() {
+        return pending;
+    }
+
+    /** Ends the work under way, if any, so that its edit is in the history (before a project is closed). */
+    public void endPending() {
+        Runnable end = endPending;
+        if (end != null) end.run();
+    }
+
+    /** @return whether {@link #undoStep} has something to undo: an edit, or a pending step it ends first */
+    public boolean canUndoStep() {
+        return pending != null || canUndo();
+    }
+
+    /** @return what {@link #undoStep} would undo, for a menu ("Undo Relax", "Undo Move piece") */
+    public String undoStepName() {
+        return pending != null ? UIManager.getString("AbstractUndoableEdit.undoText") + " " + pending : getUndoPresentationName();
     }
 
     @Override
@@ -93,6 +140,8 @@ public class EditHistory extends UndoManager {
     public String undoStep() {
         String refused = passGates();
         if (refused != null) return report(refused);
+        // the pending work becomes its edit, which is the one undone
+        endPending();
         if (!canUndo()) return report("Nothing to undo");
         String what = getUndoPresentationName();
         undo();

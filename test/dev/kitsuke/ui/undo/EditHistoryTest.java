@@ -54,4 +54,32 @@ class EditHistoryTest {
         assertThat(heard).containsExactly("busy", "Undo Rename", "Nothing to undo");
         assertThat(h.lastEdit()).isNull();
     }
+
+    @Test
+    void aPendingStepCanBeUndoneAndUndoEndsItFirst() {
+        EditHistory h = new EditHistory();
+        AtomicInteger changes = new AtomicInteger();
+        h.addChangeListener(e -> changes.incrementAndGet());
+        AtomicReference<String> value = new AtomicReference<>("a");
+        assertThat(h.canUndoStep()).isFalse();
+        // work under way that has changed the value: ending it posts its edit and clears it
+        value.set("b");
+        h.setPending("Relax", () -> {
+            h.clearPending();
+            h.addEdit(new StateEdit<>("Relax", "a", "b", value::set));
+        });
+        assertThat(changes.get()).isEqualTo(1);
+        assertThat(h.canUndo()).isFalse();
+        assertThat(h.canUndoStep()).isTrue();
+        assertThat(h.undoStepName()).isEqualTo("Undo Relax");
+        assertThat(h.undoStep()).isEqualTo("Undo Relax");
+        assertThat(value.get()).isEqualTo("a");
+        assertThat(h.pending()).isNull();
+        assertThat(h.canUndoStep()).isFalse();
+        assertThat(h.redoStep()).isEqualTo("Redo Relax");
+        assertThat(value.get()).isEqualTo("b");
+        // ending work that is not there does nothing
+        h.endPending();
+        assertThat(h.getUndoPresentationName()).isEqualTo("Undo Relax");
+    }
 }

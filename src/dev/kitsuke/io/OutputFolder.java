@@ -29,15 +29,21 @@ import java.util.stream.Stream;
  *     out.commit();
  * }
  * </pre>
+ * A program stopped before the commit (interrupted, or killed with a signal that lets it shut down)
+ * removes the staging folder on its way out.
  */
 public final class OutputFolder implements AutoCloseable {
     private final Path target;
     private final Path staging;
     private boolean committed;
+    /** Removes the staging folder when the program is stopped (Ctrl+C, kill) before a commit or close. */
+    private final Thread onExit;
 
     private OutputFolder(Path target, Path staging) {
         this.target = target;
         this.staging = staging;
+        onExit = new Thread(this::removeStaging, "remove " + staging.getFileName());
+        Runtime.getRuntime().addShutdownHook(onExit);
     }
 
     /**
@@ -145,6 +151,15 @@ public final class OutputFolder implements AutoCloseable {
     /** Removes the staging folder and what is left in it; the target is not touched. */
     @Override
     public void close() {
+        try {
+            Runtime.getRuntime().removeShutdownHook(onExit);
+        } catch (IllegalStateException e) {
+            // the program is stopping: the hook removes the staging folder itself
+        }
+        removeStaging();
+    }
+
+    private void removeStaging() {
         if (!Files.exists(staging)) return;
         try (Stream<Path> s = Files.walk(staging)) {
             for (Path p : s.sorted(Comparator.reverseOrder()).toList()) Files.deleteIfExists(p);

@@ -1,12 +1,10 @@
 package dev.kitsuke.ui.view3d;
 
 import dev.kitsuke.body.Body;
-import dev.kitsuke.body.RayHits;
 import dev.kitsuke.body.SurfacePoint;
 import dev.kitsuke.render.Camera;
 import dev.kitsuke.render.Overlay;
 import dev.kitsuke.render.Palette;
-import dev.kitsuke.wrap.ClothPicker;
 import dev.kitsuke.wrap.StrokeSet;
 import dev.kitsuke.wrap.SurfaceStroke;
 import java.awt.BasicStroke;
@@ -15,12 +13,14 @@ import java.awt.FontMetrics;
 import java.awt.Graphics2D;
 import java.util.ArrayList;
 import java.util.List;
+import org.joml.Matrix4f;
 import org.joml.Vector3f;
 
 /**
  * The strokes of the 3D view as it shows them: body strokes in the stroke colour, cloth strokes in
- * their own colour, the selected one highlighted, each with its number in a disc at its start (hidden
- * when the body or the cloth is in front of it), plus the stroke being drawn. Body strokes are
+ * their own colour, the selected one highlighted, each with its number in a disc at its first point the
+ * view shows ({@link LabelSpotFinder}; none when the body or the cloth hides all of it), plus the stroke
+ * being drawn. Body strokes are
  * resampled every centimetre and laid onto the surface, so they do not cut through curved parts;
  * cloth strokes follow the cloth as it moves.
  */
@@ -30,7 +30,8 @@ public final class StrokeLayer implements ViewPainter {
     /** The selected stroke. */
     public static final int SELECTED = 0xFFD54F;
     private static final float STEP = 0.01f;
-    private static final float HIDDEN_SLACK = 0.03f;
+    private static final float WIDTH = 3f;
+    private static final float SELECTED_WIDTH = 5f;
 
     private final Body body;
     private StrokeSet strokes = StrokeSet.EMPTY;
@@ -39,15 +40,20 @@ public final class StrokeLayer implements ViewPainter {
     private int[] clothTri;
     private int selected = -1;
     private final List<float[]> preview = new ArrayList<>();
-    private final Vector3f screen = new Vector3f();
-    private final Vector3f origin = new Vector3f();
-    private final Vector3f dir = new Vector3f();
-    private final RayHits hits = new RayHits();
-    private final ClothPicker.Hit clothHit = new ClothPicker.Hit();
+    private final LabelSpotFinder spots;
+    private final float[] spot = new float[2];
+    // the numbers' places as of the last paint (#S*2 pixel xy, NaN for none), kept while the view and strokes stay
+    private float[] spotXy = new float[0];
+    private boolean spotsStale = true;
+    private final Matrix4f spotView = new Matrix4f();
+    private final Matrix4f spotProjection = new Matrix4f();
+    private int spotWidth;
+    private int spotHeight;
 
     /** @param body the body the strokes lie on */
     public StrokeLayer(Body body) {
         this.body = body;
+        spots = new LabelSpotFinder(body);
     }
 
     /**
@@ -60,6 +66,7 @@ public final class StrokeLayer implements ViewPainter {
         this.clothPos = clothPos;
         clothTri = tri;
         if (selected >= set.size()) selected = -1;
+        spotsStale = true;
         shown.clear();
         SurfacePoint sp = new SurfacePoint();
         for (SurfaceStroke s : set.strokes()) {
@@ -81,6 +88,7 @@ public final class StrokeLayer implements ViewPainter {
     /** @param i index of the selected stroke in {@link StrokeSet#strokes()}, or -1 for none */
     public void select(int i) {
         selected = i;
+        spotsStale = true;
     }
 
     /** @return the selected stroke's index, or -1 */
@@ -129,7 +137,7 @@ public final class StrokeLayer implements ViewPainter {
             float[] s = shown.get(i);
             if (s.length < 6) continue;
             boolean cloth = strokes.strokes().get(i).surface() == SurfaceStroke.Surface.CLOTH;
-            b.polyline(s, i == selected ? SELECTED : cloth ? CLOTH_STROKE : Palette.STROKE, i == selected ? 5f : 3f);
+            b.polyline(s, i == selected ? SELECTED : cloth ? CLOTH_STROKE : Palette.STROKE, i == selected ? SELECTED_WIDTH : WIDTH);
         }
         for (float[] p : preview) if (p.length >= 6) b.polyline(p, SELECTED, 3f);
         return b.build();
@@ -170,28 +178,47 @@ public final class StrokeLayer implements ViewPainter {
         return Math.hypot(px - ax - t * ux, py - ay - t * uy);
     }
 
-    /** Whether the body or the cloth hides a point on a surface: the ray to it meets one well before it (a grazing ray may clip the surface near the point). */
-    private boolean hidden(Camera camera, float x, float y, float z) {
-        camera.ray(screen.x, screen.y, origin, dir);
-        float t = origin.distance(x, y, z) - HIDDEN_SLACK;
-        if (body.raycast(origin.x, origin.y, origin.z, dir.x, dir.y, dir.z, hits) > 0 && hits.t(0) < t) return true;
-        return clothPos != null && ClothPicker.pick(clothPos, clothTri, origin.x, origin.y, origin.z, dir.x, dir.y, dir.z, clothHit)
-                && clothHit.t < t;
+    /**
+     * Where a stroke's number goes ({@link LabelSpotFinder}).
+     *
+     * @param camera the camera of the frame
+     * @param k      index of the stroke in {@link StrokeSet#strokes()}
+     * @param dest   receives pixel x and y
+     * @return whether the view shows some of the stroke
+     */
+    boolean labelSpot(Camera camera, int k, float[] dest) {
+        return spots.find(camera, shown.get(k), (k == selected ? SELECTED_WIDTH : WIDTH) / 2, clothPos, clothTri, dest);
+    }
+
+    private void updateSpots(Camera camera) {
+        if (!spotsStale && spotView.equals(camera.view()) && spotProjection.equals(camera.projection())
+                && spotWidth == camera.width() && spotHeight == camera.height()) return;
+        if (spotXy.length != 2 * shown.size()) spotXy = new float[2 * shown.size()];
+        for (int k = 0; k < shown.size(); k++) {
+            boolean shows = labelSpot(camera, k, spot);
+            spotXy[2 * k] = shows ? spot[0] : Float.NaN;
+            spotXy[2 * k + 1] = shows ? spot[1] : Float.NaN;
+        }
+        spotView.set(camera.view());
+        spotProjection.set(camera.projection());
+        spotWidth = camera.width();
+        spotHeight = camera.height();
+        spotsStale = false;
     }
 
     @Override
     public void paint(Graphics2D g, Camera camera) {
         FontMetrics fm = g.getFontMetrics();
+        updateSpots(camera);
         for (int k = 0; k < shown.size(); k++) {
-            float[] s = shown.get(k);
-            camera.project(s[0], s[1], s[2], screen);
-            if (screen.z < 0 || screen.z > 1 || hidden(camera, s[0], s[1], s[2])) continue;
+            float sx = spotXy[2 * k], sy = spotXy[2 * k + 1];
+            if (Float.isNaN(sx)) continue;
             SurfaceStroke stroke = strokes.strokes().get(k);
             String text = String.valueOf(stroke.order());
             int d = Math.max(fm.getHeight(), fm.stringWidth(text) + 8);
             int rgb = stroke.surface() == SurfaceStroke.Surface.CLOTH ? CLOTH_STROKE : Palette.STROKE;
             g.setColor(new Color(rgb));
-            int x0 = Math.round(screen.x - d / 2f), y0 = Math.round(screen.y - d / 2f);
+            int x0 = Math.round(sx - d / 2f), y0 = Math.round(sy - d / 2f);
             // cloth strokes get a square badge, body strokes a disc: the two numberings are told apart at a glance
             if (stroke.surface() == SurfaceStroke.Surface.CLOTH) {
                 g.fillRoundRect(x0, y0, d, d, 6, 6);
@@ -204,7 +231,7 @@ public final class StrokeLayer implements ViewPainter {
                 g.drawOval(x0 - 3, y0 - 3, d + 6, d + 6);
             }
             g.setColor(stroke.surface() == SurfaceStroke.Surface.CLOTH ? Color.BLACK : Color.WHITE);
-            g.drawString(text, screen.x - fm.stringWidth(text) / 2f, screen.y + fm.getAscent() / 2f - 1);
+            g.drawString(text, sx - fm.stringWidth(text) / 2f, sy + fm.getAscent() / 2f - 1);
         }
     }
 }

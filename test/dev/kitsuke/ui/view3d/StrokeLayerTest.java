@@ -1,0 +1,64 @@
+package dev.kitsuke.ui.view3d;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import dev.kitsuke.body.Body;
+import dev.kitsuke.body.BodyLoader;
+import dev.kitsuke.pattern.DefaultScene;
+import dev.kitsuke.render.Camera;
+import dev.kitsuke.render.ViewPreset;
+import dev.kitsuke.wrap.StrokeSet;
+import java.util.ArrayList;
+import java.util.List;
+import org.joml.Vector3f;
+import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.Test;
+
+/** Stroke numbers in the 3D view go where the view shows the stroke (no display needed). */
+class StrokeLayerTest {
+    private static Body body;
+    private static StrokeLayer layer;
+
+    @BeforeAll
+    static void defaultScene() {
+        body = BodyLoader.loadDefault(new ArrayList<>());
+        layer = new StrokeLayer(body);
+        layer.set(StrokeSet.ofBody(DefaultScene.create().bodyStrokes()), null, null);
+    }
+
+    private static Camera camera(ViewPreset preset) {
+        Camera c = new Camera();
+        c.frame(body.bounds(new float[6]));
+        c.preset(preset);
+        return c.update(600, 600);
+    }
+
+    /** The strokes (1-based numbers) that get a number in a view. */
+    private static List<Integer> numbered(Camera c) {
+        List<Integer> out = new ArrayList<>();
+        float[] spot = new float[2];
+        for (int k = 0; k < 4; k++) if (layer.labelSpot(c, k, spot)) out.add(k + 1);
+        return out;
+    }
+
+    @Test
+    void fromTheFrontTheArmStrokesAlongTheSilhouetteAreNumberedAndTheBackStrokeIsNot() {
+        // strokes 3 and 4 run along the top of the upper arms, just behind the outline seen from the front
+        assertThat(numbered(camera(ViewPreset.FRONT))).containsExactly(1, 3, 4);
+    }
+
+    @Test
+    void fromTheSideTheCentreFrontAndBackStrokesOnTheOutlineAreNumberedAndTheFarArmIsNot() {
+        assertThat(numbered(camera(ViewPreset.SIDE))).containsExactly(1, 2, 3);
+    }
+
+    @Test
+    void aStrokeSeenWholeIsNumberedAtItsStart() {
+        Camera c = camera(ViewPreset.FRONT);
+        float[] spot = new float[2];
+        assertThat(layer.labelSpot(c, 0, spot)).isTrue();
+        float[] start = DefaultScene.create().bodyStrokes().get(0);
+        Vector3f s = c.project(start[0], start[1], start[2], new Vector3f());
+        assertThat(Math.hypot(spot[0] - s.x, spot[1] - s.y)).isLessThan(3);
+    }
+}

@@ -125,6 +125,11 @@ public final class ScenarioRunner {
             bodyStrokes.add(onBody);
         }
         Pattern pattern = imported.pattern().withStrokes(strokes);
+        if (pattern.pieces().size() > 1 && pattern.seams().isEmpty()) {
+            // a FreeSewing SVG holds no seams: say that its pieces go on apart, before the result shows it
+            warnings.add(s.pattern() + ": " + pattern.pieces().size() + " pieces and no seams, so each piece is dressed on its own;"
+                    + " sew them in the window (W) and save a project to dress them as one garment");
+        }
         WrapRequest request = WrapRequest.of(body, bones, pattern, bodyStrokes, s.edgeLength()).withRelaxIterations(s.relaxIterations())
                 .withGrowth(s.growth()).withRefine(s.refine());
         List<Step> steps = StepReader.read(ScenarioReader.tree(s.file()), s.file().toString(), unit.metres());

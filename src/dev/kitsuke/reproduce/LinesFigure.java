@@ -1,13 +1,10 @@
 package dev.kitsuke.reproduce;
 
-import dev.kitsuke.body.Body;
-import dev.kitsuke.body.SurfacePoint;
 import dev.kitsuke.cloth.ClothQuality;
 import dev.kitsuke.pattern.DefaultScene;
 import dev.kitsuke.pattern.Pattern;
 import dev.kitsuke.pattern.Stroke2D;
 import dev.kitsuke.render.Overlay;
-import dev.kitsuke.render.Palette;
 import dev.kitsuke.render.ViewPreset;
 import dev.kitsuke.wrap.WrapResult;
 import java.awt.image.BufferedImage;
@@ -85,48 +82,15 @@ public final class LinesFigure implements Figure {
                         : "The garment does not follow every stroke.");
         List<String> pictures = new ArrayList<>();
         if (lab.draws()) {
-            Overlay over = liftedStrokes(lab.body(), scene.bodyStrokes());
-            BufferedImage before = lab.shot(null, null, null, strokes(scene.bodyStrokes()), ViewPreset.FRONT, Pictures.UPPER_BODY);
+            Overlay over = StrokeMarks.overCloth(lab.body(), scene.bodyStrokes(), r.model().tri, r.state().pos);
+            BufferedImage before = lab.shot(null, null, null, StrokeMarks.onBody(lab.body(), scene.bodyStrokes()), ViewPreset.FRONT,
+                    Pictures.UPPER_BODY);
             BufferedImage after = lab.shot(r.model().tri, r.state().pos, null, over, ViewPreset.FRONT, Pictures.UPPER_BODY);
             BufferedImage back = lab.shot(r.model().tri, r.state().pos, null, over, ViewPreset.BACK, Pictures.UPPER_BODY);
             pictures.add(lab.pictures().write(id() + ".png", Pictures.row(List.of(before, after, back),
                     List.of("strokes on the body", "after Wrap, front", "after Wrap, back"))));
         }
         return new FigureReport(id(), title(), claim(), finding, asPaper, m, pictures);
-    }
-
-    /** The body strokes as magenta polylines. */
-    static Overlay strokes(List<float[]> bodyStrokes) {
-        Overlay.Builder b = Overlay.builder();
-        for (float[] s : bodyStrokes) b.polyline(s, Palette.STROKE, 3);
-        return b.build();
-    }
-
-    /** Height above the body at which strokes are drawn over a garment (it stands 1.5 cm off). */
-    static final float SHOW_ABOVE = 0.03f;
-
-    /**
-     * @param body a body
-     * @param line #P*3 points near it
-     * @return the points at {@link #SHOW_ABOVE} above their nearest body points, to draw over a garment
-     */
-    static float[] lifted(Body body, float[] line) {
-        float[] out = new float[line.length];
-        SurfacePoint sp = new SurfacePoint();
-        for (int i = 0; i < line.length; i += 3) {
-            body.nearest(line[i], line[i + 1], line[i + 2], sp);
-            out[i] = sp.x + SHOW_ABOVE * sp.nx;
-            out[i + 1] = sp.y + SHOW_ABOVE * sp.ny;
-            out[i + 2] = sp.z + SHOW_ABOVE * sp.nz;
-        }
-        return out;
-    }
-
-    /** The body strokes lifted over the garment ({@link #lifted}). */
-    static Overlay liftedStrokes(Body body, List<float[]> bodyStrokes) {
-        List<float[]> up = new ArrayList<>();
-        for (float[] s : bodyStrokes) up.add(lifted(body, s));
-        return strokes(up);
     }
 
     static String centimetres(List<Double> d) {

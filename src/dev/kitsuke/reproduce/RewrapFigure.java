@@ -92,17 +92,23 @@ public final class RewrapFigure implements Figure {
                         : "Not the paper's way; see the numbers.");
         List<String> pictures = new ArrayList<>();
         if (lab.draws()) {
-            Overlay.Builder b = Overlay.builder();
-            for (float[] c : clothPoints) b.polyline(c, 0x33CC55, 3);
-            for (float[] s : lowered) b.polyline(LinesFigure.lifted(lab.body(), s), Palette.STROKE, 3);
-            Overlay marks = b.build();
             List<BufferedImage> panels = List.of(
-                    lab.shot(r.model().tri, r.state().pos, null, marks, ViewPreset.FRONT, Pictures.UPPER_BODY),
-                    lab.shot(moved.model().tri, moved.state().pos, null, marks, ViewPreset.FRONT, Pictures.UPPER_BODY));
+                    lab.shot(r.model().tri, r.state().pos, null, marks(lab.body(), clothPoints, lowered, r), ViewPreset.FRONT,
+                            Pictures.UPPER_BODY),
+                    lab.shot(moved.model().tri, moved.state().pos, null, marks(lab.body(), clothPoints, lowered, moved),
+                            ViewPreset.FRONT, Pictures.UPPER_BODY));
             pictures.add(lab.pictures().write(id() + ".png", Pictures.row(panels,
                     List.of("strokes on the cloth (green) and body (magenta)", "after Wrap again"))));
         }
         return new FigureReport(id(), title(), claim(), finding, asPaper, m, pictures);
+    }
+
+    /** The cloth strokes (green, where they were drawn) and the body strokes over a garment (magenta). */
+    private static Overlay marks(Body body, List<float[]> clothPoints, List<float[]> bodyLines, WrapResult garment) {
+        Overlay.Builder b = Overlay.builder();
+        for (float[] c : clothPoints) b.polyline(c, 0x33CC55, 3);
+        for (float[] s : bodyLines) b.polyline(StrokeMarks.overCloth(body, s, garment.model().tri, garment.state().pos), Palette.STROKE, 3);
+        return b.build();
     }
 
     /** A stroke drawn on the cloth over a body polyline: a ray down the body normal at each point; the hits go to {@code hitsDest}. */

@@ -56,7 +56,7 @@ public final class ScreenFigure implements Figure {
         List<String> pictures = new ArrayList<>();
         if (lab.draws()) {
             WrapResult r = lab.tshirt();
-            BufferedImage left = lab.shot(r.model().tri, r.state().pos, null, LinesFigure.liftedStrokes(lab.body(), scene.bodyStrokes()),
+            BufferedImage left = lab.shot(r.model().tri, r.state().pos, null, StrokeMarks.overCloth(lab.body(), scene.bodyStrokes(), r.model().tri, r.state().pos),
                     ViewPreset.FRONT, Pictures.UPPER_BODY);
             BufferedImage right = editorImage(p, left.getWidth() * 5 / 4, left.getHeight());
             pictures.add(lab.pictures().write(id() + ".png", Pictures.row(List.of(left, right), List.of("3D view", "pattern editor"))));

@@ -15,7 +15,7 @@ import javax.swing.UIManager;
  * wrong, in one line), then the garment's quality figures, a progress bar with a Cancel button
  * while a long task runs, and facts about the scene on the right. In a window too narrow for all of
  * them the message takes a row of its own above the rest ({@link StatusLayout}); what is still cut
- * short ends in "…" and its tooltip says it whole.
+ * short ends in "…" and its tooltip says it whole. Its height depends on the window's width only.
  */
 public final class StatusBar extends JPanel {
     private static final long serialVersionUID = 1L;
@@ -51,6 +51,8 @@ public final class StatusBar extends JPanel {
         busy.add(cancel);
         busy.setVisible(false);
         garment.setToolTipText("<html>" + GARMENT_TIP + "</html>");
+        // the bar keeps its height whatever figures come: room for figures this wide is kept
+        garment.putClientProperty(StatusLayout.SAMPLE, "inside 0000, crossing 0000, flipped 0000, NaN 0, strain max 100.0% mean 10.00%, wrap 10.00 s");
         add(message);
         add(garment);
         add(busy);

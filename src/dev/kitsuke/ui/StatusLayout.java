@@ -5,20 +5,28 @@ import java.awt.Container;
 import java.awt.Dimension;
 import java.awt.Insets;
 import java.awt.LayoutManager;
+import javax.swing.JComponent;
 
 /**
  * Lays out the status bar: the message on the left and, on the right, the figures, the progress and the
- * scene facts, in one row when they all fit at their preferred widths; otherwise in two rows, the message
- * alone on the first (the whole width), the rest right-aligned below it. What still does not fit is
- * narrowed, the figures first and the message last: a narrowed label ends in "…" and its tooltip says it
- * whole. The height asked for follows the width the bar has (its parent's, which a window resize has set
- * before it lays out its children).
+ * scene facts, in one row when the bar is wide enough for all the right-hand parts at their widest (a
+ * progress bar that is hidden, figures as wide as their {@link #SAMPLE}) and {@link #MESSAGE_ROOM} pixels
+ * of message; otherwise in two rows, the message alone on the first (the whole width), the rest
+ * right-aligned below it. So the height follows the bar's width alone, not what it says: a new message
+ * or a wrap starting does not resize the views above. What does not fit is narrowed, the figures first
+ * and the message last: a narrowed label ends in "…" and its tooltip says it whole. The height asked for
+ * follows the width the bar has (its parent's, which a window resize has set before it lays out its
+ * children).
  */
 final class StatusLayout implements LayoutManager {
     /** Pixels between the parts of a row. */
     static final int GAP = 12;
     /** Pixels between the two rows. */
     static final int ROW_GAP = 2;
+    /** The least room, pixels, the message has beside the right-hand parts in one row. */
+    static final int MESSAGE_ROOM = 480;
+    /** Client property of a right-hand label: a text as wide as the widest it shows (a String). */
+    static final String SAMPLE = "kitsuke.statusSample";
 
     private final Component message;
     /** The right-hand parts, left to right; the first is narrowed first when they do not fit. */
@@ -40,7 +48,21 @@ final class StatusLayout implements LayoutManager {
      */
     boolean twoRows(int width, Insets in) {
         int inner = width - in.left - in.right;
-        return width > 0 && message.getPreferredSize().width + GAP + rightWidth() > inner;
+        return width > 0 && MESSAGE_ROOM + GAP + widestRight() > inner;
+    }
+
+    /** The right-hand parts' width at their widest: each shown, and a label as wide as its sample. */
+    private int widestRight() {
+        int need = 0;
+        for (Component c : right) {
+            int w = c.getPreferredSize().width;
+            if (c instanceof JComponent j && j.getClientProperty(SAMPLE) instanceof String sample) {
+                Insets in = j.getInsets();
+                w = Math.max(w, j.getFontMetrics(j.getFont()).stringWidth(sample) + in.left + in.right);
+            }
+            need += w + (need > 0 ? GAP : 0);
+        }
+        return need;
     }
 
     @Override
@@ -113,9 +135,10 @@ final class StatusLayout implements LayoutManager {
         return need;
     }
 
+    /** The right-hand row's height: the tallest part's, hidden ones too (a progress bar coming does not make it taller). */
     private int rightHeight() {
         int h = 0;
-        for (Component c : right) if (c.isVisible()) h = Math.max(h, c.getPreferredSize().height);
+        for (Component c : right) h = Math.max(h, c.getPreferredSize().height);
         return h;
     }
 

@@ -143,6 +143,27 @@ class MainFrameGuiTest {
     }
 
     @Test
+    void aLongMessageOrAProgressBarDoesNotResizeThe3DView() throws Exception {
+        java.awt.Dimension before = Edt.call(() -> {
+            frame.status().show("Saved");
+            frame.validate();
+            return frame.view3d().getSize();
+        });
+        java.awt.Dimension after = Edt.call(() -> {
+            frame.status().warning("Wrapped in 3.3 s \u2014 quality bars not met: 130 edges through the body, 530 flipped, strain max 901 %;"
+                    + " strain up to 254 % with 6 pieces reached only through seams, without a stroke");
+            frame.status().startProgress("Wrapping", () -> { });
+            frame.validate();
+            return frame.view3d().getSize();
+        });
+        SwingUtilities.invokeAndWait(() -> {
+            frame.status().endProgress();
+            frame.status().show(" ");
+        });
+        assertThat(after).isEqualTo(before);
+    }
+
+    @Test
     void anErrorOrWarningGoesOnceSomethingIsEditedAndAPlainMessageStays() throws Exception {
         int[] state = {0};
         for (String alarm : new String[] {"error", "warning"}) {

@@ -65,8 +65,22 @@ class StatusBarTest {
     }
 
     @Test
-    void aShortMessageStaysInTheRowOfTheFigures() {
-        StatusBar bar = laidOut(900);
+    void theHeightFollowsTheWidthAloneNotTheMessageNorTheProgress() {
+        for (int width : new int[] {2400, 1280, 900}) {
+            StatusBar bar = laidOut(width);
+            int height = bar.getPreferredSize().height;
+            bar.show("Saved");
+            bar.garment("");
+            assertThat(bar.getPreferredSize().height).as("short message, width %d", width).isEqualTo(height);
+            bar.startProgress("Wrapping", () -> { });
+            bar.show(WARNING + "; " + WARNING);
+            assertThat(bar.getPreferredSize().height).as("long message and progress, width %d", width).isEqualTo(height);
+        }
+    }
+
+    @Test
+    void aShortMessageStaysInTheRowOfTheFiguresWhereTheRowHasRoom() {
+        StatusBar bar = laidOut(2400);
         bar.show("Saved");
         bar.getParent().doLayout();
         bar.doLayout();

@@ -48,12 +48,19 @@ public final class PatternLayer implements CanvasLayer {
         if (mesh.showsPattern(p)) mesh.paint(g, view);
         for (int i = 0; i < p.pieces().size(); i++) paintOutline(g, view, p.pieces().get(i), sel.hasPiece(i), invalid && sel.hasPiece(i));
         if (sel.pieces().size() == 1) paintEdgeNumbers(g, view, p.pieces().get(sel.pieces().get(0)));
+        // one placer for every label, so that none covers another, a stroke's number or its arrowhead
+        // (pieces laid out close together, a stroke started at a piece's middle, or a view zoomed out)
         LabelPlacer labels = new LabelPlacer();
+        StrokeEnds[] ends = new StrokeEnds[p.strokes().size()];
+        for (int s = 0; s < ends.length; s++) {
+            ends[s] = StrokeEnds.of(view, p, p.strokes().get(s));
+            ends[s].reserve(labels);
+        }
         for (int s = 0; s < p.seams().size(); s++) paintSeam(g, view, p, s, s == sel.seam(), labels);
-        for (int s = 0; s < p.strokes().size(); s++) paintStroke(g, view, p, p.strokes().get(s), s == sel.stroke());
-        // names apart from each other (pieces laid out close together, or a view zoomed out)
-        LabelPlacer names = new LabelPlacer();
-        for (Piece pc : p.pieces()) paintName(g, view, pc, names);
+        for (int s = 0; s < ends.length; s++) paintStrokeLine(g, view, p, p.strokes().get(s), s == sel.stroke());
+        for (Piece pc : p.pieces()) paintName(g, view, pc, labels);
+        // numbers and arrowheads last: readable even where a label found no free place
+        for (int s = 0; s < ends.length; s++) ends[s].paint(g, p.strokes().get(s).order(), s == sel.stroke());
     }
 
     private static void paintFill(Graphics2D g, ViewTransform view, Piece pc) {
@@ -186,7 +193,7 @@ public final class PatternLayer implements CanvasLayer {
         return view.toScreen().createTransformedShape(path);
     }
 
-    private static void paintStroke(Graphics2D g, ViewTransform view, Pattern p, Stroke2D s, boolean selected) {
+    private static void paintStrokeLine(Graphics2D g, ViewTransform view, Pattern p, Stroke2D s, boolean selected) {
         Piece pc = p.pieces().get(s.piece());
         Path2D.Double path = new Path2D.Double();
         double[] q = new double[2];
@@ -194,32 +201,8 @@ public final class PatternLayer implements CanvasLayer {
             pc.toLayout(s.x(k), s.y(k), q);
             if (k == 0) path.moveTo(q[0], q[1]); else path.lineTo(q[0], q[1]);
         }
-        Color c = selected ? EditorStyle.SELECTION : EditorStyle.STROKE;
-        g.setColor(c);
+        g.setColor(selected ? EditorStyle.SELECTION : EditorStyle.STROKE);
         g.setStroke(new BasicStroke(selected ? 3.5f : 2.5f, BasicStroke.CAP_ROUND, BasicStroke.JOIN_ROUND));
         g.draw(view.toScreen().createTransformedShape(path));
-        // an arrowhead at the end: a stroke's direction matters for the correspondence
-        int n = s.pointCount();
-        Point2D end = view.toScreen(pc.toLayout(s.x(n - 1), s.y(n - 1), q)[0], q[1], new Point2D.Double());
-        int back = n - 1;
-        Point2D prev = new Point2D.Double();
-        do {
-            back--;
-            view.toScreen(pc.toLayout(s.x(back), s.y(back), q)[0], q[1], prev);
-        } while (back > 0 && prev.distance(end) < 8);
-        double ang = Math.atan2(end.getY() - prev.getY(), end.getX() - prev.getX());
-        Path2D.Double head = new Path2D.Double();
-        head.moveTo(end.getX(), end.getY());
-        head.lineTo(end.getX() - 10 * Math.cos(ang - 0.45), end.getY() - 10 * Math.sin(ang - 0.45));
-        head.lineTo(end.getX() - 10 * Math.cos(ang + 0.45), end.getY() - 10 * Math.sin(ang + 0.45));
-        head.closePath();
-        g.fill(head);
-        Point2D start = view.toScreen(pc.toLayout(s.x(0), s.y(0), q)[0], q[1], new Point2D.Double());
-        g.fill(new Ellipse2D.Double(start.getX() - 9, start.getY() - 9, 18, 18));
-        g.setFont(EditorStyle.BOLD);
-        String num = Integer.toString(s.order());
-        var fm = g.getFontMetrics();
-        g.setColor(Color.WHITE);
-        g.drawString(num, (float) (start.getX() - fm.stringWidth(num) / 2.0), (float) (start.getY() + fm.getAscent() / 2.0 - 1));
     }
 }

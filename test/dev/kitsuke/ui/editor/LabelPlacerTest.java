@@ -28,4 +28,19 @@ class LabelPlacerTest {
             g.dispose();
         }
     }
+
+    @Test
+    void aLabelAskedForOnAKeptPlaceGoesBesideIt() {
+        Graphics2D g = new BufferedImage(400, 300, BufferedImage.TYPE_INT_ARGB).createGraphics();
+        try {
+            LabelPlacer labels = new LabelPlacer();
+            // a stroke's number disc at (200, 150)
+            labels.reserve(189, 139, 22, 22);
+            double h = g.getFontMetrics(EditorStyle.BOLD).getAscent() + g.getFontMetrics(EditorStyle.BOLD).getDescent() + 3;
+            double y = labels.paint(g, "right_sleeve_b  \u00b7  back side up", 200, 150, EditorStyle.LABEL, EditorStyle.BOLD);
+            assertThat(Math.abs(y - 150)).isGreaterThanOrEqualTo(11 + h / 2);
+        } finally {
+            g.dispose();
+        }
+    }
 }

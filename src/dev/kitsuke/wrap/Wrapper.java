@@ -152,8 +152,8 @@ public final class Wrapper {
      * mending cannot undo, so where there were knots the garment mended without smoothing is kept
      * instead when its quality is better. Then, where edges are still strained beyond
      * {@link #SETTLE_STRAIN}, the garment is settled ({@link Relaxer#settle}), then relaxed a little and
-     * settled again in a few rounds; the best of the three (fewest flipped, crossing and penetrating parts,
-     * then the lowest strain) is kept. The listener hears of each step (and may cancel between them).
+     * settled again in a few rounds; the best of these (fewest flipped, crossing and penetrating parts,
+     * then the lowest strain), if better than the garment before settling, is kept. The listener hears of each step (and may cancel between them).
      *
      * @return the quality of the garment as it is left
      */
@@ -166,17 +166,17 @@ public final class Wrapper {
         relaxer.settle(settled, SETTLE_STRAIN, SETTLE_PASSES);
         ClothQuality once = ClothQuality.measure(model, settled.pos, body, request.bones());
         // settling can leave a crumpled knot facing the body: a few relaxation iterations turn such triangles
-        // back out, and settling again takes back the strain they bring
+        // back out, and settling again takes back the strain they bring; each round can also fold one back in,
+        // so the best round is kept (the latest of equals)
         ClothState again = settled.copy();
         for (int round = 0; round < SETTLE_ROUNDS; round++) {
             finishing(listener, "settling", state);
             relaxer.relax(again, SETTLE_RELAX_ITERATIONS);
             relaxer.settle(again, SETTLE_STRAIN, SETTLE_PASSES);
-        }
-        ClothQuality twice = ClothQuality.measure(model, again.pos, body, request.bones());
-        if (!worse(twice, once)) {
-            settled = again;
-            once = twice;
+            ClothQuality q = ClothQuality.measure(model, again.pos, body, request.bones());
+            if (worse(q, once)) continue;
+            settled.copyFrom(again);
+            once = q;
         }
         if (worse(once, quality)) return quality;
         state.copyFrom(settled);

@@ -73,6 +73,21 @@ class WrapperTest {
         assertThat(r.quality().edgeStrainMean()).as(r.quality().toString()).isLessThanOrEqualTo(0.02);
     }
 
+    /**
+     * The sleeveless top at 1 cm: settling its armhole knots folds one triangle in and out from round to
+     * round; the best round is kept (before, the last round was compared, lost to the unsettled garment, and
+     * 23 % strain stayed at the armholes).
+     */
+    @Test
+    void theSleevelessTopsArmholesAreSettled() {
+        DefaultScene top = DefaultScene.sleevelessTop();
+        WrapRequest req = WrapRequest.of(body, BoneSet.fit(body), top.pattern(), top.bodyStrokes(), 0.01);
+        WrapResult r = Wrapper.wrap(req, WrapListener.NONE);
+        assertThat(r.quality().edgeStrainMax()).as(r.quality().toString()).isLessThanOrEqualTo(0.10);
+        assertThat(r.quality().flippedTriangles()).as(r.quality().toString()).isLessThanOrEqualTo(1);
+        assertThat(r.quality().crossingEdges()).as(r.quality().toString()).isZero();
+    }
+
     @Test
     void aFlippedPieceWrapsToo() {
         Pattern p = scene.pattern().withPiece(1, scene.pattern().pieces().get(1).withFlipped(true));

@@ -8,7 +8,6 @@ import java.awt.event.ActionEvent;
 import java.awt.event.KeyEvent;
 import java.awt.event.MouseAdapter;
 import java.awt.event.MouseEvent;
-import java.awt.geom.Point2D;
 import java.awt.geom.Rectangle2D;
 import java.util.ArrayList;
 import java.util.LinkedHashMap;
@@ -44,7 +43,7 @@ public final class PatternEditor extends JPanel implements EditorContext {
     private final transient Map<String, PatternTool> tools = new LinkedHashMap<>();
     private final Map<String, JToggleButton> toolButtons = new LinkedHashMap<>();
     private final JLabel message = new JLabel(" ");
-    private final JLabel where = new JLabel(" ");
+    private final CursorReadout where = new CursorReadout(canvas);
     private transient EditHistory undo = new EditHistory();
     /** Whether this editor's own edit is being posted to the history. */
     private boolean posting;
@@ -106,17 +105,6 @@ public final class PatternEditor extends JPanel implements EditorContext {
                 if (e.isPopupTrigger()) EditorPopup.show(PatternEditor.this, e);
             }
         });
-        canvas.addMouseMotionListener(new MouseAdapter() {
-            @Override
-            public void mouseMoved(MouseEvent e) {
-                showCursor(e);
-            }
-
-            @Override
-            public void mouseDragged(MouseEvent e) {
-                showCursor(e);
-            }
-        });
         selectTool("Select");
         updateUndoActions();
     }
@@ -144,7 +132,7 @@ public final class PatternEditor extends JPanel implements EditorContext {
         // a long hint is cut short, not a reason to keep the pane wide
         message.setMinimumSize(new java.awt.Dimension(0, 0));
         bar.add(message, BorderLayout.CENTER);
-        bar.add(where, BorderLayout.EAST);
+        bar.add(where.label(), BorderLayout.EAST);
         return bar;
     }
 
@@ -292,7 +280,7 @@ public final class PatternEditor extends JPanel implements EditorContext {
 
     /** Fits the view to the pattern's pieces (Home); the cursor's position goes until the mouse moves. */
     public void fitToPattern() {
-        where.setText(" ");
+        where.clear();
         Rectangle2D box = null;
         for (Piece pc : document.pattern().pieces()) {
             Rectangle2D b = HitTester.layoutPath(pc).getBounds2D();
@@ -311,11 +299,6 @@ public final class PatternEditor extends JPanel implements EditorContext {
         canvas.repaint();
     }
 
-    private void showCursor(MouseEvent e) {
-        Point2D p = canvas.view().toPattern(e.getX(), e.getY(), new Point2D.Double());
-        where.setText(String.format("x %.1f cm   y %.1f cm   %.0f px/cm", p.getX() * 100, p.getY() * 100, canvas.view().scale() / 100));
-    }
-
     /** @param l told of every selection change */
     public void addSelectionListener(Consumer<Selection> l) {
         selectionListeners.add(l);
@@ -323,7 +306,7 @@ public final class PatternEditor extends JPanel implements EditorContext {
 
     /** @return the cursor's position and the scale as the status bar shows them, blank until the mouse moves */
     public String cursorText() {
-        return where.getText();
+        return where.text();
     }
 
     /** @return the status bar's current message */

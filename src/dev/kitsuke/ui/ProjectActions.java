@@ -83,11 +83,11 @@ public final class ProjectActions {
                 return state.gather(frame, target);
             }
         }, this::recoveryFile, frame.status()::error);
-        loader = new ProjectLoader(frame.status(), () -> dialogs, this::shown);
         frame.history().addChangeListener(e -> updateTitle());
         recent = new RecentProjects(prefs, f -> {
             if (confirmDiscard()) open(f);
         });
+        loader = new ProjectLoader(frame.status(), () -> dialogs, this::shown, recent::forget);
         autosave.start();
     }
 

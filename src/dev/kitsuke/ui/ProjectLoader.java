@@ -3,8 +3,10 @@ package dev.kitsuke.ui;
 import dev.kitsuke.project.Project;
 import dev.kitsuke.project.ProjectBodyLoader;
 import dev.kitsuke.project.ProjectReader;
+import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.concurrent.ExecutionException;
+import java.util.function.Predicate;
 import java.util.function.Supplier;
 import javax.swing.SwingWorker;
 
@@ -12,7 +14,7 @@ import javax.swing.SwingWorker;
  * Reads a project off the event thread and hands it over to be shown ({@link ProjectActions}): a file
  * opened, a recovery file, or a project made in place (New). A body file that is not where the project
  * says is asked for, and the project read again with it; any other fault is one line in the status bar
- * and a dialog, and nothing changes.
+ * and a dialog, and nothing changes (but a project file that is gone leaves the recent files).
  */
 final class ProjectLoader {
     /** Shows a loaded project. */
@@ -29,16 +31,19 @@ final class ProjectLoader {
     private final StatusBar status;
     private final Supplier<ProjectDialogs> dialogs;
     private final Shown shown;
+    private final Predicate<Path> gone;
 
     /**
      * @param status  the status bar
      * @param dialogs the dialogs to ask through, as they are at the time (tests put their own in)
      * @param shown   shows what was loaded
+     * @param gone    told of a project file that is not there (it leaves the recent files): whether it was listed
      */
-    ProjectLoader(StatusBar status, Supplier<ProjectDialogs> dialogs, Shown shown) {
+    ProjectLoader(StatusBar status, Supplier<ProjectDialogs> dialogs, Shown shown, Predicate<Path> gone) {
         this.status = status;
         this.dialogs = dialogs;
         this.shown = shown;
+        this.gone = gone;
     }
 
     /**
@@ -111,6 +116,7 @@ final class ProjectLoader {
         }
         // a project made in place (New) was read from no file: name what it could not load
         String line = FailureLines.reading(readFrom != null ? readFrom.toString() : "the new project", cause);
+        if (readFrom != null && Files.notExists(readFrom) && gone.test(readFrom)) line += " (taken off File > Open Recent)";
         status.error(line);
         dialogs.get().error("Cannot open project", line);
     }

@@ -8,7 +8,10 @@ import java.util.prefs.Preferences;
 import javax.swing.JMenu;
 import javax.swing.JMenuItem;
 
-/** File > Open Recent: the last {@value #COUNT} projects opened or saved, remembered in the user's preferences. */
+/**
+ * File > Open Recent: the last {@value #COUNT} projects opened or saved, remembered in the user's preferences; one
+ * found gone when opened leaves the list.
+ */
 final class RecentProjects {
     /** How many recent projects the menu lists. */
     static final int COUNT = 8;
@@ -53,6 +56,21 @@ final class RecentProjects {
         List<Path> list = new ArrayList<>(files());
         list.remove(f);
         list.add(0, f);
+        store(list);
+    }
+
+    /**
+     * @param f a project that is gone (opening it found no such file): it leaves the list
+     * @return whether it was on the list
+     */
+    boolean forget(Path f) {
+        List<Path> list = new ArrayList<>(files());
+        if (!list.remove(f)) return false;
+        store(list);
+        return true;
+    }
+
+    private void store(List<Path> list) {
         for (int i = 0; i < COUNT; i++) {
             if (i < list.size()) prefs.put("recent" + i, list.get(i).toString());
             else prefs.remove("recent" + i);

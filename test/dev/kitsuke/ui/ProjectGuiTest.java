@@ -225,4 +225,25 @@ class ProjectGuiTest {
         assertThat(Edt.call(() -> frame.status().message())).isEqualTo(gone);
         assertThat(noting.errors).containsExactly("Cannot save: " + line, "Cannot save: " + gone);
     }
+
+    @Test
+    @Order(5)
+    void aRecentProjectThatIsGoneLeavesTheList() throws Exception {
+        Path kept = Files.writeString(dir.resolve("kept.kitsuke"), "{}"), gone = dir.resolve("gone.kitsuke");
+        for (int i = 0; i < RecentProjects.COUNT; i++) prefs.remove("recent" + i);
+        prefs.put("recent0", gone.toString());
+        prefs.put("recent1", kept.toString());
+        ScriptedDialogs noting = new ScriptedDialogs(ProjectDialogs.Answer.CANCEL, false);
+        SwingUtilities.invokeAndWait(() -> frame.projects().useSurroundings(noting, prefs, dir.resolve("user")));
+        assertThat(Edt.call(frame.projects()::recentFiles)).containsExactly(gone, kept);
+        try {
+            Edt.call(() -> frame.projects().open(gone)).get();
+        } catch (java.util.concurrent.ExecutionException expected) {
+            // the file is not there: reported on the event thread next
+        }
+        for (int i = 0; i < 100 && Edt.call(noting.errors::isEmpty); i++) Thread.sleep(50);
+        assertThat(noting.errors).containsExactly("Cannot open project: " + gone + ": no such file (taken off File > Open Recent)");
+        assertThat(Edt.call(frame.projects()::recentFiles)).containsExactly(kept);
+        assertThat(prefs.get("recent1", null)).isNull();
+    }
 }

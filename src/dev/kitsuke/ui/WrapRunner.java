@@ -229,7 +229,8 @@ final class WrapRunner {
         ClothQuality q = g.quality();
         int split = q.triangles() - g.result().mesh().triangleCount();
         // Refine only splits where an edge may cut into the body: at fine edge lengths that can be nowhere
-        String refined = !refine ? "" : split > 0 ? String.format(Locale.ROOT, " (+%,d from refining)", split) : ", none refined (no edge can cut into the body)";
+        String refined = !refine ? "" : split > 0 ? String.format(Locale.ROOT, " (+%,d triangles from refining)", split)
+                : ", none refined (no edge can cut into the body)";
         String line = wrapped(again ? "Wrapped again" : "Wrapped", g.result().millis(), q, refined);
         String twisted = UnstrokedPieceCheck.hint(g.pattern(), g.result());
         if (twisted != null) status.warning(line + "; " + twisted);
@@ -244,7 +245,7 @@ final class WrapRunner {
      * @param verb    "Wrapped" or "Wrapped again"
      * @param millis  how long it took
      * @param q       the garment's quality
-     * @param refined what refining added ("" when Refine is off)
+     * @param refined what refining added, after the triangles or the time ("" when Refine is off)
      * @return one line
      */
     static String wrapped(String verb, long millis, ClothQuality q, String refined) {
@@ -258,6 +259,6 @@ final class WrapRunner {
         if (q.edgeStrainMax() > ClothQuality.MAX_EDGE_STRAIN) missed.add(String.format(Locale.ROOT, "strain max %.0f %%", 100 * q.edgeStrainMax()));
         // the mean only where the maximum is within its bar: the line stays short enough to read whole
         if (q.edgeStrainMax() <= ClothQuality.MAX_EDGE_STRAIN && q.edgeStrainMean() > ClothQuality.MAX_MEAN_EDGE_STRAIN) missed.add(String.format(Locale.ROOT, "strain mean %.1f %%", 100 * q.edgeStrainMean()));
-        return head + " \u2014 quality bars not met: " + String.join(", ", missed);
+        return head + refined + " \u2014 quality bars not met: " + String.join(", ", missed);
     }
 }

@@ -37,7 +37,12 @@ class WrapRunnerTest {
         assertThat(WrapRunner.wrapped("Wrapped", 3260, loose, "")).isEqualTo("Wrapped in 3.3 s \u2014 quality bars not met: strain mean 2.5 %");
         ClothQuality good = new ClothQuality(7600, 14670, 22000, 0, 0, 0.089, 0.0195, 0.3, 0.02, 0, 0, 0);
         assertThat(good.meetsBars()).isTrue();
-        assertThat(WrapRunner.wrapped("Wrapped", 3260, good, " (+120 from refining)"))
-                .isEqualTo("Wrapped in 3.3 s: 14,670 cloth triangles (+120 from refining), within the quality bars");
+        assertThat(WrapRunner.wrapped("Wrapped", 3260, good, " (+120 triangles from refining)"))
+                .isEqualTo("Wrapped in 3.3 s: 14,670 cloth triangles (+120 triangles from refining), within the quality bars");
+        // with the bars missed, whether refining did anything is still said
+        assertThat(WrapRunner.wrapped("Wrapped", 3260, loose, " (+120 triangles from refining)"))
+                .isEqualTo("Wrapped in 3.3 s (+120 triangles from refining) \u2014 quality bars not met: strain mean 2.5 %");
+        assertThat(WrapRunner.wrapped("Wrapped", 3260, loose, ", none refined (no edge can cut into the body)"))
+                .isEqualTo("Wrapped in 3.3 s, none refined (no edge can cut into the body) \u2014 quality bars not met: strain mean 2.5 %");
     }
 }

@@ -9,6 +9,7 @@ import java.awt.GraphicsEnvironment;
 import java.awt.event.WindowAdapter;
 import java.awt.event.WindowEvent;
 import java.io.PrintWriter;
+import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.CountDownLatch;
@@ -16,16 +17,21 @@ import javax.swing.SwingUtilities;
 import java.util.concurrent.Callable;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Parameters;
 
 /**
  * The {@code kitsuke} command: the GUI with no argument, sub-commands for headless work.
  * A user's mistake (a bad file, a bad argument) prints one line on stderr and exits with status 2.
  */
 @Command(name = "kitsuke", mixinStandardHelpOptions = true, version = "Kitsuke 0.1.0",
-        description = "Dress 3D characters with 2D garment patterns. With no command, opens the window.",
+        description = "Dress 3D characters with 2D garment patterns. With no command, opens the window (on FILE, when given).",
         subcommands = {CommandLine.HelpCommand.class, RenderCommand.class, PatternInfoCommand.class, BenchCommand.class,
             WrapCommand.class, ExportCommand.class, ReproduceCommand.class})
 public final class Main implements Callable<Integer> {
+    @Parameters(arity = "0..1", paramLabel = "FILE",
+            description = "A file to open in the window: a project (.kitsuke), a sewing pattern (FreeSewing SVG, GarmentCode *_specification.json) or a body (OBJ).")
+    Path file;
+
     /** Exit status for bad input. */
     public static final int EXIT_BAD_INPUT = 2;
     /** Exit status for a fault that is not the user's (a bug): reported on one line. */
@@ -69,7 +75,7 @@ public final class Main implements Callable<Integer> {
     }
 
     /**
-     * Opens the window on the default scene and waits until it is closed.
+     * Opens the window on the default scene, then opens the file named, if any, and waits until it is closed.
      *
      * @return 0 when the window was closed, 1 when there is no display for it
      * @throws Exception when the window cannot be built
@@ -85,7 +91,11 @@ public final class Main implements Callable<Integer> {
         Body body = BodyLoader.loadDefault(warnings);
         DefaultScene scene = DefaultScene.create();
         MainFrame frame = MainFrame.launch(body, "default character", scene.pattern(), scene.bodyStrokes(), warnings);
-        SwingUtilities.invokeLater(frame::offerRecovery);
+        Path open = file;
+        SwingUtilities.invokeLater(() -> {
+            // work an earlier run left unsaved is offered first; the file named is opened unless that is taken
+            if (!frame.offerRecovery() && open != null) frame.projects().openFile(open);
+        });
         SwingUtilities.invokeLater(() -> frame.addWindowListener(new WindowAdapter() {
             @Override
             public void windowClosed(WindowEvent e) {

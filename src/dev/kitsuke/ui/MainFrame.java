@@ -181,9 +181,13 @@ public final class MainFrame extends JFrame {
         return projects;
     }
 
-    /** At the start of the application: offers back work an earlier run left unsaved. */
-    public void offerRecovery() {
-        projects.offerRecovery();
+    /**
+     * At the start of the application: offers back work an earlier run left unsaved.
+     *
+     * @return whether it is being recovered
+     */
+    public boolean offerRecovery() {
+        return projects.offerRecovery();
     }
 
     /** @return the status bar */

@@ -320,10 +320,14 @@ public final class ProjectActions {
         return recent.files();
     }
 
-    /** At the start: offers back the newest work an earlier run left in a recovery file. */
-    void offerRecovery() {
+    /**
+     * At the start: offers back the newest work an earlier run left in a recovery file.
+     *
+     * @return whether it is being recovered
+     */
+    boolean offerRecovery() {
         List<Path> found = RecoveryFiles.find(userDirectory, recent.files(), recoveryFile());
-        if (found.isEmpty()) return;
+        if (found.isEmpty()) return false;
         Path r = found.get(0);
         Path project = RecoveryFiles.projectOf(r);
         String when;
@@ -336,9 +340,25 @@ public final class ProjectActions {
         String what = (project != null ? project.getFileName().toString() : "an unsaved project") + ", autosaved " + when;
         if (!dialogs.offerRecovery(what)) {
             RecoveryFiles.delete(r);
-            return;
+            return false;
         }
         loader.load(r, project, null, true);
+        return true;
+    }
+
+    /**
+     * Opens a file by its kind, as the File menu would (no "Save changes?": ask first): a body OBJ as File
+     * &gt; Open body, an SVG or JSON pattern as Import pattern, anything else as a project. A file that
+     * cannot be opened is the same line and dialog as there.
+     *
+     * @param f the file (named on the command line)
+     * @return the task, done when it is shown or the error reported (null when the body file cannot be read)
+     */
+    public SwingWorker<?, ?> openFile(Path f) {
+        String n = f.getFileName().toString().toLowerCase(java.util.Locale.ROOT);
+        if (n.endsWith(".obj")) return frame.openBody(f);
+        if (n.endsWith(".svg") || n.endsWith(".json")) return importPattern(f);
+        return open(f);
     }
 
     private static Action action(String name, String tip, KeyStroke key, Runnable run) {

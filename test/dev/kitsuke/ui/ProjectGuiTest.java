@@ -246,4 +246,27 @@ class ProjectGuiTest {
         assertThat(Edt.call(frame.projects()::recentFiles)).containsExactly(kept);
         assertThat(prefs.get("recent1", null)).isNull();
     }
+
+    @Test
+    @Order(6)
+    void aFileNamedOnTheCommandLineOpensByItsKind() throws Exception {
+        ScriptedDialogs noting = new ScriptedDialogs(ProjectDialogs.Answer.CANCEL, false);
+        SwingUtilities.invokeAndWait(() -> frame.projects().useSurroundings(noting, prefs, dir.resolve("user")));
+        // a project (saved by the first test, on the default body)
+        Edt.call(() -> frame.projects().openFile(dir.resolve("a.kitsuke")));
+        awaitTitle("Kitsuke \u2014 a.kitsuke");
+        // one that is not there: the same line and dialog as File > Open
+        Path nope = dir.resolve("nope.kitsuke");
+        Edt.call(() -> frame.projects().openFile(nope));
+        for (int i = 0; i < 100 && Edt.call(noting.errors::isEmpty); i++) Thread.sleep(50);
+        assertThat(noting.errors).containsExactly("Cannot open project: " + nope + ": no such file");
+        assertThat(Edt.call(frame::getTitle)).isEqualTo("Kitsuke \u2014 a.kitsuke");
+        // a sewing pattern is imported
+        Path svg = Path.of("../shared/patterns/freesewing-teagan-tshirt.svg");
+        Assumptions.assumeTrue(Files.exists(svg), "no shared patterns");
+        Edt.call(() -> frame.projects().openFile(svg));
+        for (int i = 0; i < 100 && !Edt.call(() -> frame.status().message()).startsWith("Imported"); i++) Thread.sleep(50);
+        assertThat(Edt.call(() -> frame.status().message())).startsWith("Imported freesewing-teagan-tshirt.svg: 4 pieces");
+        assertThat(Edt.call(() -> frame.editor().document().pattern().pieces())).hasSize(4);
+    }
 }

@@ -169,7 +169,8 @@ public final class Wrapper {
         // back out, and settling again takes back the strain they bring; each round can also fold one back in,
         // so the best round is kept (the latest of equals)
         ClothState again = settled.copy();
-        for (int round = 0; round < SETTLE_ROUNDS; round++) {
+        // a settled garment without defects is kept as it is: the rounds could only lower its strain by rounding
+        for (int round = 0; round < SETTLE_ROUNDS && defects(once) > 0; round++) {
             finishing(listener, "settling", state);
             relaxer.relax(again, SETTLE_RELAX_ITERATIONS);
             relaxer.settle(again, SETTLE_STRAIN, SETTLE_PASSES);
@@ -215,11 +216,15 @@ public final class Wrapper {
         if (!listener.progress(phase, 1.0, state.pos, null)) throw new CancellationException();
     }
 
-    /** Whether a has more defects (flipped, crossing, penetrating, NaN) than b, or as many and a larger strain. */
+    /** Whether a has more defects than b, or as many and a larger strain. */
     private static boolean worse(ClothQuality a, ClothQuality b) {
-        int da = a.flippedTriangles() + a.crossingEdges() + a.penetratingVertices() + a.nanVertices() + a.boneCrossingEdges();
-        int db = b.flippedTriangles() + b.crossingEdges() + b.penetratingVertices() + b.nanVertices() + b.boneCrossingEdges();
+        int da = defects(a), db = defects(b);
         return da != db ? da > db : a.edgeStrainMax() > b.edgeStrainMax();
+    }
+
+    /** Flipped triangles, edges through the body or a bone, penetrating and NaN vertices. */
+    private static int defects(ClothQuality q) {
+        return q.flippedTriangles() + q.crossingEdges() + q.penetratingVertices() + q.nanVertices() + q.boneCrossingEdges();
     }
 
     /** Relaxation iterations from..to of total, telling the listener every 10. */

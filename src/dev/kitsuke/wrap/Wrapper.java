@@ -149,8 +149,8 @@ public final class Wrapper {
     /**
      * Smooths the knots (cloth crumpled into itself where seams meet) and mends the creases (folds facing
      * the body, edges through it), relaxing after each round. Smoothing can trade a knot for a fold the
-     * mending cannot undo, so where there were knots the garment mended without smoothing is kept
-     * instead when its quality is better. Then, where edges are still strained beyond
+     * mending cannot undo, so where there were knots and the smoothed garment still has defects, the garment
+     * mended without smoothing is kept instead when its quality is better. Then, where edges are still strained beyond
      * {@link #SETTLE_STRAIN}, the garment is settled ({@link Relaxer#settle}), then relaxed a little and
      * settled again in a few rounds; the best of these (fewest flipped, crossing and penetrating parts,
      * then the lowest strain), if better than the garment before settling, is kept. The listener hears of each step (and may cancel between them).
@@ -200,7 +200,8 @@ public final class Wrapper {
         finishing(listener, "mending creases", state);
         CreaseMender.mend(model, state, body, relaxer, offset, CreaseMender.ROUNDS, CreaseMender.ITERATIONS);
         ClothQuality quality = ClothQuality.measure(model, state.pos, body, request.bones());
-        if (plain == null) return quality;
+        // smoothed without defects: the garment mended unsmoothed could only have less strain, which settling takes back
+        if (plain == null || defects(quality) == 0) return quality;
         finishing(listener, "mending creases", state);
         CreaseMender.mend(model, plain, body, relaxer, offset, CreaseMender.ROUNDS, CreaseMender.ITERATIONS);
         ClothQuality unsmoothed = ClothQuality.measure(model, plain.pos, body, request.bones());

@@ -30,6 +30,7 @@ import dev.kitsuke.scenario.ScenarioOutputs;
 import dev.kitsuke.scenario.ScenarioReader;
 import dev.kitsuke.scenario.ScenarioRunner;
 import dev.kitsuke.scenario.StepRunner;
+import dev.kitsuke.wrap.UnstrokedPieceCheck;
 import dev.kitsuke.wrap.WrapListener;
 import dev.kitsuke.wrap.WrapResult;
 import java.awt.image.BufferedImage;
@@ -172,12 +173,18 @@ public final class ExportCommand implements Callable<Integer> {
     /** Dresses the scenario's body (its wrap, then its steps); null when that left positions that are not finite. */
     private ExportScene dress(ScenarioInputs inputs) {
         Dressed dressed;
+        String twisted;
         try (SolverThreads threads = SolverThreads.ofProcessors()) {
-            dressed = StepRunner.run(inputs, ScenarioRunner.wrap(inputs, WrapListener.NONE, threads), threads);
+            WrapResult wrapped = ScenarioRunner.wrap(inputs, WrapListener.NONE, threads);
+            // of the wrap itself, as kitsuke wrap says it: a drag in the steps may stretch a piece on purpose
+            twisted = UnstrokedPieceCheck.hint(inputs.request().pattern(), wrapped);
+            dressed = StepRunner.run(inputs, wrapped, threads);
         }
         WrapResult result = dressed.garment();
         if (ScenarioOutputs.nonFinite(result.state().pos) > 0) return null;
         for (String w : inputs.warnings()) spec.commandLine().getErr().println("warning: " + w);
+        if (twisted != null) spec.commandLine().getErr().println("warning: " + twisted);
+        for (String w : dressed.warnings()) spec.commandLine().getErr().println("warning: " + inputs.scenario().file() + ": " + w);
         GarmentSurface g = GarmentSurface.of(result.mesh(), result.model().tri, result.state().pos, dressed.pattern());
         return new ExportScene(inputs.body().mesh(), inputs.bodyUnit(), g, dressed.pattern(), null);
     }

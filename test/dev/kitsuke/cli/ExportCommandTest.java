@@ -24,6 +24,9 @@ import dev.kitsuke.wrap.StrokeSet;
 import dev.kitsuke.wrap.WrapListener;
 import dev.kitsuke.wrap.WrapResult;
 import dev.kitsuke.mesh.ObjReader;
+import dev.kitsuke.pattern.DefaultScene;
+import dev.kitsuke.pattern.Stroke2D;
+import dev.kitsuke.pattern.io.ImportedPattern;
 import dev.kitsuke.pattern.io.PatternFiles;
 import dev.kitsuke.render.Palette;
 import java.awt.image.BufferedImage;
@@ -32,6 +35,7 @@ import java.io.PrintWriter;
 import java.io.StringWriter;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.Locale;
 import java.util.stream.Stream;
 import javax.imageio.ImageIO;
 import org.junit.jupiter.api.Assumptions;
@@ -68,6 +72,33 @@ class ExportCommandTest {
         try (Stream<Path> s = Files.list(dir)) {
             return s.map(f -> f.getFileName().toString()).sorted().toArray(String[]::new);
         }
+    }
+
+    /**
+     * The default T-shirt, sewn, wrapped by its centre front stroke alone: its back and sleeves come out
+     * twisted, and export says which pieces to stroke, as kitsuke wrap does.
+     */
+    @Test
+    void aTwistedWrapIsToldAsKitsukeWrapTellsIt() throws IOException {
+        DefaultScene scene = DefaultScene.create();
+        Path project = dir.resolve("tshirt" + Project.EXTENSION);
+        ProjectWriter.write(new Project(BodyRef.defaultBody(), scene.pattern(), StrokeSet.EMPTY, null, null, null, Settings.defaults()), project);
+        ImportedPattern read = PatternFiles.readImported(project, true);
+        Stroke2D front = scene.pattern().strokes().get(0);
+        StringBuilder pattern = new StringBuilder(), body = new StringBuilder();
+        double[] xy = new double[2];
+        for (int i = 0; i < front.pointCount(); i++) {
+            read.toFile(front.piece(), front.x(i), front.y(i), xy);
+            pattern.append(i == 0 ? "" : ", ").append(String.format(Locale.ROOT, "[%f, %f]", xy[0], xy[1]));
+        }
+        float[] b = scene.bodyStrokes().get(0);
+        for (int i = 0; i < b.length; i += 3) body.append(i == 0 ? "" : ", ").append(String.format(Locale.ROOT, "[%f, %f, %f]", b[i], b[i + 1], b[i + 2]));
+        Path s = Files.writeString(dir.resolve("one.json"), "{ \"body\": \"" + BODY.toString().replace('\\', '/') + "\", \"pattern\": \""
+                + project.getFileName() + "\", \"edgeLength\": 0.025, \"relaxIterations\": 60, \"strokes\": [ { \"piece\": \"front\", "
+                + "\"pattern\": [" + pattern + "], \"body\": [" + body + "] } ] }");
+        assertThat(run("export", s.toString(), "--obj", dir.resolve("g.obj").toString())).as(err.toString()).isZero();
+        assertThat(err.toString()).contains("warning: strain up to ").contains("3 pieces reached only through seams, without a stroke: ")
+                .contains("'back'").contains("'left sleeve'").contains("'right sleeve'");
     }
 
     @Test

@@ -40,7 +40,7 @@ public final class ProjectActions {
     private ProjectDialogs dialogs;
     private Path file;
     private UndoableEdit savedAt;
-    /** Unsaved changes that are not in the history (a recovered project, a body file found elsewhere). */
+    /** Unsaved changes that are not in the history (a recovered project, a body file found elsewhere, a save during Relax). */
     private boolean forcedDirty;
     /** The recovery file this window took over from a recovered unsaved project, or null. */
     private Path adoptedRecovery;
@@ -205,7 +205,8 @@ public final class ProjectActions {
 
     private void markClean() {
         savedAt = frame.history().lastEdit();
-        forcedDirty = false;
+        // saved while a Relax run goes on: the file holds the cloth part-way through it, which no step is
+        forcedDirty = frame.history().pending() != null;
         autosave.reset();
         updateTitle();
     }

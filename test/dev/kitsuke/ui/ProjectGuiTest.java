@@ -204,6 +204,13 @@ class ProjectGuiTest {
         // undoing the run is clean again
         SwingUtilities.invokeAndWait(() -> frame.history().undoStep());
         assertThat(Edt.call(frame::getTitle)).isEqualTo("Kitsuke \u2014 d.kitsuke");
+        // saved while a run goes on, the file holds the cloth part-way through it: undoing the run is not clean
+        SwingUtilities.invokeAndWait(() -> ((ToggleAction) relax).setOn(true));
+        awaitTitle("Kitsuke \u2014 d.kitsuke \u2022");
+        assertThat(Edt.call(frame.projects()::save)).isTrue();
+        SwingUtilities.invokeAndWait(() -> frame.history().undoStep());
+        assertThat(relax.getValue(javax.swing.Action.SELECTED_KEY)).isEqualTo(false);
+        assertThat(Edt.call(frame::getTitle)).isEqualTo("Kitsuke \u2014 d.kitsuke \u2022");
     }
 
     @Test

@@ -151,9 +151,10 @@ public final class Wrapper {
      * the body, edges through it), relaxing after each round. Smoothing can trade a knot for a fold the
      * mending cannot undo, so where there were knots and the smoothed garment still has defects, the garment
      * mended without smoothing is kept instead when its quality is better. Then, where edges are still strained beyond
-     * {@link #SETTLE_STRAIN}, the garment is settled ({@link Relaxer#settle}), then relaxed a little and
-     * settled again in a few rounds; the best of these (fewest flipped, crossing and penetrating parts,
-     * then the lowest strain), if better than the garment before settling, is kept. The listener hears of each step (and may cancel between them).
+     * {@link #SETTLE_STRAIN}, the garment is settled ({@link Relaxer#settle}) and, while the best so far has
+     * defects, relaxed a little and settled again, for a few rounds at most; the best of these (fewest flipped,
+     * crossing and penetrating parts, then the lowest strain; the latest of equals) is kept unless it is worse
+     * than the garment before settling. The listener hears of each step (and may cancel between them).
      *
      * @return the quality of the garment as it is left
      */
@@ -169,7 +170,7 @@ public final class Wrapper {
         // back out, and settling again takes back the strain they bring; each round can also fold one back in,
         // so the best round is kept (the latest of equals)
         ClothState again = settled.copy();
-        // a settled garment without defects is kept as it is: the rounds could only lower its strain by rounding
+        // the rounds are for triangles folded back in: they stop once the best garment has no defects
         for (int round = 0; round < SETTLE_ROUNDS && defects(once) > 0; round++) {
             finishing(listener, "settling", state);
             relaxer.relax(again, SETTLE_RELAX_ITERATIONS);
@@ -200,7 +201,7 @@ public final class Wrapper {
         finishing(listener, "mending creases", state);
         CreaseMender.mend(model, state, body, relaxer, offset, CreaseMender.ROUNDS, CreaseMender.ITERATIONS);
         ClothQuality quality = ClothQuality.measure(model, state.pos, body, request.bones());
-        // smoothed without defects: the garment mended unsmoothed could only have less strain, which settling takes back
+        // smoothed without defects: the garment mended unsmoothed could only beat it on strain, which settling takes down next
         if (plain == null || defects(quality) == 0) return quality;
         finishing(listener, "mending creases", state);
         CreaseMender.mend(model, plain, body, relaxer, offset, CreaseMender.ROUNDS, CreaseMender.ITERATIONS);

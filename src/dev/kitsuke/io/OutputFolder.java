@@ -30,7 +30,7 @@ import java.util.stream.Stream;
  * }
  * </pre>
  * A program stopped before the commit (interrupted, or killed with a signal that lets it shut down)
- * removes the staging folder on its way out.
+ * removes the staging folder on its way out; one stopped during the commit finishes it first.
  */
 public final class OutputFolder implements AutoCloseable {
     private final Path target;
@@ -112,7 +112,7 @@ public final class OutputFolder implements AutoCloseable {
      * @throws IOException when the target cannot be made or a file cannot be moved
      * @throws IllegalStateException when called twice
      */
-    public void commit() throws IOException {
+    public synchronized void commit() throws IOException {
         if (committed) throw new IllegalStateException("already committed");
         if (!Files.exists(target)) {
             Files.createDirectories(target.getParent());
@@ -159,7 +159,8 @@ public final class OutputFolder implements AutoCloseable {
         removeStaging();
     }
 
-    private void removeStaging() {
+    /** Holds the lock of {@link #commit}: a program stopped during the commit lets it finish, rather than remove files it has yet to move. */
+    private synchronized void removeStaging() {
         if (!Files.exists(staging)) return;
         try (Stream<Path> s = Files.walk(staging)) {
             for (Path p : s.sorted(Comparator.reverseOrder()).toList()) Files.deleteIfExists(p);

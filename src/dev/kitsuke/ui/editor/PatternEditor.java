@@ -256,7 +256,7 @@ public final class PatternEditor extends JPanel implements EditorContext {
 
     private void updateUndoActions() {
         undoAction.setEnabled(undo.canUndoStep());
-        redoAction.setEnabled(undo.canRedo());
+        redoAction.setEnabled(undo.canRedoStep());
         undoAction.putValue(Action.NAME, undo.undoStepName());
         redoAction.putValue(Action.NAME, undo.getRedoPresentationName());
     }

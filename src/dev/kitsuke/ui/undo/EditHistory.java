@@ -102,6 +102,14 @@ public class EditHistory extends UndoManager {
         return pending != null || canUndo();
     }
 
+    /**
+     * @return whether {@link #redoStep} has something to redo: an undone edit, and no pending step (which,
+     *         once posted, leaves nothing to redo)
+     */
+    public boolean canRedoStep() {
+        return pending == null && canRedo();
+    }
+
     /** @return what {@link #undoStep} would undo, for a menu ("Undo Relax", "Undo Move piece") */
     public String undoStepName() {
         return pending != null ? UIManager.getString("AbstractUndoableEdit.undoText") + " " + pending : getUndoPresentationName();
@@ -149,11 +157,13 @@ public class EditHistory extends UndoManager {
     }
 
     /**
-     * Redoes the last undone edit, after the gates.
+     * Redoes the last undone edit, after the gates; nothing while work under way is pending.
      *
      * @return what happened: "Redo Move piece", "Nothing to redo" or a gate's reason
      */
     public String redoStep() {
+        // a pending step would be posted by the gates and leave nothing to redo: the work goes on instead
+        if (pending != null) return report("Nothing to redo");
         String refused = passGates();
         if (refused != null) return report(refused);
         if (!canRedo()) return report("Nothing to redo");

@@ -82,4 +82,25 @@ class EditHistoryTest {
         h.endPending();
         assertThat(h.getUndoPresentationName()).isEqualTo("Undo Relax");
     }
+
+    @Test
+    void whileAStepIsPendingThereIsNothingToRedoAndTheRedoIsKept() {
+        EditHistory h = new EditHistory();
+        AtomicReference<String> value = new AtomicReference<>("b");
+        h.addEdit(new StateEdit<>("Rename", "a", "b", value::set));
+        h.undoStep();
+        List<String> heard = new ArrayList<>();
+        h.addReporter(heard::add);
+        AtomicInteger ended = new AtomicInteger();
+        h.setPending("Relax", ended::incrementAndGet);
+        assertThat(h.canRedo()).isTrue();
+        assertThat(h.canRedoStep()).as("the pending step, once posted, would leave nothing to redo").isFalse();
+        assertThat(h.redoStep()).isEqualTo("Nothing to redo");
+        assertThat(ended.get()).as("the work goes on").isZero();
+        assertThat(value.get()).isEqualTo("a");
+        h.clearPending();
+        assertThat(h.canRedoStep()).isTrue();
+        assertThat(h.redoStep()).isEqualTo("Redo Rename");
+        assertThat(heard).containsExactly("Nothing to redo", "Redo Rename");
+    }
 }

@@ -9,6 +9,7 @@ import java.awt.GraphicsEnvironment;
 import java.awt.event.WindowAdapter;
 import java.awt.event.WindowEvent;
 import java.io.PrintWriter;
+import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
@@ -78,10 +79,15 @@ public final class Main implements Callable<Integer> {
      * Opens the window on the default scene, then opens the file named, if any, and waits until it is closed.
      *
      * @return 0 when the window was closed, 1 when there is no display for it
+     * @throws BadInputException when the file named does not exist
      * @throws Exception when the window cannot be built
      */
     @Override
     public Integer call() throws Exception {
+        // a name that is no file, such as a mistyped command ('rendr'), is told here rather than in a window
+        if (file != null && !Files.exists(file)) {
+            throw new BadInputException(file.toString(), "no such file, nor a command (see 'kitsuke --help')");
+        }
         if (GraphicsEnvironment.isHeadless()) {
             System.err.println("kitsuke: no display for the window (set DISPLAY, or use a command such as 'render')");
             return 1;

@@ -22,6 +22,14 @@ class MainTest {
     }
 
     @Test
+    void aNameThatIsNoFileIsOneLineAndNoWindow() {
+        StringWriter err = new StringWriter();
+        int status = Main.run(new String[] {"rendr"}, new PrintWriter(new StringWriter()), new PrintWriter(err, true));
+        assertThat(status).isEqualTo(Main.EXIT_BAD_INPUT);
+        assertThat(err.toString().trim()).isEqualTo("rendr: no such file, nor a command (see 'kitsuke --help')");
+    }
+
+    @Test
     void twoFilesAreOneLineNamingTheHelp() {
         StringWriter err = new StringWriter();
         int status = Main.run(new String[] {"a.kitsuke", "b.kitsuke"}, new PrintWriter(new StringWriter()), new PrintWriter(err, true));

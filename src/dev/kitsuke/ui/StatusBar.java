@@ -53,6 +53,8 @@ public final class StatusBar extends JPanel {
         garment.setToolTipText("<html>" + GARMENT_TIP + "</html>");
         // the bar keeps its height whatever figures come: room for figures this wide is kept
         garment.putClientProperty(StatusLayout.SAMPLE, "inside 0000, crossing 0000, flipped 0000, NaN 0, strain max 100.0% mean 10.00%, wrap 10.00 s");
+        // a body file's name longer than this is cut short (its tooltip says it whole)
+        info.putClientProperty(StatusLayout.SAMPLE, "makehuman-hm08-neutral-quads-subdivided.obj, 1.75 m tall");
         add(message);
         add(garment);
         add(busy);

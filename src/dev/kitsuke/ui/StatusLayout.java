@@ -25,7 +25,7 @@ final class StatusLayout implements LayoutManager {
     static final int ROW_GAP = 2;
     /** The least room, pixels, the message has beside the right-hand parts in one row. */
     static final int MESSAGE_ROOM = 480;
-    /** Client property of a right-hand label: a text as wide as the widest it shows (a String). */
+    /** Client property of a right-hand label: a text as wide as the widest it shows in full (a String); a longer one is cut short. */
     static final String SAMPLE = "kitsuke.statusSample";
 
     private final Component message;
@@ -55,14 +55,25 @@ final class StatusLayout implements LayoutManager {
     private int widestRight() {
         int need = 0;
         for (Component c : right) {
-            int w = c.getPreferredSize().width;
-            if (c instanceof JComponent j && j.getClientProperty(SAMPLE) instanceof String sample) {
-                Insets in = j.getInsets();
-                w = Math.max(w, j.getFontMetrics(j.getFont()).stringWidth(sample) + in.left + in.right);
-            }
+            int most = sampleWidth(c);
+            int w = most >= 0 ? most : c.getPreferredSize().width;
             need += w + (need > 0 ? GAP : 0);
         }
         return need;
+    }
+
+    /** The width of a part's sample text, or -1 when it has none. */
+    private static int sampleWidth(Component c) {
+        if (!(c instanceof JComponent j) || !(j.getClientProperty(SAMPLE) instanceof String sample)) return -1;
+        Insets in = j.getInsets();
+        return j.getFontMetrics(j.getFont()).stringWidth(sample) + in.left + in.right;
+    }
+
+    /** A shown part's width in a row with room: preferred, but no wider than its sample. */
+    private static int shownWidth(Component c) {
+        if (!c.isVisible()) return 0;
+        int w = c.getPreferredSize().width, most = sampleWidth(c);
+        return most >= 0 ? Math.min(w, most) : w;
     }
 
     @Override
@@ -111,7 +122,7 @@ final class StatusLayout implements LayoutManager {
         int[] w = new int[right.length];
         int need = 0;
         for (int i = 0; i < right.length; i++) {
-            w[i] = right[i].isVisible() ? right[i].getPreferredSize().width : 0;
+            w[i] = shownWidth(right[i]);
             need += w[i] + (w[i] > 0 && need > 0 ? GAP : 0);
         }
         int over = need - inner;
@@ -129,7 +140,7 @@ final class StatusLayout implements LayoutManager {
     private int rightWidth() {
         int need = 0;
         for (Component c : right) {
-            int w = c.isVisible() ? c.getPreferredSize().width : 0;
+            int w = shownWidth(c);
             need += w + (w > 0 && need > 0 ? GAP : 0);
         }
         return need;

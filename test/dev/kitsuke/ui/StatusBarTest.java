@@ -78,6 +78,23 @@ class StatusBarTest {
         }
     }
 
+    /** A body file with a very long name: its facts are cut short, and the bar keeps its height. */
+    @Test
+    void aLongBodyNameIsCutShortAndKeepsTheHeight() {
+        for (int width : new int[] {2400, 1280}) {
+            StatusBar bar = laidOut(width);
+            int height = bar.getPreferredSize().height;
+            String facts = "a-body-exported-with-every-option-spelled-out-in-its-name-".repeat(4) + "final.obj, 1.75 m tall";
+            bar.info(facts);
+            assertThat(bar.getPreferredSize().height).as("width %d", width).isEqualTo(height);
+            bar.getParent().doLayout();
+            bar.doLayout();
+            JLabel info = label(bar, facts);
+            assertThat(info.getWidth()).as("width %d", width).isLessThan(info.getPreferredSize().width).isGreaterThan(0);
+            assertThat(info.getToolTipText()).isEqualTo(facts);
+        }
+    }
+
     @Test
     void aShortMessageStaysInTheRowOfTheFiguresWhereTheRowHasRoom() {
         StatusBar bar = laidOut(2400);

@@ -59,8 +59,14 @@ public final class OutputFolder implements AutoCloseable {
         Path base = check(target);
         String name = t.getFileName() == null ? "out" : t.getFileName().toString();
         Path staging = Files.createTempDirectory(base, "." + name + ".");
-        if (Files.getFileStore(staging).supportsFileAttributeView(PosixFileAttributeView.class)) {
-            Files.setPosixFilePermissions(staging, PosixFilePermissions.fromString("rwxr-xr-x"));
+        try {
+            if (Files.getFileStore(staging).supportsFileAttributeView(PosixFileAttributeView.class)) {
+                Files.setPosixFilePermissions(staging, PosixFilePermissions.fromString("rwxr-xr-x"));
+            }
+        } catch (IOException | RuntimeException e) {
+            // nothing is staged yet: leave no empty staging folder behind
+            Files.deleteIfExists(staging);
+            throw e;
         }
         return new OutputFolder(t, staging);
     }

@@ -182,9 +182,7 @@ public final class ExportCommand implements Callable<Integer> {
         }
         WrapResult result = dressed.garment();
         if (ScenarioOutputs.nonFinite(result.state().pos) > 0) return null;
-        for (String w : inputs.warnings()) spec.commandLine().getErr().println("warning: " + w);
-        if (twisted != null) spec.commandLine().getErr().println("warning: " + twisted);
-        for (String w : dressed.warnings()) spec.commandLine().getErr().println("warning: " + inputs.scenario().file() + ": " + w);
+        WrapCommand.printWarnings(spec.commandLine().getErr(), inputs, twisted, dressed);
         GarmentSurface g = GarmentSurface.of(result.mesh(), result.model().tri, result.state().pos, dressed.pattern());
         return new ExportScene(inputs.body().mesh(), inputs.bodyUnit(), g, dressed.pattern(), null);
     }

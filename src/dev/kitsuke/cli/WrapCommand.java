@@ -107,15 +107,25 @@ public final class WrapCommand implements Callable<Integer> {
                 throw FileFaults.writingFolder(out, e);
             }
             // warnings only once the wrap has worked: a refusal is one line
-            for (String w : inputs.warnings()) err.println("warning: " + w);
-            if (twisted != null) err.println("warning: " + twisted);
-            for (String w : dressed.warnings()) err.println("warning: " + inputs.scenario().file() + ": " + w);
+            printWarnings(err, inputs, twisted, dressed);
             spec.commandLine().getOut().println(String.format(Locale.ROOT,
                     "%s: %d triangles in %d ms%s; %d penetrating, %d crossing, %d flipped; strain max %.2f %%, mean %.2f %%%s",
                     out, m.clothTriangles(), m.wrapMillis(), stepsDone(dressed.steps().size()), m.penetratingVertices(), m.crossingEdges(),
                     m.flippedTriangles(), 100 * m.maxStrain(), 100 * m.meanStrain(), m.meetsQualityBars() ? "" : " (quality bars not met)"));
         }
         return 0;
+    }
+
+    /**
+     * Prints a dressed scenario's warnings, as {@code kitsuke wrap} and {@code kitsuke export} give them: the
+     * inputs', the wrap's hint on pieces without a stroke, then the steps' (named by the scenario file).
+     *
+     * @param twisted the wrap's {@link UnstrokedPieceCheck#hint}, or null
+     */
+    static void printWarnings(PrintWriter err, ScenarioInputs inputs, String twisted, Dressed dressed) {
+        for (String w : inputs.warnings()) err.println("warning: " + w);
+        if (twisted != null) err.println("warning: " + twisted);
+        for (String w : dressed.warnings()) err.println("warning: " + inputs.scenario().file() + ": " + w);
     }
 
     /** What the summary's figures follow besides the wrap: {@code ", after 2 steps"}, or nothing. */

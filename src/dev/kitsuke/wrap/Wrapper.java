@@ -168,9 +168,8 @@ public final class Wrapper {
         ClothQuality once = ClothQuality.measure(model, settled.pos, body, request.bones());
         // settling can leave a crumpled knot facing the body: a few relaxation iterations turn such triangles
         // back out, and settling again takes back the strain they bring; each round can also fold one back in,
-        // so the best round is kept (the latest of equals)
+        // so the best round is kept (the latest of equals), and the rounds stop once it has no defects
         ClothState again = settled.copy();
-        // the rounds are for triangles folded back in: they stop once the best garment has no defects
         for (int round = 0; round < SETTLE_ROUNDS && defects(once) > 0; round++) {
             finishing(listener, "settling", state);
             relaxer.relax(again, SETTLE_RELAX_ITERATIONS);

@@ -4,6 +4,7 @@ import dev.kitsuke.io.BadInputException;
 import dev.kitsuke.pattern.OutlineValidator;
 import dev.kitsuke.pattern.Pattern;
 import dev.kitsuke.pattern.Piece;
+import dev.kitsuke.ui.undo.StateEdit;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
@@ -16,7 +17,7 @@ import javax.swing.undo.UndoableEditSupport;
 /**
  * The pattern being edited, with its edit stream. The pattern is immutable, so an edit is a pair of
  * patterns (before, after); every accepted edit is posted to the {@link UndoableEditListener}s as a
- * {@link PatternEdit}, so one {@code UndoManager} (the editor's own, or one shared with the rest of
+ * {@link StateEdit} of patterns, so one {@code UndoManager} (the editor's own, or one shared with the rest of
  * the application) can undo it. An edit that would leave a piece's outline invalid is refused with a
  * {@link BadInputException} and changes nothing.
  */
@@ -49,7 +50,7 @@ public final class PatternDocument {
         if (after.equals(pattern)) return;
         Pattern before = pattern;
         set(after);
-        undoSupport.postEdit(new PatternEdit(this, name, before, after));
+        undoSupport.postEdit(new StateEdit<>(name, before, after, this::set));
     }
 
     /**
@@ -102,7 +103,7 @@ public final class PatternDocument {
         listeners.remove(l);
     }
 
-    /** @param l receives every accepted edit as a {@link PatternEdit} */
+    /** @param l receives every accepted edit as a {@link StateEdit} of patterns */
     public void addUndoableEditListener(UndoableEditListener l) {
         undoSupport.addUndoableEditListener(l);
     }

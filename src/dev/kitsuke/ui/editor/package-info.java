@@ -5,7 +5,7 @@
  * <p>
  * {@link dev.kitsuke.ui.editor.PatternEditor} is the right pane: a tool bar, the canvas and a status line.
  * It edits a {@link dev.kitsuke.ui.editor.PatternDocument}, which refuses edits that would leave an
- * outline invalid and posts every accepted one as a {@link dev.kitsuke.ui.editor.PatternEdit} (the
+ * outline invalid and posts every accepted one as a {@link dev.kitsuke.ui.undo.StateEdit} (the
  * patterns before and after) to an {@code UndoManager}. One class per gesture:
  * {@link dev.kitsuke.ui.editor.SelectTool}, {@link dev.kitsuke.ui.editor.PointTool},
  * {@link dev.kitsuke.ui.editor.DrawPieceTool}, {@link dev.kitsuke.ui.editor.RotateTool},

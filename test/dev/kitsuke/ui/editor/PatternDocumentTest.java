@@ -6,6 +6,7 @@ import static org.assertj.core.api.Assertions.assertThatThrownBy;
 import dev.kitsuke.io.BadInputException;
 import dev.kitsuke.pattern.Outline;
 import dev.kitsuke.pattern.Pattern;
+import dev.kitsuke.ui.undo.StateEdit;
 import java.util.ArrayList;
 import java.util.List;
 import javax.swing.undo.UndoManager;
@@ -30,7 +31,7 @@ class PatternDocumentTest {
         Pattern flipped = moved.withPiece(1, moved.pieces().get(1).withFlipped(true));
         doc.apply("Flip", flipped);
         assertThat(stream).extracting(UndoableEdit::getPresentationName).containsExactly("Move piece", "Flip");
-        assertThat(((PatternEdit) stream.get(0)).before()).isEqualTo(start);
+        assertThat(((StateEdit<?>) stream.get(0)).before()).isEqualTo(start);
         undo.undo();
         assertThat(doc.pattern()).isEqualTo(moved);
         undo.undo();

@@ -89,7 +89,7 @@ public final class DressingPane extends JPanel {
 
             @Override
             public void moved() {
-                if (strokes().count(Surface.CLOTH) > 0) editing.show(strokes(), null);
+                editing.clothMoved();
             }
         });
         wrapper = new WrapRunner(this, status, shown, bones, history, new WrapRunner.Host() {
@@ -378,9 +378,7 @@ public final class DressingPane extends JPanel {
             if (was && status.message().startsWith(RELAXING)) status.show("Relaxation stopped");
             return;
         }
-        shown.startRelaxing(garment, () -> {
-            if (strokes().count(Surface.CLOTH) > 0) editing.show(strokes(), null);
-        }, this::showQuality, () -> history.relaxing(() -> actions.relax.setOn(false)));
+        shown.startRelaxing(garment, editing::clothMoved, this::showQuality, () -> history.relaxing(() -> actions.relax.setOn(false)));
         status.show(RELAXING + " (Ctrl+Space stops)");
     }
 

@@ -110,6 +110,19 @@ final class StrokeEditing {
         if (message != null) status.show(message);
     }
 
+    /** The garment moved (a drag, the relaxation): cloth strokes follow it, and every number goes where its stroke shows now. */
+    void clothMoved() {
+        StrokeSet set = layer.strokes();
+        if (set == null || set.size() == 0) return;
+        if (set.count(Surface.CLOTH) > 0) {
+            show(set, null);
+            return;
+        }
+        StrokeTool3D.Cloth c = cloth.get();
+        layer.clothMoved(c == null ? null : c.pos(), c == null ? null : c.tri());
+        view.repaint();
+    }
+
     /**
      * @param on    whether drags draw strokes
      * @param laser whether they draw on the front and the back at once

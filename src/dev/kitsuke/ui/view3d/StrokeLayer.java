@@ -80,6 +80,20 @@ public final class StrokeLayer implements ViewPainter {
         }
     }
 
+    /**
+     * The garment moved: the numbers go where the view shows their strokes now (a body stroke the
+     * garment hid may show, or one it uncovered be hidden). Strokes on the cloth follow it only through
+     * {@link #set}.
+     *
+     * @param clothPos #V*3 the garment's positions now (not copied: pass a copy), or null without a garment
+     * @param tri      #F*3 its triangles, or null
+     */
+    public void clothMoved(float[] clothPos, int[] tri) {
+        this.clothPos = clothPos;
+        clothTri = tri;
+        spotsStale = true;
+    }
+
     /** @return the strokes shown */
     public StrokeSet strokes() {
         return strokes;

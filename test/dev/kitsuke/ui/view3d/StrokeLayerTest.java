@@ -8,6 +8,8 @@ import dev.kitsuke.pattern.DefaultScene;
 import dev.kitsuke.render.Camera;
 import dev.kitsuke.render.ViewPreset;
 import dev.kitsuke.wrap.StrokeSet;
+import java.awt.Graphics2D;
+import java.awt.image.BufferedImage;
 import java.util.ArrayList;
 import java.util.List;
 import org.joml.Vector3f;
@@ -60,5 +62,33 @@ class StrokeLayerTest {
         float[] start = DefaultScene.create().bodyStrokes().get(0);
         Vector3f s = c.project(start[0], start[1], start[2], new Vector3f());
         assertThat(Math.hypot(spot[0] - s.x, spot[1] - s.y)).isLessThan(3);
+    }
+
+    @Test
+    void aNumberThatAGarmentComesToHideGoesAndComesBackWhenItMovesAway() {
+        StrokeLayer own = new StrokeLayer(body);
+        own.set(StrokeSet.ofBody(DefaultScene.create().bodyStrokes()), null, null);
+        Camera c = camera(ViewPreset.FRONT);
+        float[] spot = new float[2];
+        assertThat(own.labelSpot(c, 0, spot)).isTrue();
+        int x = Math.round(spot[0]), y = Math.round(spot[1]);
+        assertThat(badgeAt(own, c, x, y)).isTrue();
+        // a sheet 5 cm in front of the chest, then the same sheet 2 m to the side
+        float[] b = body.bounds(new float[6]);
+        float z = b[5] + 0.05f;
+        int[] tri = {0, 1, 2, 0, 2, 3};
+        own.clothMoved(new float[]{-1, 0, z, 1, 0, z, 1, 2, z, -1, 2, z}, tri);
+        assertThat(badgeAt(own, c, x, y)).isFalse();
+        own.clothMoved(new float[]{2, 0, z, 4, 0, z, 4, 2, z, 2, 2, z}, tri);
+        assertThat(badgeAt(own, c, x, y)).isTrue();
+    }
+
+    /** Whether painting the layer over a clear 600 x 600 image covers pixel (x, y). */
+    private static boolean badgeAt(StrokeLayer layer, Camera c, int x, int y) {
+        BufferedImage img = new BufferedImage(600, 600, BufferedImage.TYPE_INT_ARGB);
+        Graphics2D g = img.createGraphics();
+        layer.paint(g, c);
+        g.dispose();
+        return (img.getRGB(x, y) >>> 24) != 0;
     }
 }

@@ -15,7 +15,8 @@ import java.util.Set;
  * Recovery files, where autosave keeps unsaved work: a project file named {@code NAME.kitsuke.recovery}
  * beside a saved project, or {@code untitled-ID.kitsuke.recovery} in a per-user folder for a project
  * never saved. A clean save or close deletes it; one found at the next start is work that was lost.
- * They are ordinary project files (written atomically), read with {@link ProjectReader}.
+ * They are ordinary project files (written atomically), read with {@link ProjectReader}. The window
+ * that writes one holds it ({@link RecoveryLock}), so another window does not take it for lost work.
  */
 public final class RecoveryFiles {
     /** What a recovery file's name adds to its project's. */
@@ -69,8 +70,8 @@ public final class RecoveryFiles {
     }
 
     /**
-     * The recovery files left over: those in the per-user folder and those beside the given projects,
-     * newest first (ties by name), each once.
+     * The recovery files left over: those in the per-user folder and those beside the given projects
+     * that no open window holds ({@link RecoveryLock}), newest first (ties by name), each once.
      *
      * @param userDirectory the per-user folder (need not exist)
      * @param projects      projects to look beside (recent files)
@@ -91,6 +92,8 @@ public final class RecoveryFiles {
             if (Files.isRegularFile(r)) found.add(r);
         }
         if (skip != null) found.remove(skip.toAbsolutePath().normalize());
+        // another window, still open, autosaves there: its work is not lost
+        found.removeIf(RecoveryLock::held);
         List<Path> out = new ArrayList<>(found);
         out.sort(Comparator.comparing(RecoveryFiles::modified).reversed().thenComparing(Path::toString));
         return out;
@@ -115,6 +118,8 @@ public final class RecoveryFiles {
             return Files.deleteIfExists(recovery);
         } catch (IOException e) {
             return false;
+        } finally {
+            RecoveryLock.deleteLeftOver(recovery);
         }
     }
 }

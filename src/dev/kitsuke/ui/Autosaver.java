@@ -2,6 +2,7 @@ package dev.kitsuke.ui;
 
 import dev.kitsuke.project.Project;
 import dev.kitsuke.project.RecoveryFiles;
+import dev.kitsuke.project.RecoveryLock;
 import java.io.IOException;
 import java.nio.file.Path;
 import java.util.concurrent.ExecutorService;
@@ -14,7 +15,8 @@ import javax.swing.Timer;
 /**
  * Keeps unsaved work in a recovery file: every {@link #PERIOD_MS} ms while the window has unsaved
  * changes that are not in the recovery file yet, it gathers the project on the event thread and writes
- * it on its own thread (atomically, so a crash mid-write leaves the previous recovery file).
+ * it on its own thread (atomically, so a crash mid-write leaves the previous recovery file), holding
+ * the file's {@link RecoveryLock} from the first write on.
  */
 final class Autosaver {
     /** How often unsaved work is written, milliseconds. */
@@ -39,6 +41,7 @@ final class Autosaver {
     private final Source source;
     private final Supplier<Path> target;
     private final Consumer<String> report;
+    private final RecoveryLock lock;
     private final Timer timer;
     private final ExecutorService writer = Executors.newSingleThreadExecutor(r -> {
         Thread t = new Thread(r, "kitsuke-autosave");
@@ -51,11 +54,13 @@ final class Autosaver {
      * @param source what to save
      * @param target where: this window's recovery file
      * @param report told one line when a write fails (event thread)
+     * @param lock   held on the file written to, so another window does not offer it as lost work
      */
-    Autosaver(Source source, Supplier<Path> target, Consumer<String> report) {
+    Autosaver(Source source, Supplier<Path> target, Consumer<String> report, RecoveryLock lock) {
         this.source = source;
         this.target = target;
         this.report = report;
+        this.lock = lock;
         timer = new Timer(PERIOD_MS, e -> saveNow());
         timer.setRepeats(true);
     }
@@ -100,6 +105,10 @@ final class Autosaver {
         }
         saved = version;
         return writer.submit(() -> {
+            if (!lock.hold(to)) {
+                SwingUtilities.invokeLater(() -> report.accept("Autosave skipped: another open window autosaves to " + to));
+                return;
+            }
             try {
                 RecoveryFiles.write(p, to);
             } catch (IOException e) {

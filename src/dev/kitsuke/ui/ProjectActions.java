@@ -5,6 +5,7 @@ import dev.kitsuke.project.BodyRef;
 import dev.kitsuke.project.Project;
 import dev.kitsuke.project.ProjectWriter;
 import dev.kitsuke.project.RecoveryFiles;
+import dev.kitsuke.project.RecoveryLock;
 import dev.kitsuke.project.Settings;
 import dev.kitsuke.wrap.StrokeSet;
 import java.awt.event.ActionEvent;
@@ -44,6 +45,8 @@ public final class ProjectActions {
     private boolean forcedDirty;
     /** The recovery file this window took over from a recovered unsaved project, or null. */
     private Path adoptedRecovery;
+    /** This window's hold on the recovery file it autosaves to (or recovered from). */
+    private final RecoveryLock lock = new RecoveryLock();
     private final RecentProjects recent;
     private final ProjectLoader loader;
     final Action newProject = action("New", "Start over on the default character and T-shirt",
@@ -82,7 +85,7 @@ public final class ProjectActions {
             public Project gather(Path target) throws IOException {
                 return state.gather(frame, target);
             }
-        }, this::recoveryFile, frame.status()::error);
+        }, this::recoveryFile, frame.status()::error, lock);
         frame.history().addChangeListener(e -> updateTitle());
         recent = new RecentProjects(prefs, f -> {
             if (confirmDiscard()) open(f);
@@ -214,6 +217,7 @@ public final class ProjectActions {
     /** Deletes this window's recovery file: its work is saved or dropped. */
     private void dropRecovery() {
         RecoveryFiles.delete(recoveryFile());
+        lock.close();
         adoptedRecovery = null;
     }
 
@@ -308,6 +312,8 @@ public final class ProjectActions {
         file = asFile;
         boolean recovered = readFrom != null && readFrom.getFileName().toString().endsWith(RecoveryFiles.SUFFIX);
         if (recovered && asFile == null) adoptedRecovery = readFrom;
+        // its work lives here now: no other window may offer it, or delete it, while this one is open
+        if (recovered) lock.hold(readFrom);
         markClean();
         forcedDirty = dirty;
         updateTitle();

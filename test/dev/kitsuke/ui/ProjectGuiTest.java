@@ -72,6 +72,8 @@ class ProjectGuiTest {
         assertThat(untitled.getParent()).isEqualTo(dir.resolve("user"));
         Edt.call(() -> projects.autosave().saveNow()).get();
         assertThat(ProjectReader.read(untitled).pattern()).isEqualTo(Edt.call(() -> frame.editor().document().pattern()));
+        // another window starting now does not take it for lost work: this open window holds it
+        assertThat(RecoveryFiles.find(dir.resolve("user"), java.util.List.of(), null)).isEmpty();
 
         Path a = dir.resolve("a.kitsuke");
         assertThat(Edt.call(() -> projects.saveTo(a))).isTrue();

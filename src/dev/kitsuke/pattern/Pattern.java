@@ -149,22 +149,31 @@ public final class Pattern {
     }
 
     /**
-     * Appends a stroke numbered one past the highest order number so far.
+     * @return the number the next stroke gets: the lowest that no stroke has (a stroke deleted and drawn
+     *         again gets its number back)
+     */
+    public int nextStrokeNumber() {
+        java.util.BitSet used = new java.util.BitSet();
+        for (Stroke2D s : strokes) if (s.order() > 0) used.set(s.order());
+        return used.nextClearBit(1);
+    }
+
+    /**
+     * Appends a stroke numbered {@link #nextStrokeNumber()}.
      *
      * @param piece  piece index
      * @param points #P*2 packed xy in the piece's frame
      * @return the new pattern
      */
     public Pattern withStrokeAdded(int piece, float[] points) {
-        int next = 1;
-        for (Stroke2D s : strokes) next = Math.max(next, s.order() + 1);
         List<Stroke2D> k = new ArrayList<>(strokes);
-        k.add(new Stroke2D(piece, points, next));
+        k.add(new Stroke2D(piece, points, nextStrokeNumber()));
         return new Pattern(pieces, seams, k);
     }
 
     /**
-     * Removes a stroke; the others keep their numbers (see {@link #withStrokesRenumbered()}).
+     * Removes a stroke; the others keep their numbers (the next stroke added takes its number; see also
+     * {@link #withStrokesRenumbered()}).
      *
      * @param i index in {@link #strokes()}
      * @return the new pattern

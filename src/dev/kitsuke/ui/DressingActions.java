@@ -53,7 +53,7 @@ final class DressingActions {
                 + "<br>the rest grows from there. With strokes on the cloth: wrap again with those (Fig. 3).</html>",
                 KeyStroke.getKeyStroke(KeyEvent.VK_ENTER, ctrl), pane::wrap);
         strokes = new StrokeTools(pane::setDrawing);
-        delete = PaneControls.action("Delete stroke", "<html><b>Delete stroke (Delete)</b><br>Remove the selected stroke (click a stroke to select it); the others keep their numbers.</html>",
+        delete = PaneControls.action("Delete stroke", "<html><b>Delete stroke (Delete)</b><br>Remove the selected stroke (click a stroke to select it); the others keep their numbers,<br>and the next stroke drawn takes its number.</html>",
                 null, editing::deleteSelected);
         renumber = PaneControls.action("Renumber", "<html><b>Renumber strokes (Ctrl+R)</b><br>Close the gaps: number the strokes on the body and on the cloth 1, 2, 3...</html>",
                 null, () -> editing.edit("Renumber strokes", editing.strokes().withRenumbered(), "Strokes renumbered"));

@@ -155,18 +155,33 @@ final class StrokeEditing {
         }
         StrokeSet s = strokes();
         if (onCloth) {
+            int k = s.nextNumber(Surface.CLOTH);
             s = s.withClothStroke(front, rays.clothTri(), rays.clothBary());
-            int k = s.nextNumber(Surface.CLOTH) - 1;
-            edit("Draw cloth stroke", s, "Cloth stroke " + k + " drawn: pair it with body stroke " + k + " and press Wrap again");
+            edit("Draw cloth stroke", s, "Cloth stroke " + k + " drawn: " + clothHint(s, k));
             return;
         }
+        int k = s.nextNumber(Surface.BODY);
         s = s.withBodyStroke(front);
-        String what = "Body stroke " + (s.nextNumber(Surface.BODY) - 1);
+        String what = "Body stroke " + k;
         if (back != null && back.length >= 6) {
+            what = "Laser strokes " + k + " (front) and " + s.nextNumber(Surface.BODY) + " (back)";
             s = s.withBodyStroke(back);
-            what = "Laser strokes " + (s.nextNumber(Surface.BODY) - 2) + " (front) and " + (s.nextNumber(Surface.BODY) - 1) + " (back)";
         }
         edit(back != null && back.length >= 6 ? "Draw laser strokes" : "Draw stroke", s, what + " drawn");
+    }
+
+    /**
+     * What to do after drawing cloth stroke k: Wrap again pairs cloth stroke k with body stroke k, and
+     * wants as many of each.
+     */
+    static String clothHint(StrokeSet s, int k) {
+        boolean partner = s.strokes().stream().anyMatch(t -> t.surface() == Surface.BODY && t.order() == k);
+        int body = s.count(Surface.BODY), cloth = s.count(Surface.CLOTH);
+        if (!partner) return "draw body stroke " + k + " to pair with it, then press Wrap again";
+        if (body == cloth) return "it pairs with body stroke " + k + "; press Wrap again";
+        if (body < cloth) return "it pairs with body stroke " + k + "; draw a body stroke for each cloth stroke, then press Wrap again";
+        return "it pairs with body stroke " + k + ", but Wrap again wants as many body strokes as cloth strokes (" + body + " and " + cloth
+                + "): delete the body strokes not to pair, or Clear (Shift+Delete) and draw both again";
     }
 
     /**
@@ -188,7 +203,7 @@ final class StrokeEditing {
         return (s.surface() == Surface.CLOTH ? "Cloth" : "Body") + " stroke " + s.order();
     }
 
-    /** Deletes the selected stroke; the others keep their numbers. */
+    /** Deletes the selected stroke; the others keep their numbers, and the next stroke drawn on its surface takes its number. */
     void deleteSelected() {
         int i = layer.selected();
         if (i < 0) {
@@ -197,7 +212,7 @@ final class StrokeEditing {
         }
         String what = name(strokes().strokes().get(i));
         layer.select(-1);
-        edit("Delete stroke", strokes().withRemoved(i), what + " deleted (Ctrl+R renumbers)");
+        edit("Delete stroke", strokes().withRemoved(i), what + " deleted: the next stroke drawn takes its number (Ctrl+R closes the gap instead)");
     }
 
     /** Asks for a new number for the selected stroke. */

@@ -134,7 +134,7 @@ final class WrapRunner {
             return null;
         }
         // a wrap again pairs the cloth strokes (now the pattern's) with the body strokes by rank as well
-        String unpaired = unpaired(p, set);
+        String unpaired = unpaired(p, set, again);
         if (unpaired != null) {
             refused(unpaired);
             return null;
@@ -194,22 +194,52 @@ final class WrapRunner {
     }
 
     /**
-     * Pattern stroke k pairs with body stroke k by rank; when both sides have as many strokes but their
-     * numbers differ (a body stroke deleted and another drawn: 1, 2, 4, 5), the labels would pair other
-     * strokes than the wrap does, so it is refused with the numbers of both.
+     * Pattern stroke k pairs with body stroke k. The wrap pairs them by rank, so numbers that differ
+     * between the sides (a body stroke deleted and 5 drawn: 1, 2, 4, 5) would pair other strokes than the
+     * labels show; such strokes, and strokes that one side has and the other not, are refused by the
+     * numbers the views show.
      *
-     * @return the message, or null when the numbers pair up (or the counts differ: the wrap says so itself)
+     * @param p     the pattern, or on a wrap again the cloth strokes as the pattern's
+     * @param set   the strokes of the 3D view
+     * @param again whether it is a wrap again (the other side is the cloth)
+     * @return the message, or null when the numbers pair up (or the pattern has no stroke: the wrap says so itself)
      */
-    static String unpaired(Pattern p, StrokeSet set) {
+    static String unpaired(Pattern p, StrokeSet set, boolean again) {
         List<Integer> onPattern = p.strokes().stream().map(s -> s.order()).sorted().toList();
         List<Integer> onBody = set.sorted(Surface.BODY).stream().map(s -> s.order()).toList();
-        if (onPattern.size() != onBody.size() || onPattern.equals(onBody)) return null;
-        return "Stroke numbers do not pair up: the pattern has " + numbers(onPattern) + ", the body " + numbers(onBody)
-                + " (Renumber strokes, Ctrl+R in either pane, closes the gaps; N sets a stroke's number)";
+        if (onPattern.isEmpty() || onPattern.equals(onBody)) return null;
+        String side = again ? "cloth" : "pattern";
+        List<Integer> bodyAlone = without(onBody, onPattern), sideAlone = without(onPattern, onBody);
+        StringBuilder m = new StringBuilder(onPattern.size() == onBody.size() ? "Stroke numbers do not pair up: " : "");
+        m.append(count(onPattern.size())).append(" on the ").append(side).append(" (").append(numbers(onPattern)).append("), ")
+                .append(onBody.size()).append(" on the body (").append(numbers(onBody)).append("): ");
+        if (!bodyAlone.isEmpty()) m.append(alone("body", bodyAlone)).append(" no partner on the ").append(side);
+        if (!bodyAlone.isEmpty() && !sideAlone.isEmpty()) m.append(", ");
+        if (!sideAlone.isEmpty()) m.append(alone(side, sideAlone)).append(" none on the body");
+        m.append(" (select a stroke and press N to give it its partner's number");
+        if (onPattern.size() != onBody.size()) m.append(", or delete the strokes not to pair");
+        return m.append(")").toString();
     }
 
     private static String numbers(List<Integer> n) {
         return n.stream().map(String::valueOf).collect(Collectors.joining(", "));
+    }
+
+    private static String count(int n) {
+        return n == 1 ? "1 stroke" : n + " strokes";
+    }
+
+    /** The numbers of a that b lacks, as many times as a has them more. */
+    private static List<Integer> without(List<Integer> a, List<Integer> b) {
+        List<Integer> left = new java.util.ArrayList<>(a);
+        for (Integer k : b) left.remove(k);
+        return left;
+    }
+
+    /** "body stroke 3 has", "body strokes 2 and 4 have". */
+    private static String alone(String side, List<Integer> n) {
+        if (n.size() == 1) return side + " stroke " + n.get(0) + " has";
+        return side + " strokes " + numbers(n.subList(0, n.size() - 1)) + " and " + n.get(n.size() - 1) + " have";
     }
 
     /** A wrap on body b ended without a garment: shows the garment before it again, and says why (no edit). */

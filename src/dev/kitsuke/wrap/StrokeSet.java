@@ -10,9 +10,10 @@ import java.util.List;
  * Technique 1): body strokes 1, 2, 3, ... pair with the pattern's (or the cloth's) strokes of the same
  * number. Immutable: every edit returns a new set, so a view can keep the old one for undo.
  * <p>
- * Numbering follows the pattern's strokes: a new stroke takes one past the highest number on its
- * surface, a removed stroke leaves a gap (the others keep their numbers, so pairs do not shift
- * silently), and {@link #withRenumbered()} closes the gaps.
+ * Numbering follows the pattern's strokes: a removed stroke leaves a gap (the others keep their
+ * numbers, so pairs do not shift silently), a new stroke takes the lowest number free on its surface
+ * (so a stroke deleted and drawn again gets its number back, and pairs as before), and
+ * {@link #withRenumbered()} closes the gaps.
  */
 public final class StrokeSet {
     /** No strokes. */
@@ -68,16 +69,16 @@ public final class StrokeSet {
 
     /**
      * @param surface a surface
-     * @return the number the next stroke on it gets: one past the highest so far
+     * @return the number the next stroke on it gets: the lowest that no stroke on it has
      */
     public int nextNumber(Surface surface) {
-        int next = 1;
-        for (SurfaceStroke s : strokes) if (s.surface() == surface) next = Math.max(next, s.order() + 1);
-        return next;
+        java.util.BitSet used = new java.util.BitSet();
+        for (SurfaceStroke s : strokes) if (s.surface() == surface && s.order() > 0) used.set(s.order());
+        return used.nextClearBit(1);
     }
 
     /**
-     * Appends a body stroke, numbered after the body strokes so far.
+     * Appends a body stroke, numbered {@link #nextNumber}.
      *
      * @param points #P*3 points on the body, P &gt;= 2
      * @return the new set
@@ -87,7 +88,7 @@ public final class StrokeSet {
     }
 
     /**
-     * Appends a cloth stroke, numbered after the cloth strokes so far.
+     * Appends a cloth stroke, numbered {@link #nextNumber}.
      *
      * @param points    #P*3 points on the cloth
      * @param clothTri  #P cloth triangles under them
@@ -105,7 +106,7 @@ public final class StrokeSet {
     }
 
     /**
-     * Removes a stroke; the others keep their numbers.
+     * Removes a stroke; the others keep their numbers (the next stroke added on its surface takes its number).
      *
      * @param i index in {@link #strokes()}
      * @return the new set

@@ -179,13 +179,15 @@ class DressingGuiTest {
 
         // wrap again with strokes that do not pair: refused with one line, nothing changes
         ClothQuality q = Edt.call(() -> frame.dressing().quality());
-        click("Wrap again");
+        // refused before any work starts: its dialog is modal, so the click returns once it is closed
+        AbstractButton again = Edt.call(() -> GuiFrames.button(frame.dressing(), "Wrap again"));
+        SwingUtilities.invokeLater(again::doClick);
+        closeDialog();
         awaitWrap();
         String message = Edt.call(() -> frame.status().message());
-        assertThat(message).startsWith("Cannot wrap: ").contains("1 on the pattern but " + (before + 2) + " on the body")
-                .contains("body strokes 2 " + (before + 2 == 3 ? "and" : "to") + " " + (before + 2) + " have no partner on the pattern")
+        assertThat(message).startsWith("Cannot wrap: ").contains("1 stroke on the cloth (1), " + (before + 2) + " on the body")
+                .contains(" have no partner on the cloth")
                 .doesNotContain("\n").doesNotContain("Exception");
-        closeDialog();
         assertThat(Edt.call(() -> frame.dressing().quality())).isSameAs(q);
     }
 

@@ -4,24 +4,47 @@ import static org.assertj.core.api.Assertions.assertThat;
 
 import dev.kitsuke.cloth.ClothQuality;
 import dev.kitsuke.pattern.DefaultScene;
+import dev.kitsuke.pattern.Pattern;
 import dev.kitsuke.wrap.StrokeSet;
+import dev.kitsuke.wrap.SurfaceStroke;
+import dev.kitsuke.wrap.SurfaceStroke.Surface;
 import org.junit.jupiter.api.Test;
 
-/** Wrap pairs strokes by rank, so numbers that do not pair up are refused before it starts; what a finished wrap says. */
+/** Wrap pairs strokes by rank, so numbers that do not pair up are refused before it starts, by the numbers shown; what a finished wrap says. */
 class WrapRunnerTest {
     @Test
-    void bodyStrokeNumbersWithAGapAreRefusedWithTheNumbersOfBothSides() {
+    void strokesThatDoNotPairUpAreRefusedByTheNumbersTheViewsShow() {
         DefaultScene scene = DefaultScene.create();
         StrokeSet set = StrokeSet.ofBody(scene.bodyStrokes());
-        assertThat(WrapRunner.unpaired(scene.pattern(), set)).isNull();
-        // body stroke 3 deleted and drawn again: it comes back as number 5
+        assertThat(WrapRunner.unpaired(scene.pattern(), set, false)).isNull();
+        // body stroke 3 deleted and drawn again gets its number back, and pairs as before
         StrokeSet redrawn = set.withRemoved(2).withBodyStroke(scene.bodyStrokes().get(2));
-        assertThat(WrapRunner.unpaired(scene.pattern(), redrawn))
-                .isEqualTo("Stroke numbers do not pair up: the pattern has 1, 2, 3, 4, the body 1, 2, 4, 5"
-                        + " (Renumber strokes, Ctrl+R in either pane, closes the gaps; N sets a stroke's number)");
-        // renumbered, they pair up again; a missing stroke is the wrap's own message
-        assertThat(WrapRunner.unpaired(scene.pattern(), redrawn.withRenumbered())).isNull();
-        assertThat(WrapRunner.unpaired(scene.pattern(), set.withRemoved(2))).isNull();
+        assertThat(redrawn.sorted(Surface.BODY).stream().map(s -> s.order()).toList()).containsExactly(1, 2, 3, 4);
+        assertThat(WrapRunner.unpaired(scene.pattern(), redrawn, false)).isNull();
+        // body stroke 3 numbered 5 instead: the labels would pair it with pattern stroke 3, the wrap too, by rank
+        java.util.List<SurfaceStroke> k = new java.util.ArrayList<>(set.withRemoved(2).strokes());
+        k.add(SurfaceStroke.onBody(scene.bodyStrokes().get(2), 5));
+        StrokeSet five = StrokeSet.of(k);
+        assertThat(WrapRunner.unpaired(scene.pattern(), five, false))
+                .isEqualTo("Stroke numbers do not pair up: 4 strokes on the pattern (1, 2, 3, 4), 4 on the body (1, 2, 4, 5): "
+                        + "body stroke 5 has no partner on the pattern, pattern stroke 3 has none on the body"
+                        + " (select a stroke and press N to give it its partner's number)");
+        assertThat(WrapRunner.unpaired(scene.pattern(), five.withRenumbered(), false)).isNull();
+        // a missing stroke, by the numbers shown (not by rank: 3 is the one missing, not 4)
+        assertThat(WrapRunner.unpaired(scene.pattern(), set.withRemoved(2), false))
+                .isEqualTo("4 strokes on the pattern (1, 2, 3, 4), 3 on the body (1, 2, 4): pattern stroke 3 has none on the body"
+                        + " (select a stroke and press N to give it its partner's number, or delete the strokes not to pair)");
+    }
+
+    @Test
+    void onAWrapAgainTheOtherSideIsTheCloth() {
+        DefaultScene scene = DefaultScene.create();
+        Pattern oneCloth = scene.pattern().withStrokes(java.util.List.of()).withStrokeAdded(0, new float[] {0, 0, 0, 0.1f});
+        StrokeSet set = StrokeSet.ofBody(scene.bodyStrokes()).withRemoved(1).withRemoved(1).withRemoved(1);
+        assertThat(WrapRunner.unpaired(oneCloth, set, true)).isNull();
+        StrokeSet two = StrokeSet.ofBody(scene.bodyStrokes()).withRemoved(1).withRemoved(2);
+        assertThat(WrapRunner.unpaired(oneCloth, two, true)).isEqualTo("1 stroke on the cloth (1), 2 on the body (1, 3): "
+                + "body stroke 3 has no partner on the cloth (select a stroke and press N to give it its partner's number, or delete the strokes not to pair)");
     }
 
     @Test

@@ -33,13 +33,15 @@ class StrokeSetTest {
     void deletingLeavesAGapThatRenumberingCloses() {
         StrokeSet s = StrokeSet.ofBody(List.of(line(0), line(1), line(2), line(3))).withRemoved(1);
         assertThat(numbers(s)).containsExactly(1, 3, 4);
-        // a new stroke goes after the highest number, not into the gap
+        // a new stroke takes the gap: a stroke deleted and drawn again gets its number back
         s = s.withBodyStroke(line(9));
-        assertThat(numbers(s)).containsExactly(1, 3, 4, 5);
+        assertThat(numbers(s)).containsExactly(1, 3, 4, 2);
+        s = s.withBodyStroke(line(8)).withRemoved(0);
+        assertThat(numbers(s)).containsExactly(3, 4, 2, 5);
         StrokeSet r = s.withRenumbered();
-        assertThat(numbers(r)).containsExactly(1, 2, 3, 4);
-        // the strokes keep their relative order: the one drawn as 3 is now 2
-        assertThat(r.strokes().get(1).points()).containsExactly(line(2));
+        assertThat(numbers(r)).containsExactly(2, 3, 1, 4);
+        // the strokes keep their relative order by number: the one numbered 3 is now 2
+        assertThat(r.strokes().get(0).points()).containsExactly(line(2));
     }
 
     @Test

@@ -46,7 +46,7 @@ public final class EditCommands {
             int order = p.strokes().get(sel.stroke()).order();
             if (!apply(ctx, "Delete stroke", p.withStrokeRemoved(sel.stroke()))) return false;
             ctx.select(Selection.NONE);
-            ctx.status("Deleted stroke " + order + "; Renumber (Ctrl+R) closes the gap in the numbers");
+            ctx.status("Deleted stroke " + order + ": the next stroke drawn takes its number (Renumber, Ctrl+R, closes the gap instead)");
             return true;
         }
         if (sel.seam() >= 0) {

@@ -39,7 +39,7 @@ public final class StrokeTool extends PatternTool {
 
     @Override
     public String tooltip() {
-        return "<html><b>Correspondence stroke (K)</b><br>Drag on a piece to draw a stroke; strokes are numbered 1, 2, 3... in drawing order.<br>"
+        return "<html><b>Correspondence stroke (K)</b><br>Drag on a piece to draw a stroke; strokes are numbered 1, 2, 3... in drawing order<br>(a new stroke takes the number of one deleted).<br>"
                 + "Stroke <i>k</i> on the pattern pairs with stroke <i>k</i> on the body.<br>Select a stroke and press Delete to remove it; Ctrl+R renumbers.</html>";
     }
 
@@ -59,9 +59,7 @@ public final class StrokeTool extends PatternTool {
     }
 
     private static int next(Pattern p) {
-        int n = 1;
-        for (var s : p.strokes()) n = Math.max(n, s.order() + 1);
-        return n;
+        return p.nextStrokeNumber();
     }
 
     @Override

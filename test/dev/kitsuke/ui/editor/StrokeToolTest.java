@@ -30,21 +30,24 @@ class StrokeToolTest {
     }
 
     @Test
-    void deleteKeepsNumbersAndRenumberClosesTheGap() {
+    void deleteKeepsNumbersTheNextStrokeTakesTheGapAndRenumberClosesIt() {
         FakeEditor ed = new FakeEditor(Fixtures.twoRects());
         StrokeTool t = new StrokeTool(ed);
         for (int i = 0; i < 3; i++) ed.dragLine(t, 0.05, 0.05 + 0.08 * i, 0.15, 0.05 + 0.08 * i, 20);
         ed.select(Selection.ofStroke(0));
         assertThat(EditCommands.deleteSelection(ed)).isTrue();
         assertThat(EditCommands.strokeNumbers(ed.current())).containsExactly(2, 3);
-        // the next stroke continues after the highest number
-        ed.dragLine(t, 0.35, 0.1, 0.45, 0.1, 20);
-        assertThat(EditCommands.strokeNumbers(ed.current())).containsExactly(2, 3, 4);
         assertThat(EditCommands.renumberStrokes(ed)).isTrue();
-        assertThat(EditCommands.strokeNumbers(ed.current())).containsExactly(1, 2, 3);
+        assertThat(EditCommands.strokeNumbers(ed.current())).containsExactly(1, 2);
         assertThat(EditCommands.renumberStrokes(ed)).isFalse();
         ed.undo.undo();
-        assertThat(EditCommands.strokeNumbers(ed.current())).containsExactly(2, 3, 4);
+        assertThat(EditCommands.strokeNumbers(ed.current())).containsExactly(2, 3);
+        // the next stroke takes the number freed: a stroke drawn again pairs as the deleted one did
+        assertThat(t.hint()).endsWith("stroke 1");
+        ed.dragLine(t, 0.35, 0.1, 0.45, 0.1, 20);
+        assertThat(EditCommands.strokeNumbers(ed.current())).containsExactly(2, 3, 1);
+        ed.dragLine(t, 0.35, 0.2, 0.45, 0.2, 20);
+        assertThat(EditCommands.strokeNumbers(ed.current())).containsExactly(2, 3, 1, 4);
     }
 
     @Test

@@ -382,6 +382,12 @@ public final class DressingPane extends JPanel {
         status.show(RELAXING + " (Ctrl+Space stops)");
     }
 
+    /** Starting over (File &gt; New): no tool of this pane stays pressed (Draw, Laser, Edit bones; Drag and Pin go with the garment). */
+    void toolsOff() {
+        actions.strokes.off();
+        if (boneEdit.edit.isOn()) boneEdit.edit.setOn(false);
+    }
+
     /** Stops the relaxation and a running wrap (the window closes). */
     public void shutDown() {
         wrapper.shutDown();

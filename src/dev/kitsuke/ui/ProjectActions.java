@@ -259,6 +259,8 @@ public final class ProjectActions {
                 Map.of("refine", false, "strainMap", false, "areaStrainMap", false));
         Project p = new Project(BodyRef.defaultBody(), scene.pattern(), StrokeSet.ofBody(scene.bodyStrokes()), null, null, null, fresh);
         loader.show(p, null, null, null, false);
+        frame.dressing().toolsOff();
+        frame.editor().selectTool("Select");
     }
 
     private void chooseImport() {

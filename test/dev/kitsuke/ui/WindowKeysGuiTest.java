@@ -172,6 +172,12 @@ class WindowKeysGuiTest {
         GuiFrames.awaitGarment(frame);
         assertThat(Edt.call(() -> GuiFrames.button(frame.dressing(), "Drag").isSelected())).isTrue();
         SwingUtilities.invokeAndWait(() -> refine.setOn(true));
+        // drawing strokes on both sides when New is chosen
+        SwingUtilities.invokeAndWait(() -> {
+            GuiFrames.button(frame.dressing(), "Draw").doClick();
+            frame.editor().selectTool("Stroke");
+            assertThat(frame.editor().activeTool()).isInstanceOf(dev.kitsuke.ui.editor.StrokeTool.class);
+        });
 
         SwingUtilities.invokeAndWait(() -> frame.projects().newProject.actionPerformed(new ActionEvent(frame, ActionEvent.ACTION_PERFORMED, "New")));
         for (int i = 0; i < 300 && !Edt.call(() -> frame.status().message()).startsWith("New project"); i++) Thread.sleep(50);
@@ -181,6 +187,8 @@ class WindowKeysGuiTest {
             assertThat(refine.isOn()).as("Refine").isFalse();
             assertThat(GuiFrames.button(frame.dressing(), "Drag").isSelected()).as("Drag").isFalse();
             assertThat(GuiFrames.button(frame.dressing(), "Pin").isSelected()).as("Pin").isFalse();
+            assertThat(GuiFrames.button(frame.dressing(), "Draw").isSelected()).as("Draw").isFalse();
+            assertThat(frame.editor().activeTool()).isInstanceOf(dev.kitsuke.ui.editor.SelectTool.class);
             assertThat(frame.editor().statusMessage()).doesNotContain("Snapping");
             assertThat(frame.editor().cursorText()).isBlank();
         });

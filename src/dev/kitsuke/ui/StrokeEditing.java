@@ -149,15 +149,19 @@ final class StrokeEditing {
     }
 
     private void addDrawn(float[] front, float[] back, StrokeRays rays, boolean onCloth) {
-        if (front.length < 6) {
-            status.error("Stroke too short: drag across the " + (onCloth ? "cloth" : "body") + " (the stroke must stay on it)");
+        String surface = onCloth ? "cloth" : "body";
+        if (front.length < 6 || length(front) < MIN_LENGTH) {
+            status.error("Stroke too short: drag across the " + surface + " (the stroke must stay on it"
+                    + (rays.missed() > 0 ? "; this one was mostly off it" : "") + ")");
             return;
         }
+        // a drag that left the surface keeps only the parts on it, joined
+        String cut = rays.missed() > 0 ? ", cut short where the drag left the " + surface + " (only the parts on it are kept)" : "";
         StrokeSet s = strokes();
         if (onCloth) {
             int k = s.nextNumber(Surface.CLOTH);
             s = s.withClothStroke(front, rays.clothTri(), rays.clothBary());
-            edit("Draw cloth stroke", s, "Cloth stroke " + k + " drawn: " + clothHint(s, k));
+            edit("Draw cloth stroke", s, "Cloth stroke " + k + " drawn" + cut + ": " + clothHint(s, k));
             return;
         }
         int k = s.nextNumber(Surface.BODY);
@@ -167,7 +171,18 @@ final class StrokeEditing {
             what = "Laser strokes " + k + " (front) and " + s.nextNumber(Surface.BODY) + " (back)";
             s = s.withBodyStroke(back);
         }
-        edit(back != null && back.length >= 6 ? "Draw laser strokes" : "Draw stroke", s, what + " drawn");
+        edit(back != null && back.length >= 6 ? "Draw laser strokes" : "Draw stroke", s, what + " drawn" + cut);
+    }
+
+    /** Shortest stroke kept, metres: shorter ones are slips of the mouse, or drags that barely touched the surface. */
+    static final double MIN_LENGTH = 0.01;
+
+    private static double length(float[] xyz) {
+        double l = 0;
+        for (int i = 3; i < xyz.length; i += 3) {
+            l += Math.sqrt(Math.pow(xyz[i] - xyz[i - 3], 2) + Math.pow(xyz[i + 1] - xyz[i - 2], 2) + Math.pow(xyz[i + 2] - xyz[i - 1], 2));
+        }
+        return l;
     }
 
     /**

@@ -20,6 +20,8 @@ public final class StrokeRays {
     private final Points back = new Points();
     private int[] clothTri = new int[16];
     private float[] clothBary = new float[32];
+    /** Rays that missed after one had hit: the drag left the surface (and maybe came back). */
+    private int missed;
 
     /**
      * @param body    the body to cast at
@@ -44,7 +46,10 @@ public final class StrokeRays {
      */
     public int addBodyRay(float ox, float oy, float oz, float dx, float dy, float dz) {
         int n = body.raycast(ox, oy, oz, dx, dy, dz, hits);
-        if (n == 0) return 0;
+        if (n == 0) {
+            if (front.count > 0) missed++;
+            return 0;
+        }
         front.add(hits.x(0), hits.y(0), hits.z(0), spacing);
         if (n > 1) back.add(hits.x(n - 1), hits.y(n - 1), hits.z(n - 1), spacing);
         return n;
@@ -64,7 +69,10 @@ public final class StrokeRays {
      * @return whether the ray hit the cloth
      */
     public boolean addClothRay(float[] pos, int[] tri, float ox, float oy, float oz, float dx, float dy, float dz) {
-        if (!ClothPicker.pick(pos, tri, ox, oy, oz, dx, dy, dz, clothHit)) return false;
+        if (!ClothPicker.pick(pos, tri, ox, oy, oz, dx, dy, dz, clothHit)) {
+            if (front.count > 0) missed++;
+            return false;
+        }
         int before = front.count;
         front.add(clothHit.x, clothHit.y, clothHit.z, spacing);
         if (front.count == before) return true;
@@ -77,6 +85,11 @@ public final class StrokeRays {
         clothBary[2 * i] = clothHit.b1;
         clothBary[2 * i + 1] = clothHit.b2;
         return true;
+    }
+
+    /** @return how many rays missed the surface after the first hit: the stroke keeps only the parts on it */
+    public int missed() {
+        return missed;
     }
 
     /** @return the first hits so far (body) or the cloth hits (cloth): #P*3 */

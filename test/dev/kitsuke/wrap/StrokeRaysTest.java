@@ -51,6 +51,12 @@ class StrokeRaysTest {
         rays.addBodyRay(0.1f, 0, 5, 0, 0, -1);
         assertThat(rays.front()).hasSize(6);
         assertThat(rays.back()).hasSize(6);
+        // a miss before the first hit is where the drag began; one after it, where the drag left the surface
+        assertThat(rays.missed()).isZero();
+        assertThat(rays.addBodyRay(3, 0, 5, 0, 0, -1)).isZero();
+        rays.addBodyRay(0.5f, 0, 5, 0, 0, -1);
+        assertThat(rays.missed()).isEqualTo(1);
+        assertThat(rays.front()).hasSize(9);
     }
 
     @Test

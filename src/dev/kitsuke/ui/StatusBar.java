@@ -169,7 +169,23 @@ public final class StatusBar extends JPanel {
         message.setForeground(colour != null ? colour : Color.RED);
         message.setText(text);
         // the whole message, should the window be too narrow for it
-        message.setToolTipText(text.isBlank() ? null : text);
+        message.setToolTipText(tip(text));
+    }
+
+    /** Tooltips longer than this many characters wrap at {@link #TIP_WIDTH}. */
+    static final int TIP_WRAP = 100;
+    /** Width of a long message's tooltip, pixels: a line across the screen could not be read whole either. */
+    static final int TIP_WIDTH = 560;
+
+    /**
+     * @param text a message
+     * @return its tooltip: the message itself, wrapped to {@link #TIP_WIDTH} when long; null for none
+     */
+    static String tip(String text) {
+        if (text.isBlank()) return null;
+        if (text.length() <= TIP_WRAP) return text;
+        String html = text.replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;");
+        return "<html><body width='" + TIP_WIDTH + "'>" + html + "</body></html>";
     }
 
     /** @param text facts about the scene (right side) */

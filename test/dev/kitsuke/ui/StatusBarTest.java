@@ -105,4 +105,17 @@ class StatusBarTest {
         assertThat(figures.getY()).isEqualTo(message.getY());
         assertThat(message.getWidth()).isGreaterThanOrEqualTo(message.getPreferredSize().width);
     }
+
+    @Test
+    void aLongMessagesTooltipWrapsAndAShortOneIsItself() {
+        assertThat(StatusBar.tip("")).isNull();
+        assertThat(StatusBar.tip(WARNING)).isEqualTo(WARNING);
+        String longer = WARNING + "; strain up to 254 % with 6 pieces reached only through seams, without a stroke: 'a<b' & more";
+        String tip = StatusBar.tip(longer);
+        assertThat(tip).startsWith("<html><body width='" + StatusBar.TIP_WIDTH + "'>").endsWith("'a&lt;b' &amp; more</body></html>");
+        // laid out, it is no wider than the width asked for, in several lines
+        JLabel shown = new JLabel(tip);
+        assertThat(shown.getPreferredSize().width).isLessThanOrEqualTo(StatusBar.TIP_WIDTH);
+        assertThat(shown.getPreferredSize().height).isGreaterThan(2 * new JLabel("x").getPreferredSize().height);
+    }
 }

@@ -354,7 +354,7 @@ final class DragControls {
         List<String> found = new ArrayList<>();
         double strain = after.edgeStrainMax();
         if (strain > ClothQuality.MAX_EDGE_STRAIN && strain > before.edgeStrainMax() + STRETCH_WARNING) {
-            found.add(String.format(Locale.ROOT, "stretched the cloth to %.0f %%", 100 * strain));
+            found.add(String.format(Locale.ROOT, "stretched the cloth (strain up to %.0f %%)", 100 * strain));
         }
         int cut = after.crossingEdges() - before.crossingEdges();
         if (cut > 0) found.add("cut " + cut + (cut == 1 ? " more edge" : " more edges") + " into the body");
@@ -369,7 +369,8 @@ final class DragControls {
         garment.edit((s, relaxer) -> now[0] = s.pinned[vertex] = !s.pinned[vertex], null);
         refreshPins();
         host.record(now[0] ? "Pin" : "Unpin", from);
-        status.show((now[0] ? "Pinned" : "Unpinned") + " cloth point " + vertex + " (" + Pins.count(garment.pins()) + " pins)");
+        int pins = Pins.count(garment.pins());
+        status.show((now[0] ? "Pinned" : "Unpinned") + " cloth point " + vertex + " (" + (pins == 1 ? "1 pin" : pins + " pins") + ")");
     }
 
     /** Shows the garment's pins as they are now (after a pin click, a wrap, an undo). */

@@ -280,7 +280,8 @@ public final class ProjectActions {
     public SwingWorker<?, ?> importPattern(Path f) {
         return PatternImport.start(frame.status(), f, userDirectory, target -> state.gather(frame, target), (l, line) -> {
             shown(l, null, null, true);
-            frame.status().show(line);
+            // what is left to do before Wrap: stale once anything is edited (sewn, stroked)
+            frame.status().hint(line);
         }, line -> {
             frame.status().error(line);
             dialogs.error("Cannot import pattern", line);

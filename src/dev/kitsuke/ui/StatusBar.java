@@ -33,6 +33,8 @@ public final class StatusBar extends JPanel {
     private final Color normal;
     /** Whether the message is an error or a warning (the next edit makes it stale). */
     private boolean alarm;
+    /** Whether the message shown is a hint, which goes with the next edit as an alarm does. */
+    private boolean hint;
 
     /** An empty status bar. */
     public StatusBar() {
@@ -143,6 +145,12 @@ public final class StatusBar extends JPanel {
         say(text, normal, false);
     }
 
+    /** @param text what to do next, one line, until anything is edited (it then no longer holds, as an alarm) */
+    public void hint(String text) {
+        say(text, normal, false);
+        hint = true;
+    }
+
     /** @param text what went wrong, one line (shown in the error colour) */
     public void error(String text) {
         say(text, UIManager.getColor("Component.error.focusedBorderColor"), true);
@@ -154,9 +162,9 @@ public final class StatusBar extends JPanel {
         say(text, c != null ? c : Color.ORANGE, true);
     }
 
-    /** Clears an error or a warning (something was done since: it no longer describes the scene); a plain message stays. */
+    /** Clears an error, a warning or a hint (something was done since: it no longer describes the scene); a plain message stays. */
     public void clearAlarm() {
-        if (alarm) say(" ", normal, false);
+        if (alarm || hint) say(" ", normal, false);
     }
 
     /** @return whether the message shown is an error or a warning */
@@ -166,6 +174,7 @@ public final class StatusBar extends JPanel {
 
     private void say(String text, Color colour, boolean alarm) {
         this.alarm = alarm;
+        hint = false;
         message.setForeground(colour != null ? colour : Color.RED);
         message.setText(text);
         // the whole message, should the window be too narrow for it

@@ -240,8 +240,11 @@ final class StrokeEditing {
         SurfaceStroke s = strokes().strokes().get(i);
         List<SurfaceStroke> ranked = strokes().sorted(s.surface());
         int n = ranked.size();
-        // numbers may have gaps (a stroke deleted): the dialog offers the stroke's place, which it keeps when unchanged
-        String answer = JOptionPane.showInputDialog(view, "Number for this stroke (1 to " + n + "):", ranked.indexOf(s) + 1);
+        // numbers may have gaps (a stroke deleted): the answer is a place among the strokes, which are numbered
+        // without gaps after it; offered is the stroke's own number where that is a place, else its place
+        int offered = s.order() >= 1 && s.order() <= n ? s.order() : ranked.indexOf(s) + 1;
+        String answer = JOptionPane.showInputDialog(view, "New number for " + name(s).toLowerCase(java.util.Locale.ROOT) + " (1 to " + n
+                + "; the " + (s.surface() == Surface.CLOTH ? "cloth" : "body") + " strokes are then numbered 1 to " + n + " in order):", offered);
         if (answer == null) return;
         try {
             edit("Set stroke number", strokes().withNumber(i, Integer.parseInt(answer.trim())), name(s) + " is now number " + answer.trim());

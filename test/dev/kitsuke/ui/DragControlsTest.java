@@ -17,10 +17,10 @@ class DragControlsTest {
         // already past the bar before: only a clear worsening is worth a warning
         assertThat(DragControls.draggedLine("along the body", quality(0.27, 0), quality(0.29, 0))).isEqualTo("Dragged (along the body)");
         assertThat(DragControls.draggedLine("along the body", quality(0.27, 0), quality(0.85, 0)))
-                .isEqualTo("The drag stretched the cloth to 85 %; Ctrl+Z undoes it");
+                .isEqualTo("The drag stretched the cloth (strain up to 85 %); Ctrl+Z undoes it");
         assertThat(DragControls.draggedLine("vertex", quality(0.06, 0), quality(0.06, 3)))
                 .isEqualTo("The drag cut 3 more edges into the body; Ctrl+Z undoes it");
         assertThat(DragControls.draggedLine("rigid", quality(0.06, 0), quality(0.5, 1)))
-                .isEqualTo("The drag stretched the cloth to 50 % and cut 1 more edge into the body; Ctrl+Z undoes it");
+                .isEqualTo("The drag stretched the cloth (strain up to 50 %) and cut 1 more edge into the body; Ctrl+Z undoes it");
     }
 }

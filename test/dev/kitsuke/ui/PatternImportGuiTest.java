@@ -88,6 +88,12 @@ class PatternImportGuiTest {
             assertThat(imported.seams()).isEmpty();
             assertThat(Edt.call(() -> frame.status().message())).startsWith("Imported freesewing-teagan-tshirt.svg: 4 pieces, no seams: sew them (W)");
             assertThat(SCRIPTED.errors).isEmpty();
+            // what is left to do is stale once the pattern is edited (a seam sewn, a piece moved)
+            SwingUtilities.invokeAndWait(() -> {
+                Pattern p = frame.editor().document().pattern();
+                frame.editor().document().apply("Move piece", p.withPiece(0, p.pieces().get(0).withLayout(p.pieces().get(0).tx() + 0.01, 0, 0)));
+            });
+            assertThat(Edt.call(() -> frame.status().message())).doesNotContain("sew them");
             // a GarmentCode specification brings its stitches as seams
             await(Edt.call(() -> frame.projects().importPattern(teagan.resolveSibling("garmentcode-shirt_specification.json"))));
             imported = Edt.call(() -> frame.editor().document().pattern());

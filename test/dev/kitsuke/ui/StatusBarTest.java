@@ -118,4 +118,19 @@ class StatusBarTest {
         assertThat(shown.getPreferredSize().width).isLessThanOrEqualTo(StatusBar.TIP_WIDTH);
         assertThat(shown.getPreferredSize().height).isGreaterThan(2 * new JLabel("x").getPreferredSize().height);
     }
+
+    @Test
+    void aHintGoesWithTheNextEditAsAnAlarmDoesAndAPlainMessageStays() {
+        StatusBar bar = new StatusBar();
+        bar.hint("Imported shirt.svg: 2 pieces, no seams: sew them (W), then draw strokes (K) on the pattern and the body");
+        bar.clearAlarm();
+        assertThat(bar.message()).isBlank();
+        bar.show("Saved shirt.kitsuke");
+        bar.clearAlarm();
+        assertThat(bar.message()).isEqualTo("Saved shirt.kitsuke");
+        bar.hint("next");
+        bar.show("Opened");
+        bar.clearAlarm();
+        assertThat(bar.message()).isEqualTo("Opened");
+    }
 }

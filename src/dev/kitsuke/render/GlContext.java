@@ -1,5 +1,6 @@
 package dev.kitsuke.render;
 
+import dev.kitsuke.io.BadInputException;
 import java.util.ArrayList;
 import java.util.List;
 import org.lwjgl.opengl.GL;
@@ -26,6 +27,8 @@ abstract class GlContext implements AutoCloseable {
         Configuration.EGL_EXPLICIT_INIT.set(true);
     }
 
+    /** The kinds of context, as the system property kitsuke.gl names them. */
+    static final List<String> KINDS = List.of("glfw", "egl", "osmesa");
     private String description = "";
 
     /**
@@ -33,6 +36,7 @@ abstract class GlContext implements AutoCloseable {
      *
      * @return the context, current on the calling thread
      * @throws GlUnavailableException when none works; the message lists why each failed
+     * @throws BadInputException when the system property kitsuke.gl names no kind of context
      */
     static GlContext open() throws GlUnavailableException {
         String display = System.getenv("DISPLAY");
@@ -41,7 +45,11 @@ abstract class GlContext implements AutoCloseable {
         kinds.add("egl");
         kinds.add("osmesa");
         String only = System.getProperty("kitsuke.gl", "").strip().toLowerCase(java.util.Locale.ROOT);
-        if (!only.isEmpty()) kinds = List.of(only);
+        if (!only.isEmpty()) {
+            // a mistyped kind is the user's mistake, not a machine without OpenGL
+            if (!KINDS.contains(only)) throw new BadInputException("-Dkitsuke.gl=" + only, "unknown kind of OpenGL context (glfw, egl or osmesa)");
+            kinds = List.of(only);
+        }
         List<String> why = new ArrayList<>();
         for (String kind : kinds) {
             try {

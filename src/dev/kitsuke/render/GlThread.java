@@ -38,6 +38,8 @@ final class GlThread implements AutoCloseable {
             executor.shutdown();
             Throwable cause = e.getCause();
             if (cause instanceof GlUnavailableException gl) throw gl;
+            // the user's mistake (a mistyped kitsuke.gl) is told as such
+            if (cause instanceof dev.kitsuke.io.BadInputException bad) throw bad;
             throw new GlUnavailableException(cause.getClass().getSimpleName() + ": " + cause.getMessage());
         } catch (InterruptedException e) {
             executor.shutdown();

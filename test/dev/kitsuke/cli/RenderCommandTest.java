@@ -53,6 +53,21 @@ class RenderCommandTest {
     }
 
     @Test
+    void aMistypedKindOfGlContextIsBadInputNotAMachineWithoutOpenGl(@TempDir Path dir) {
+        String was = System.getProperty("kitsuke.gl");
+        System.setProperty("kitsuke.gl", "bogus");
+        try {
+            Path png = dir.resolve("x.png");
+            assertThat(run("render", "--body", "models/makehuman-default-apose.obj", "--out", png.toString())).isEqualTo(2);
+            assertThat(err.toString()).isEqualTo("-Dkitsuke.gl=bogus: unknown kind of OpenGL context (glfw, egl or osmesa)\n");
+            assertThat(png).doesNotExist();
+        } finally {
+            if (was == null) System.clearProperty("kitsuke.gl");
+            else System.setProperty("kitsuke.gl", was);
+        }
+    }
+
+    @Test
     void anOutThatIsAFolderNotAPngOrUnwritableIsRefusedBeforeDrawing(@TempDir Path dir) throws Exception {
         String body = "models/makehuman-default-apose.obj";
         assertThat(run("render", "--body", body, "--out", dir.toString())).isEqualTo(2);

@@ -92,7 +92,7 @@ public final class View3DPanel extends JPanel {
     public static View3DPanel open() {
         try {
             return new View3DPanel(Renderer.open(), null);
-        } catch (GlUnavailableException e) {
+        } catch (GlUnavailableException | dev.kitsuke.io.BadInputException e) {
             return new View3DPanel(null, e.getMessage());
         }
     }

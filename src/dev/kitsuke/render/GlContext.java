@@ -28,7 +28,7 @@ abstract class GlContext implements AutoCloseable {
     }
 
     /** The kinds of context, as the system property kitsuke.gl names them. */
-    static final List<String> KINDS = List.of("glfw", "egl", "osmesa");
+    static final List<String> KINDS = List.of("glfw", "egl", "osmesa", "none");
     private String description = "";
 
     /**
@@ -47,7 +47,7 @@ abstract class GlContext implements AutoCloseable {
         String only = System.getProperty("kitsuke.gl", "").strip().toLowerCase(java.util.Locale.ROOT);
         if (!only.isEmpty()) {
             // a mistyped kind is the user's mistake, not a machine without OpenGL
-            if (!KINDS.contains(only)) throw new BadInputException("-Dkitsuke.gl=" + only, "unknown kind of OpenGL context (glfw, egl or osmesa)");
+            if (!KINDS.contains(only)) throw new BadInputException("-Dkitsuke.gl=" + only, "unknown kind of OpenGL context (glfw, egl, osmesa, or none for none)");
             kinds = List.of(only);
         }
         List<String> why = new ArrayList<>();
@@ -66,6 +66,8 @@ abstract class GlContext implements AutoCloseable {
             case "glfw" -> GlfwContext.hiddenWindow().describe("GLFW hidden window");
             case "egl" -> EglContext.surfaceless().describe("EGL surfaceless");
             case "osmesa" -> GlfwContext.osMesa().describe("OSMesa");
+            // as on a machine without OpenGL: what the commands and the window do then
+            case "none" -> throw new GlUnavailableException("none asked for (-Dkitsuke.gl=none)");
             default -> throw new GlUnavailableException("unknown kind '" + kind + "' in kitsuke.gl (glfw, egl or osmesa)");
         };
     }

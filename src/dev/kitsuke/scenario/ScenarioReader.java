@@ -137,7 +137,7 @@ public final class ScenarioReader {
             if (!pt.isArray() || pt.size() != dim) throw bad(at + "[" + p + "]", "needs " + dim + " numbers");
             for (int k = 0; k < dim; k++) {
                 JsonNode c = pt.get(k);
-                if (!c.isNumber()) throw bad(at + "[" + p + "][" + k + "]", c + " is not a number");
+                if (!c.isNumber()) throw bad(at + "[" + p + "][" + k + "]", shown(c) + " is not a number");
                 if (!Double.isFinite(c.asDouble())) throw bad(at + "[" + p + "][" + k + "]", "is too large");
                 out[p * dim + k] = c.asDouble();
             }
@@ -192,5 +192,13 @@ public final class ScenarioReader {
 
     private BadInputException bad(String field, String reason) {
         return new BadInputException(name + ": " + field, reason);
+    }
+
+    /**
+     * @param value a value of the scenario
+     * @return it as the messages quote it: text in single quotes ('fly'), anything else as JSON ([1, 2], null)
+     */
+    static String shown(JsonNode value) {
+        return value.isTextual() ? "'" + value.asText() + "'" : value.toString();
     }
 }

@@ -50,7 +50,12 @@ public final class StepReader {
         for (int i = 0; i < arr.size(); i++) {
             String at = "steps[" + i + "]";
             JsonNode s = arr.get(i);
-            if (!s.isObject() || s.size() != 1) throw bad(at, "must be an object with one of " + String.join(", ", Step.KINDS));
+            if (!s.isObject() || s.size() != 1) {
+                // a step is one thing done: two kinds in one object would leave their order unsaid
+                String has = s.isObject() && s.size() > 1 ? " (it has " + s.size() + ": " + String.join(", ", (Iterable<String>) s::fieldNames)
+                        + "; give each a step of its own)" : "";
+                throw bad(at, "must be an object with one of " + String.join(", ", Step.KINDS) + has);
+            }
             String kind = s.fieldNames().next();
             JsonNode v = s.get(kind);
             String here = at + "." + kind;
@@ -70,15 +75,17 @@ public final class StepReader {
         if (!d.isObject()) throw bad(at, "must be an object with from, to, mode and moves");
         known(d, DRAG_FIELDS, at);
         if (!d.has("from")) throw bad(at + ".from", "missing (a point [x, y, z] on the cloth)");
+        float[] from = point(d.get("from"), at + ".from");
         if (!d.has("to")) throw bad(at + ".to", "missing (a point [x, y, z] to drag to)");
+        float[] to = point(d.get("to"), at + ".to");
         DragMode mode = DragMode.SURFACE;
         if (d.has("mode")) {
             JsonNode m = d.get("mode");
             mode = m.isTextual() ? DragMode.byName(m.asText()) : null;
-            if (mode == null) throw bad(at + ".mode", m + " is not one of \"surface\", \"cloth\", \"vertex\", \"rigid\"");
+            if (mode == null) throw bad(at + ".mode", ScenarioReader.shown(m) + " is not one of surface, cloth, vertex, rigid");
         }
         int moves = d.has("moves") ? count(d.get("moves"), at + ".moves", 1, MAX_MOVES) : DEFAULT_MOVES;
-        return new Step.Drag(point(d.get("from"), at + ".from"), point(d.get("to"), at + ".to"), mode, moves);
+        return new Step.Drag(from, to, mode, moves);
     }
 
     private Step.Wrap wrap(JsonNode w, String at) {
@@ -127,7 +134,7 @@ public final class StepReader {
         float[] out = new float[3];
         for (int k = 0; k < 3; k++) {
             JsonNode c = pt.get(k);
-            if (!c.isNumber()) throw bad(at + "[" + k + "]", c + " is not a number");
+            if (!c.isNumber()) throw bad(at + "[" + k + "]", ScenarioReader.shown(c) + " is not a number");
             if (!Double.isFinite(c.asDouble())) throw bad(at + "[" + k + "]", "is too large");
             out[k] = (float) (c.asDouble() * scale);
         }

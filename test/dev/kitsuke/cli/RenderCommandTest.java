@@ -59,7 +59,7 @@ class RenderCommandTest {
         try {
             Path png = dir.resolve("x.png");
             assertThat(run("render", "--body", "models/makehuman-default-apose.obj", "--out", png.toString())).isEqualTo(2);
-            assertThat(err.toString()).isEqualTo("-Dkitsuke.gl=bogus: unknown kind of OpenGL context (glfw, egl or osmesa)\n");
+            assertThat(err.toString()).isEqualTo("-Dkitsuke.gl=bogus: unknown kind of OpenGL context (glfw, egl, osmesa, or none for none)\n");
             assertThat(png).doesNotExist();
         } finally {
             if (was == null) System.clearProperty("kitsuke.gl");

@@ -65,7 +65,7 @@ class ScenarioReaderTest {
         "{ 'body': 'b.obj', 'pattern': 'p.svg', 'strokes': [ { 'piece': 'a', 'pattern': [[0,0],[1,1]], 'body': [[0,0,0],[1,1]] } ] } | strokes[0].body[1]: needs 3 numbers",
         "{ 'body': 'b.obj', 'pattern': 'p.svg', 'strokes': [ { 'pattern': [[0,0],[1,1]], 'body': [[0,0,0],[1,1,1]] } ] } | strokes[0].piece: needs a piece name",
         "{ 'body': 'b.obj', 'pattern': 'p.svg', 'strokes': [ { 'piece': 0, 'pattern': [[0,0]], 'body': [[0,0,0],[1,1,1]] } ] } | strokes[0].pattern: needs at least 2 points",
-        "{ 'body': 'b.obj', 'pattern': 'p.svg', 'strokes': [ { 'piece': 0, 'pattern': [[0,'x'],[1,1]], 'body': [[0,0,0],[1,1,1]] } ] } | strokes[0].pattern[0][1]: \"x\" is not a number",
+        "{ 'body': 'b.obj', 'pattern': 'p.svg', 'strokes': [ { 'piece': 0, 'pattern': [[0,'x'],[1,1]], 'body': [[0,0,0],[1,1,1]] } ] } | strokes[0].pattern[0][1]: 'x' is not a number",
     })
     void badFieldsNameTheFileAndTheField(String json, String expected) throws IOException {
         Path f = write(json.replace('\'', '"'));

@@ -82,15 +82,17 @@ class StepReaderTest {
             {"{'steps': [{'pin': [[0, 1]]}]}", "s.json: steps[0].pin[0]: needs 3 numbers [x, y, z]"},
             {"{'steps': [{'fold': 1}]}", "s.json: steps[0].fold: unknown step"},
             {"{'steps': [{'relax': 5}, {'relax': -1}]}", "s.json: steps[1].relax: must be a whole number 0..100000"},
-            {"{'steps': [{'drag': {'from': [0, 1, 0], 'to': [0, 1, 0], 'mode': 'fly'}}]}", "s.json: steps[0].drag.mode: \"fly\" is not one of"},
+            {"{'steps': [{'drag': {'from': [0, 1, 0], 'to': [0, 1, 0], 'mode': 'fly'}}]}", "s.json: steps[0].drag.mode: 'fly' is not one of surface, cloth, vertex, rigid"},
             {"{'steps': [{'drag': {'from': [0, 1, 0], 'to': [0, 1, 0], 'moves': 0}}]}", "s.json: steps[0].drag.moves: must be a whole number 1..10000"},
             {"{'steps': [{'drag': {'to': [0, 1, 0]}}]}", "s.json: steps[0].drag.from: missing"},
             {"{'steps': [{'drag': {'from': [0, 1, 0], 'to': [0, 1, 0], 'speed': 2}}]}", "s.json: steps[0].drag.speed: unknown field"},
-            {"{'steps': [{'pin': [[0, 1, 'a']]}]}", "s.json: steps[0].pin[0][2]: \"a\" is not a number"},
+            {"{'steps': [{'pin': [[0, 1, 'a']]}]}", "s.json: steps[0].pin[0][2]: 'a' is not a number"},
             {"{'steps': [{'pin': [[0, 1, 1e999]]}]}", "s.json: steps[0].pin[0][2]: is too large"},
             {"{'steps': [{'pin': []}]}", "s.json: steps[0].pin: needs at least one point [[x, y, z], ...], has none"},
             {"{'steps': [{'unpin': 3}]}", "s.json: steps[0].unpin: needs an array of points"},
-            {"{'steps': [{'pin': [[0, 1, 0]], 'relax': 3}]}", "s.json: steps[0]: must be an object with one of"},
+            {"{'steps': [{'pin': [[0, 1, 0]], 'relax': 3}]}", "s.json: steps[0]: must be an object with one of pin, unpin, drag, relax, wrap"
+                    + " (it has 2: pin, relax; give each a step of its own)"},
+            {"{'steps': [{'drag': {'from': [0, 1], 'mode': 'fly'}}]}", "s.json: steps[0].drag.from: needs 3 numbers [x, y, z]"},
         };
         for (String[] c : cases) {
             assertThatThrownBy(() -> StepReader.read(json(c[0]), "s.json", 1)).as(c[0])

@@ -18,7 +18,7 @@ class View3DPanelTest {
     @Test
     void withNoGlThePanelSaysWhyAndStillTakesABody() {
         String before = System.getProperty("kitsuke.gl");
-        System.setProperty("kitsuke.gl", "none-such");
+        System.setProperty("kitsuke.gl", "none");
         View3DPanel panel;
         try {
             panel = View3DPanel.open();
@@ -27,7 +27,7 @@ class View3DPanelTest {
             else System.setProperty("kitsuke.gl", before);
         }
         assertThat(panel.renderer()).isNull();
-        assertThat(panel.unavailableReason()).contains("unknown kind 'none-such'").doesNotContain("\n");
+        assertThat(panel.unavailableReason()).contains("none asked for").doesNotContain("\n");
         // the rest works: a body can be set, the camera frames it, nothing is drawn by GL
         panel.setBody(new TriMesh(new float[] {0, 0, 0, 1, 0, 0, 0, 2, 0}, new int[] {0, 1, 2}));
         panel.setSize(400, 300);

@@ -158,7 +158,7 @@ public final class ExportCommand implements Callable<Integer> {
         Body body = ProjectBodyLoader.load(p.body(), input, warnings);
         for (String w : warnings) spec.commandLine().getErr().println("warning: " + w);
         GarmentState g = p.garment();
-        GarmentSurface garment = g == null ? null : GarmentSurface.of(g.mesh(), g.model().tri, g.positions(), g.pattern());
+        GarmentSurface garment = g == null ? null : GarmentSurface.of(g.model().tri, g.positions(), g.triPiece(), g.cornerUv(), g.pattern());
         return new ExportScene(body.mesh(), fileUnit(p.body()), garment, p.pattern(), p.camera() == null ? null : p.camera().toArray());
     }
 
@@ -183,7 +183,7 @@ public final class ExportCommand implements Callable<Integer> {
         WrapResult result = dressed.garment();
         if (ScenarioOutputs.nonFinite(result.state().pos) > 0) return null;
         WrapCommand.printWarnings(spec.commandLine().getErr(), inputs, twisted, dressed);
-        GarmentSurface g = GarmentSurface.of(result.mesh(), result.model().tri, result.state().pos, dressed.pattern());
+        GarmentSurface g = GarmentSurface.of(result.model().tri, result.state().pos, result.triPiece(), result.cornerUv(), dressed.pattern());
         return new ExportScene(inputs.body().mesh(), inputs.bodyUnit(), g, dressed.pattern(), null);
     }
 }

@@ -2,7 +2,6 @@ package dev.kitsuke.export;
 
 import dev.kitsuke.io.BadInputException;
 import dev.kitsuke.pattern.Pattern;
-import dev.kitsuke.pattern.PatternMesh;
 import dev.kitsuke.pattern.Piece;
 import java.util.ArrayList;
 import java.util.List;
@@ -33,27 +32,41 @@ public record GarmentSurface(float[] pos, int[] tri, float[] cornerUv, int[] tri
     }
 
     /**
-     * The garment a pattern was meshed and wrapped into.
+     * The garment a pattern was meshed and wrapped into, refined or not; its triangles go piece by piece
+     * (a refined cloth has its new triangles after the mesh's), each piece's in the order they had.
      *
-     * @param mesh     the meshed pattern (rest coordinates, pieces)
-     * @param clothTri #F*3 the cloth's triangles (corner k of triangle f has rest point k of triangle f in mesh)
+     * @param clothTri #F*3 the cloth's triangles
      * @param pos      #V*3 the cloth's positions now, metres
+     * @param triPiece #F the piece of each triangle, or null when it is not known (a refined cloth of an old project)
+     * @param cornerUv #F*6 the rest (u, v) of each triangle corner in its piece's frame, or null with triPiece
      * @param pattern  the pattern it was meshed from (piece names)
      * @return the garment
-     * @throws BadInputException when a position is not finite (nothing should be written then), or the cloth
-     *                           was refined (its triangles are no longer the meshed pattern's)
+     * @throws BadInputException when a position is not finite (nothing should be written then), or the
+     *                           triangles' pieces are not known
      */
-    public static GarmentSurface of(PatternMesh mesh, int[] clothTri, float[] pos, Pattern pattern) {
+    public static GarmentSurface of(int[] clothTri, float[] pos, int[] triPiece, float[] cornerUv, Pattern pattern) {
         int bad = 0;
         for (float f : pos) if (!Float.isFinite(f)) bad++;
         if (bad > 0) throw new BadInputException("garment", "positions are not finite; nothing exported");
-        if (clothTri.length != mesh.tri().length) {
-            throw new BadInputException("garment", "the cloth was refined (" + clothTri.length / 3 + " triangles from the pattern's "
-                    + mesh.triangleCount() + "); refined cloth cannot be exported yet");
+        int nf = clothTri.length / 3;
+        if (triPiece == null || triPiece.length != nf) {
+            throw new BadInputException("garment", "the cloth was refined in a project that did not keep its triangles' pieces; wrap it again to export it");
         }
         List<String> names = new ArrayList<>();
         for (Piece p : pattern.pieces()) names.add(p.name());
-        return new GarmentSurface(pos, clothTri, mesh.cornerUv(), mesh.triPiece(), names);
+        // piece by piece, stably: a counting sort by piece
+        int[] start = new int[names.size() + 1];
+        for (int p : triPiece) start[p + 1]++;
+        for (int p = 0; p < names.size(); p++) start[p + 1] += start[p];
+        int[] tri = new int[clothTri.length], piece = new int[nf];
+        float[] uv = new float[cornerUv.length];
+        for (int f = 0; f < nf; f++) {
+            int to = start[triPiece[f]]++;
+            System.arraycopy(clothTri, 3 * f, tri, 3 * to, 3);
+            System.arraycopy(cornerUv, 6 * f, uv, 6 * to, 6);
+            piece[to] = triPiece[f];
+        }
+        return new GarmentSurface(pos, tri, uv, piece, names);
     }
 
     /** @return #V */

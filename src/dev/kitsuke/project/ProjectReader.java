@@ -33,7 +33,7 @@ public final class ProjectReader {
     private static final Set<String> BONE = Set.of("name", "a", "b", "radius");
     private static final Set<String> GARMENT = Set.of("pattern", "mesh", "cloth", "positions", "pinned", "wrapMillis");
     private static final Set<String> MESH = Set.of("edgeLength", "tri", "cornerUv", "triPiece", "vertexUv", "vertexPiece", "layoutPos");
-    private static final Set<String> CLOTH = Set.of("vertexCount", "tri", "restUv", "level", "pendingCorner");
+    private static final Set<String> CLOTH = Set.of("vertexCount", "tri", "restUv", "level", "pendingCorner", "triPiece", "cornerUv");
     private static final Set<String> CAMERA = Set.of("target", "orientation", "distance", "fitted");
     private static final Set<String> SETTINGS = Set.of("edgeLength", "growth", "toggles");
 
@@ -171,6 +171,7 @@ public final class ProjectReader {
         }
         JsonNode c = in.object(n.get("cloth"), "garment.cloth", CLOTH);
         if (c.has("level") != c.has("pendingCorner")) throw in.bad("garment.cloth", "level and pendingCorner go together");
+        if (c.has("triPiece") != c.has("cornerUv")) throw in.bad("garment.cloth", "triPiece and cornerUv go together");
         ClothModel model;
         try {
             ClothModel.Builder b = ClothModel.builder().vertexCount(in.integer(c.get("vertexCount"), "garment.cloth.vertexCount"))
@@ -181,8 +182,12 @@ public final class ProjectReader {
             throw in.bad("garment.cloth", e.getMessage());
         }
         try {
-            return new GarmentState(pattern, mesh, model, in.floats(n.get("positions"), "garment.positions"),
-                    in.ints(n.get("pinned"), "garment.pinned"), in.lng(n.get("wrapMillis"), "garment.wrapMillis"));
+            float[] pos = in.floats(n.get("positions"), "garment.positions");
+            int[] pinned = in.ints(n.get("pinned"), "garment.pinned");
+            long millis = in.lng(n.get("wrapMillis"), "garment.wrapMillis");
+            if (!c.has("triPiece")) return new GarmentState(pattern, mesh, model, pos, pinned, millis);
+            return new GarmentState(pattern, mesh, model, pos, pinned, millis, in.ints(c.get("triPiece"), "garment.cloth.triPiece"),
+                    in.floats(c.get("cornerUv"), "garment.cloth.cornerUv"));
         } catch (IllegalArgumentException e) {
             throw in.bad("garment", e.getMessage());
         }

@@ -118,6 +118,8 @@ public final class ProjectWriter {
         ClothModel c = g.model();
         out.begin("cloth").field("vertexCount", c.vertexCount).field("tri", c.tri).field("restUv", c.restUv);
         if (refined(c)) out.field("level", c.level).field("pendingCorner", c.pendingCorner);
+        // a cloth with other triangles than the mesh's (refined) keeps their pieces and rest corners itself
+        if (!g.unrefined() && g.triPiece() != null) out.field("triPiece", g.triPiece()).field("cornerUv", g.cornerUv());
         out.end().field("positions", g.positions()).field("pinned", g.pinned()).field("wrapMillis", g.wrapMillis()).end();
     }
 

@@ -213,10 +213,10 @@ final class ExportActions {
         });
     }
 
-    /** The garment as it is now (a copy), or null without one; a refined cloth is refused (BadInputException). */
+    /** The garment as it is now (a copy), or null without one (BadInputException where it cannot be exported). */
     private GarmentSurface garment() {
         Garment g = dressing.scene().garment();
-        return g == null ? null : GarmentSurface.of(g.mesh(), g.tri(), g.positions(), g.pattern());
+        return g == null ? null : GarmentSurface.of(g.tri(), g.positions(), g.result().triPiece(), g.result().cornerUv(), g.pattern());
     }
 
     private SwingWorker<String, Void> start(Path file, Job job) {

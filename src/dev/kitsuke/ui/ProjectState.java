@@ -60,7 +60,8 @@ final class ProjectState {
         Garment g = scene.garment();
         if (g != null) {
             Garment.Snapshot s = g.snapshot();
-            garment = GarmentState.of(g.pattern(), g.mesh(), g.model(), s.pos(), s.pinned(), g.result().millis());
+            garment = GarmentState.of(g.pattern(), g.mesh(), g.model(), s.pos(), s.pinned(), g.result().millis(), g.result().triPiece(),
+                    g.result().cornerUv());
         }
         CameraPose camera = frame.view3d().unavailableReason() == null ? CameraPose.of(frame.view3d().camera().pose(new float[9])) : null;
         Map<String, Boolean> toggles = new HashMap<>();
@@ -111,7 +112,10 @@ final class ProjectState {
             GarmentState g = p.garment();
             ClothState state = g.state();
             ClothQuality q = ClothQuality.measure(g.model(), g.positions(), body, bones);
-            garment = new Garment(new WrapResult(g.mesh(), g.model(), state, q, g.wrapMillis()), g.pattern(), body, bones, RelaxParams.defaults());
+            // a refined cloth from a project that did not keep its triangles' pieces has the mesh's, which cover fewer triangles
+            WrapResult r = g.triPiece() != null ? new WrapResult(g.mesh(), g.model(), state, q, g.wrapMillis(), g.triPiece(), g.cornerUv())
+                    : new WrapResult(g.mesh(), g.model(), state, q, g.wrapMillis());
+            garment = new Garment(r, g.pattern(), body, bones, RelaxParams.defaults());
         }
         // an embedded body has no file to look for a sidecar beside
         return new Loaded(p, body, ref.kind() == BodyRef.Kind.EMBEDDED ? null : file, name, garment, bones, warnings);

@@ -175,7 +175,7 @@ class ExportCommandTest {
     private WrapResult project(Path file, Path body, CameraPose camera) throws IOException {
         ScenarioInputs inputs = ScenarioRunner.load(ScenarioReader.read(scenario()));
         WrapResult r = ScenarioRunner.wrap(inputs, WrapListener.NONE);
-        GarmentState g = GarmentState.of(inputs.request().pattern(), r.mesh(), r.model(), r.state(), r.millis());
+        GarmentState g = GarmentState.of(inputs.request().pattern(), r.mesh(), r.model(), r.state(), r.millis(), r.triPiece(), r.cornerUv());
         ProjectWriter.write(new Project(BodyRef.ofFile(file, body, LengthUnit.AUTO), inputs.request().pattern(), StrokeSet.EMPTY, null, g,
                 camera, Settings.defaults()), file);
         return r;

@@ -59,15 +59,29 @@ class ExportArgumentsTest {
     }
 
     @Test
-    void refusesARefinedClothAndNonFinitePositions() {
+    void aRefinedClothGoesPieceByPieceAndUnknownPiecesOrNonFinitePositionsAreRefused() {
         dev.kitsuke.pattern.Pattern p = dev.kitsuke.pattern.DefaultPatterns.tshirt();
         dev.kitsuke.pattern.PatternMesh m = dev.kitsuke.pattern.PatternMesher.mesh(p, 0.05);
+        int nf = m.triangleCount();
+        // a refined cloth: the mesh's triangles, then one more of piece 0 after all the others
         int[] more = java.util.Arrays.copyOf(m.tri(), m.tri().length + 3);
-        assertThatThrownBy(() -> GarmentSurface.of(m, more, m.layoutPos(), p)).isInstanceOf(BadInputException.class)
-                .hasMessageStartingWith("garment: the cloth was refined");
+        int[] piece = java.util.Arrays.copyOf(m.triPiece(), nf + 1);
+        float[] uv = java.util.Arrays.copyOf(m.cornerUv(), 6 * nf + 6);
+        System.arraycopy(m.tri(), 0, more, 3 * nf, 3);
+        System.arraycopy(m.cornerUv(), 0, uv, 6 * nf, 6);
+        GarmentSurface g = GarmentSurface.of(more, m.layoutPos(), piece, uv, p);
+        int first = 0;
+        while (first < nf && m.triPiece()[first] == 0) first++;
+        assertThat(java.util.Arrays.copyOfRange(g.triPiece(), 0, first + 1)).containsOnly(0);
+        assertThat(java.util.Arrays.copyOfRange(g.tri(), 3 * first, 3 * first + 3)).containsExactly(java.util.Arrays.copyOf(m.tri(), 3));
+        for (int f = 1; f < g.triangleCount(); f++) assertThat(g.triPiece()[f]).isGreaterThanOrEqualTo(g.triPiece()[f - 1]);
+        // the unrefined mesh keeps its order
+        assertThat(GarmentSurface.of(m.tri(), m.layoutPos(), m.triPiece(), m.cornerUv(), p).tri()).containsExactly(m.tri());
+        assertThatThrownBy(() -> GarmentSurface.of(more, m.layoutPos(), m.triPiece(), m.cornerUv(), p)).isInstanceOf(BadInputException.class)
+                .hasMessageStartingWith("garment: the cloth was refined in a project that did not keep");
         float[] pos = m.layoutPos().clone();
         pos[4] = Float.NaN;
-        assertThatThrownBy(() -> GarmentSurface.of(m, m.tri(), pos, p)).isInstanceOf(BadInputException.class)
+        assertThatThrownBy(() -> GarmentSurface.of(m.tri(), pos, m.triPiece(), m.cornerUv(), p)).isInstanceOf(BadInputException.class)
                 .hasMessage("garment: positions are not finite; nothing exported");
     }
 }

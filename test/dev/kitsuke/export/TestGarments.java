@@ -19,7 +19,7 @@ final class TestGarments {
         PatternMesh m = PatternMesher.mesh(p, 0.05);
         float[] pos = m.layoutPos().clone();
         for (int i = 2; i < pos.length; i += 3) pos[i] = 0.2f;
-        return GarmentSurface.of(m, m.tri(), pos, p);
+        return GarmentSurface.of(m.tri(), pos, m.triPiece(), m.cornerUv(), p);
     }
 
     /** @return the default body's mesh, metres */

@@ -96,4 +96,33 @@ class ProjectRoundTripTest {
         assertThat(text).doesNotContain("\"level\"", "\"pendingCorner\"");
         assertThat(ProjectReader.read(text.getBytes(StandardCharsets.UTF_8), "u.kitsuke")).isEqualTo(plain);
     }
+
+    @Test
+    void aClothWithOtherTrianglesThanTheMeshsKeepsTheirPiecesAndRestCorners() {
+        Project p = Projects.full(5);
+        GarmentState g = p.garment();
+        int nf = g.mesh().triangleCount();
+        // the mesh's triangles in reverse order stand for a refined cloth's: other triangles, pieces of their own
+        int[] tri = new int[3 * nf], piece = new int[nf];
+        float[] uv = new float[6 * nf], rest = new float[6 * nf];
+        for (int f = 0; f < nf; f++) {
+            System.arraycopy(g.mesh().tri(), 3 * (nf - 1 - f), tri, 3 * f, 3);
+            System.arraycopy(g.mesh().cornerUv(), 6 * (nf - 1 - f), uv, 6 * f, 6);
+            System.arraycopy(g.model().restUv, 6 * (nf - 1 - f), rest, 6 * f, 6);
+            piece[f] = g.mesh().triPiece()[nf - 1 - f];
+        }
+        var model = dev.kitsuke.cloth.ClothModel.builder().triangles(tri).restCorners(rest).vertexCount(g.model().vertexCount).build();
+        GarmentState other = new GarmentState(g.pattern(), g.mesh(), model, g.positions(), g.pinned(), g.wrapMillis(), piece, uv);
+        assertThat(other.unrefined()).isFalse();
+        Project q = p.withGarment(other);
+        String text = new String(ProjectWriter.toBytes(q), StandardCharsets.UTF_8);
+        assertThat(text.split("\"triPiece\"", -1)).as("the mesh's and the cloth's").hasSize(3);
+        Project back = ProjectReader.read(text.getBytes(StandardCharsets.UTF_8), "r.kitsuke");
+        assertThat(back).isEqualTo(q);
+        assertThat(back.garment().triPiece()).containsExactly(piece);
+        // without them (an older file) the pieces are not known
+        GarmentState unknown = new GarmentState(g.pattern(), g.mesh(), model, g.positions(), g.pinned(), g.wrapMillis());
+        assertThat(unknown.triPiece()).isNull();
+        assertThat(ProjectReader.read(ProjectWriter.toBytes(p.withGarment(unknown)), "u.kitsuke").garment().triPiece()).isNull();
+    }
 }

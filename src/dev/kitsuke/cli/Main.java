@@ -42,7 +42,16 @@ public final class Main implements Callable<Integer> {
      * @param args command-line arguments
      */
     public static void main(String[] args) {
-        System.exit(run(args, new PrintWriter(System.out, true), new PrintWriter(System.err, true)));
+        PrintWriter err = new PrintWriter(System.err, true);
+        // a command stopped from outside (Ctrl+C, kill) says so on its way out, for the log that ran it
+        Thread stopped = null;
+        if (args.length > 0 && new CommandLine(new Main()).getSubcommands().containsKey(args[0])) {
+            stopped = new Thread(() -> err.println("kitsuke " + args[0] + ": stopped before it finished"), "kitsuke-stopped");
+            Runtime.getRuntime().addShutdownHook(stopped);
+        }
+        int status = run(args, new PrintWriter(System.out, true), err);
+        if (stopped != null) Runtime.getRuntime().removeShutdownHook(stopped);
+        System.exit(status);
     }
 
     /**

@@ -56,7 +56,7 @@ final class DressingActions {
         delete = PaneControls.action("Delete stroke", "<html><b>Delete stroke (Delete)</b><br>Remove the selected stroke (click a stroke to select it); the others keep their numbers,<br>and the next stroke drawn takes its number.</html>",
                 null, editing::deleteSelected);
         renumber = PaneControls.action("Renumber", "<html><b>Renumber strokes (Ctrl+R)</b><br>Close the gaps: number the strokes on the body and on the cloth 1, 2, 3...</html>",
-                null, () -> editing.edit("Renumber strokes", editing.strokes().withRenumbered(), "Strokes renumbered"));
+                null, editing::renumber);
         number = PaneControls.action("Set number\u2026", "<html><b>Set the stroke's number (N)</b><br>Give the selected stroke another number; the strokes between shift by one.</html>",
                 null, editing::askNumber);
         clear = PaneControls.action("Clear strokes", "<html><b>Clear strokes (Shift+Delete)</b><br>Remove every stroke drawn in the 3D view, on the body and on the cloth.</html>",

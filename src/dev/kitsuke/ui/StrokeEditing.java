@@ -8,6 +8,7 @@ import dev.kitsuke.wrap.StrokeRays;
 import dev.kitsuke.wrap.StrokeSet;
 import dev.kitsuke.wrap.SurfaceStroke;
 import dev.kitsuke.wrap.SurfaceStroke.Surface;
+import java.util.ArrayList;
 import java.util.List;
 import java.util.function.Supplier;
 import javax.swing.JOptionPane;
@@ -216,6 +217,28 @@ final class StrokeEditing {
 
     private static String name(SurfaceStroke s) {
         return (s.surface() == Surface.CLOTH ? "Cloth" : "Body") + " stroke " + s.order();
+    }
+
+    /**
+     * Closes the gaps in the numbers (Ctrl+R), saying which strokes changed number: a stroke pairs with the
+     * pattern's (or cloth's) stroke of its new number, which may not be the one it paired with before.
+     */
+    void renumber() {
+        StrokeSet before = strokes(), after = before.withRenumbered();
+        List<int[]> moved = new ArrayList<>();
+        for (int i = 0; i < before.size(); i++) {
+            SurfaceStroke a = before.strokes().get(i);
+            int now = after.strokes().get(i).order();
+            if (a.order() != now) moved.add(new int[] {a.surface().ordinal(), a.order(), now});
+        }
+        if (moved.isEmpty()) {
+            status.show("The strokes are numbered without gaps already");
+            return;
+        }
+        moved.sort(java.util.Comparator.<int[]>comparingInt(m -> m[0]).thenComparingInt(m -> m[1]));
+        List<String> said = new ArrayList<>();
+        for (int[] m : moved) said.add((m[0] == Surface.CLOTH.ordinal() ? "cloth " : "body ") + m[1] + " \u2192 " + m[2]);
+        edit("Renumber strokes", after, "Strokes renumbered: " + String.join(", ", said) + " (each pairs with the stroke of its new number)");
     }
 
     /** Deletes the selected stroke; the others keep their numbers, and the next stroke drawn on its surface takes its number. */

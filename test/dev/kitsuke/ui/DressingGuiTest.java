@@ -169,6 +169,8 @@ class DressingGuiTest {
         click("Renumber");
         assertThat(Edt.call(() -> frame.dressing().strokes().sorted(Surface.BODY).stream().map(s -> s.order()).toList()))
                 .endsWith(before + 1, before + 2);
+        assertThat(Edt.call(() -> frame.status().message())).isEqualTo("Strokes renumbered: body " + (before + 2) + " \u2192 " + (before + 1)
+                + ", body " + (before + 3) + " \u2192 " + (before + 2) + " (each pairs with the stroke of its new number)");
 
         // a drag that starts on the shirt draws on the cloth
         drag(new Vector3f(0.03f, 1.2f, 0.14f), new Vector3f(0.03f, 1.05f, 0.14f), 0);

@@ -205,8 +205,18 @@ public final class EditCommands {
         boolean changed = !q.equals(p);
         if (changed && !apply(ctx, "Renumber strokes", q)) return false;
         ctx.select(Selection.NONE);
-        ctx.status(changed ? "Strokes renumbered 1.." + q.strokes().size() : "Strokes are already numbered 1.." + p.strokes().size());
-        return changed;
+        if (!changed) {
+            ctx.status("Strokes are already numbered 1.." + p.strokes().size());
+            return false;
+        }
+        // the k-th lowest number becomes k: say which changed, since each now pairs with the body stroke of its new number
+        int[] old = p.strokes().stream().mapToInt(Stroke2D::order).sorted().toArray();
+        StringBuilder said = new StringBuilder();
+        for (int r = 0; r < old.length; r++) {
+            if (old[r] != r + 1) said.append(said.length() == 0 ? "" : ", ").append(old[r]).append(" \u2192 ").append(r + 1);
+        }
+        ctx.status("Strokes renumbered: " + said + " (each pairs with the body stroke of its new number)");
+        return true;
     }
 
     /**

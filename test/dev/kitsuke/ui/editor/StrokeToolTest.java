@@ -39,6 +39,8 @@ class StrokeToolTest {
         assertThat(EditCommands.strokeNumbers(ed.current())).containsExactly(2, 3);
         assertThat(EditCommands.renumberStrokes(ed)).isTrue();
         assertThat(EditCommands.strokeNumbers(ed.current())).containsExactly(1, 2);
+        // each pairs with the body stroke of its new number now: the line says which changed
+        assertThat(ed.messages.get(ed.messages.size() - 1)).isEqualTo("Strokes renumbered: 2 \u2192 1, 3 \u2192 2 (each pairs with the body stroke of its new number)");
         assertThat(EditCommands.renumberStrokes(ed)).isFalse();
         ed.undo.undo();
         assertThat(EditCommands.strokeNumbers(ed.current())).containsExactly(2, 3);

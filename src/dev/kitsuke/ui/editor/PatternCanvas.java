@@ -37,6 +37,8 @@ public final class PatternCanvas extends JComponent {
     private static final Color MAJOR = new Color(0x3C4047);
     private static final Color AXIS = new Color(0x5A6470);
     private static final Color LABEL = new Color(0x8C949E);
+    /** Behind a ruler number: the background, a little see-through, so the number reads over a piece. */
+    private static final Color LABEL_PATCH = new Color(0x25, 0x27, 0x2B, 0xD0);
 
     private final ViewTransform view = new ViewTransform();
     private final transient List<CanvasLayer> layers = new ArrayList<>();
@@ -145,6 +147,8 @@ public final class PatternCanvas extends JComponent {
             paintGrid(g);
             for (CanvasLayer layer : layers) layer.paint(g, view);
             if (tool != null) tool.paint(g, view);
+            // the rulers' numbers over everything, as a ruler is: a seam's label or a piece no longer hides them
+            paintRulerLabels(g);
         } finally {
             g.dispose();
         }
@@ -152,7 +156,7 @@ public final class PatternCanvas extends JComponent {
 
     private void paintGrid(Graphics2D g) {
         double minor = gridStep();
-        double major = minor * (minor == 0.001 || minor == 0.01 || minor == 0.1 || minor == 1 ? 10 : 2);
+        double major = major(minor);
         Point2D lo = view.toPattern(0, getHeight(), new Point2D.Double());
         Point2D hi = view.toPattern(getWidth(), 0, new Point2D.Double());
         g.setStroke(new BasicStroke(1f));
@@ -176,22 +180,41 @@ public final class PatternCanvas extends JComponent {
         g.draw(line);
         line.setLine(0, o.getY(), getWidth(), o.getY());
         g.draw(line);
-        // labels on major lines far enough apart for the text, along the top and left edges
-        g.setColor(LABEL);
+    }
+
+    /** The numbers on major grid lines far enough apart for the text, along the top and left edges, each on a patch of the background. */
+    private void paintRulerLabels(Graphics2D g) {
+        double minor = gridStep();
+        double major = major(minor);
+        Point2D lo = view.toPattern(0, getHeight(), new Point2D.Double());
+        Point2D hi = view.toPattern(getWidth(), 0, new Point2D.Double());
         int ascent = g.getFontMetrics().getAscent();
         double label = major;
         for (int k = 0; label * view.scale() < 64 && k < 6; k++) label *= k % 2 == 0 ? 2 : 2.5;
         for (long i = (long) Math.ceil(lo.getX() / label); i * label <= hi.getX(); i++) {
             double sx = view.toScreen(i * label, 0, scratch).getX();
-            g.drawString(length(i * label), (float) sx + 3, ascent + 2);
+            rulerLabel(g, length(i * label), (float) sx + 3, ascent + 2);
         }
         for (long i = (long) Math.ceil(lo.getY() / label); i * label <= hi.getY(); i++) {
             double sy = view.toScreen(0, i * label, scratch).getY();
             if (sy < 2 * ascent + 4) continue;
-            g.drawString(length(i * label), 3, (float) sy - 3);
+            rulerLabel(g, length(i * label), 3, (float) sy - 3);
         }
         String legend = "grid " + length(minor);
-        g.drawString(legend, getWidth() - g.getFontMetrics().stringWidth(legend) - 8, getHeight() - 8);
+        rulerLabel(g, legend, getWidth() - g.getFontMetrics().stringWidth(legend) - 8, getHeight() - 8);
+    }
+
+    /** The major grid step over a minor one: every tenth line at a power of ten, else every second. */
+    private static double major(double minor) {
+        return minor * (minor == 0.001 || minor == 0.01 || minor == 0.1 || minor == 1 ? 10 : 2);
+    }
+
+    private static void rulerLabel(Graphics2D g, String text, float x, float baseline) {
+        java.awt.FontMetrics fm = g.getFontMetrics();
+        g.setColor(LABEL_PATCH);
+        g.fill(new java.awt.geom.Rectangle2D.Float(x - 2, baseline - fm.getAscent(), fm.stringWidth(text) + 4, fm.getAscent() + fm.getDescent()));
+        g.setColor(LABEL);
+        g.drawString(text, x, baseline);
     }
 
     /** A length for a label: mm below 1 cm, cm below 1 m, else m. */

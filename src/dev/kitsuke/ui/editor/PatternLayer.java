@@ -111,7 +111,12 @@ public final class PatternLayer implements CanvasLayer {
         double[] b = PatternEdits.bounds(pc.outline());
         double[] c = pc.toLayout(0.5 * (b[0] + b[2]), 0.5 * (b[1] + b[3]), new double[2]);
         Point2D s = view.toScreen(c[0], c[1], new Point2D.Double());
-        names.paint(g, pc.flipped() ? pc.name() + "  \u00b7  back side up" : pc.name(), s.getX(), s.getY(), EditorStyle.LABEL, EditorStyle.BOLD);
+        String name = pc.name();
+        // a name wider than its piece on screen (FreeSewing's 'teagan.sleeve') loses its prefix, which a scenario need not give either
+        int dot = name.lastIndexOf('.');
+        double wide = Math.max(b[2] - b[0], b[3] - b[1]) * view.scale();
+        if (dot > 0 && dot < name.length() - 1 && g.getFontMetrics(EditorStyle.BOLD).stringWidth(name) + 12 > wide) name = name.substring(dot + 1);
+        names.paint(g, pc.flipped() ? name + "  \u00b7  back side up" : name, s.getX(), s.getY(), EditorStyle.LABEL, EditorStyle.BOLD);
     }
 
     private static void paintSeam(Graphics2D g, ViewTransform view, Pattern p, int index, boolean selected, LabelPlacer labels) {

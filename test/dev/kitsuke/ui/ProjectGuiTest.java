@@ -278,4 +278,25 @@ class ProjectGuiTest {
         assertThat(Edt.call(() -> frame.status().message())).startsWith("Imported freesewing-teagan-tshirt.svg: 4 pieces");
         assertThat(Edt.call(() -> frame.editor().document().pattern().pieces())).hasSize(4);
     }
+
+    @Test
+    @Order(7)
+    void workRecoveredFromACrashedWindowIsHeldSoNoOtherWindowOffersIt() throws Exception {
+        ScriptedDialogs taking = new ScriptedDialogs(ProjectDialogs.Answer.DISCARD, true);
+        taking.recover = true;
+        Path user = dir.resolve("user");
+        SwingUtilities.invokeAndWait(() -> frame.projects().useSurroundings(taking, prefs, user));
+        // what a window that crashed left: its autosave, under its own process id
+        Path lost = RecoveryFiles.untitled(user, 999_999_999L);
+        RecoveryFiles.write(new dev.kitsuke.project.Project(dev.kitsuke.project.BodyRef.defaultBody(), DefaultScene.create().pattern(),
+                dev.kitsuke.wrap.StrokeSet.EMPTY, null, null, null, dev.kitsuke.project.Settings.defaults()), lost);
+        assertThat(RecoveryFiles.find(user, java.util.List.of(), null)).containsExactly(lost.toAbsolutePath());
+        assertThat(Edt.call(frame::offerRecovery)).isTrue();
+        for (int i = 0; i < 100 && !Edt.call(() -> frame.status().message()).startsWith("Recovered"); i++) Thread.sleep(50);
+        assertThat(Edt.call(() -> frame.status().message())).startsWith("Recovered");
+        // this window autosaves there from now on, and a window starting now does not offer it (nor delete it)
+        assertThat(Edt.call(() -> frame.projects().recoveryFile())).isEqualTo(lost);
+        assertThat(dev.kitsuke.project.RecoveryLock.held(lost)).isTrue();
+        assertThat(RecoveryFiles.find(user, java.util.List.of(), null)).isEmpty();
+    }
 }

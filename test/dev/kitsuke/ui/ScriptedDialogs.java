@@ -9,7 +9,7 @@ import java.util.List;
 /**
  * Project dialogs that answer as a test says and never block: "Save changes?" takes the next queued answer
  * (else a default), a moved body is found where the test put it, file choosers are cancelled, recovery is
- * declined, and errors are either failures or noted for the test to check.
+ * declined unless the test says, and errors are either failures or noted for the test to check.
  */
 final class ScriptedDialogs implements ProjectDialogs {
     /** Answers to "Save changes?", next first. */
@@ -18,6 +18,8 @@ final class ScriptedDialogs implements ProjectDialogs {
     final List<String> errors = new ArrayList<>();
     /** Where a moved body file is, or null. */
     volatile Path movedBody;
+    /** Whether an offer of lost work is taken (else declined). */
+    volatile boolean recover;
     private final Answer otherwise;
     private final boolean failOnError;
 
@@ -57,7 +59,7 @@ final class ScriptedDialogs implements ProjectDialogs {
 
     @Override
     public boolean offerRecovery(String what) {
-        return false;
+        return recover;
     }
 
     @Override

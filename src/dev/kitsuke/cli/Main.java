@@ -50,7 +50,11 @@ public final class Main implements Callable<Integer> {
             Runtime.getRuntime().addShutdownHook(stopped);
         }
         int status = run(args, new PrintWriter(System.out, true), err);
-        if (stopped != null) Runtime.getRuntime().removeShutdownHook(stopped);
+        try {
+            if (stopped != null) Runtime.getRuntime().removeShutdownHook(stopped);
+        } catch (IllegalStateException e) {
+            // stopped just as it finished: the hook is under way already, and says so
+        }
         System.exit(status);
     }
 

@@ -49,11 +49,14 @@ public record GarmentSurface(float[] pos, int[] tri, float[] cornerUv, int[] tri
         for (float f : pos) if (!Float.isFinite(f)) bad++;
         if (bad > 0) throw new BadInputException("garment", "positions are not finite; nothing exported");
         int nf = clothTri.length / 3;
-        if (triPiece == null || triPiece.length != nf) {
+        if (triPiece == null || triPiece.length != nf || cornerUv == null || cornerUv.length != 6 * nf) {
             throw new BadInputException("garment", "the cloth was refined in a project that did not keep its triangles' pieces; wrap it again to export it");
         }
         List<String> names = new ArrayList<>();
         for (Piece p : pattern.pieces()) names.add(p.name());
+        for (int p : triPiece) {
+            if (p < 0 || p >= names.size()) throw new BadInputException("garment", "a triangle lies on piece " + p + ", which the pattern has not");
+        }
         // piece by piece, stably: a counting sort by piece
         int[] start = new int[names.size() + 1];
         for (int p : triPiece) start[p + 1]++;

@@ -154,7 +154,8 @@ public final class Pattern {
      */
     public int nextStrokeNumber() {
         java.util.BitSet used = new java.util.BitSet();
-        for (Stroke2D s : strokes) if (s.order() > 0) used.set(s.order());
+        // only numbers up to one past the count can be the lowest free one
+        for (Stroke2D s : strokes) if (s.order() > 0 && s.order() <= strokes.size() + 1) used.set(s.order());
         return used.nextClearBit(1);
     }
 

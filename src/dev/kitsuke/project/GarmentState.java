@@ -94,7 +94,7 @@ public record GarmentState(Pattern pattern, PatternMesh mesh, ClothModel model, 
      * @param pos        #V*3 positions now (copied)
      * @param pinned     #V pins now
      * @param wrapMillis how long the wrap took
-     * @param triPiece   #F the piece of each of the cloth's triangles
+     * @param triPiece   #F the piece of each of the cloth's triangles (taken as not known when it covers other triangles)
      * @param cornerUv   #F*6 the rest corners of the cloth's triangles in their pieces' frames
      * @return the garment's state
      */
@@ -105,7 +105,9 @@ public record GarmentState(Pattern pattern, PatternMesh mesh, ClothModel model, 
         int[] pins = new int[n];
         n = 0;
         for (int v = 0; v < pinned.length; v++) if (pinned[v]) pins[n++] = v;
-        return new GarmentState(pattern, mesh, model, pos.clone(), pins, wrapMillis, triPiece, cornerUv);
+        // pieces that do not cover the cloth's triangles (a refined cloth of an older project took the mesh's) are not known
+        boolean known = triPiece != null && cornerUv != null && triPiece.length == model.triangleCount() && cornerUv.length == 6 * model.triangleCount();
+        return new GarmentState(pattern, mesh, model, pos.clone(), pins, wrapMillis, known ? triPiece : null, known ? cornerUv : null);
     }
 
     /**

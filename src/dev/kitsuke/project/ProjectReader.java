@@ -186,6 +186,8 @@ public final class ProjectReader {
             int[] pinned = in.ints(n.get("pinned"), "garment.pinned");
             long millis = in.lng(n.get("wrapMillis"), "garment.wrapMillis");
             if (!c.has("triPiece")) return new GarmentState(pattern, mesh, model, pos, pinned, millis);
+            // the mesh's own pieces go with the mesh's triangles: a second set could only disagree
+            if (java.util.Arrays.equals(model.tri, mesh.tri())) throw in.bad("garment.cloth.triPiece", "only for a cloth whose triangles are not the mesh's");
             return new GarmentState(pattern, mesh, model, pos, pinned, millis, in.ints(c.get("triPiece"), "garment.cloth.triPiece"),
                     in.floats(c.get("cornerUv"), "garment.cloth.cornerUv"));
         } catch (IllegalArgumentException e) {

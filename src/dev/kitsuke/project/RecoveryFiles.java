@@ -108,6 +108,19 @@ public final class RecoveryFiles {
     }
 
     /**
+     * Deletes a window's recovery file (after a clean save or close) unless another open window holds it
+     * (the same project open twice: the other's unsaved work is there).
+     *
+     * @param recovery the file
+     * @param own      the window's own hold
+     * @return whether a file was deleted
+     */
+    public static boolean deleteOwn(Path recovery, RecoveryLock own) {
+        if (!recovery.toAbsolutePath().normalize().equals(own.holding()) && RecoveryLock.held(recovery)) return false;
+        return delete(recovery);
+    }
+
+    /**
      * Deletes a recovery file (after a clean save or close, or when the user declines to recover it).
      *
      * @param recovery the file; nothing happens when it is not there

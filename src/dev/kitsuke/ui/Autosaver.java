@@ -106,14 +106,22 @@ final class Autosaver {
         saved = version;
         return writer.submit(() -> {
             if (!lock.hold(to)) {
-                SwingUtilities.invokeLater(() -> report.accept("Autosave skipped: another open window autosaves to " + to));
+                retry("Autosave skipped: another open window autosaves to " + to);
                 return;
             }
             try {
                 RecoveryFiles.write(p, to);
             } catch (IOException e) {
-                SwingUtilities.invokeLater(() -> report.accept("Autosave failed: " + FailureLines.writing(to, e)));
+                retry("Autosave failed: " + FailureLines.writing(to, e));
             }
+        });
+    }
+
+    /** A write that did not happen: said, and tried again at the next tick (the work is still not kept). */
+    private void retry(String line) {
+        SwingUtilities.invokeLater(() -> {
+            saved = new Object();
+            report.accept(line);
         });
     }
 }

@@ -102,7 +102,8 @@ final class ExportActions {
     }
 
     /**
-     * Says before the file dialog why the garment cannot be exported (none yet, or refined).
+     * Says before the file dialog why the garment cannot be exported (none yet, or a refined cloth whose
+     * triangles' pieces an older project did not keep).
      *
      * @param needsGarment whether the export is of the garment (else the body may go alone)
      * @return whether to ask for the file
@@ -145,8 +146,8 @@ final class ExportActions {
      * Writes the garment as OBJ (metres) with its MTL beside it.
      *
      * @param file the OBJ
-     * @return the running export, or null when there is no garment or it cannot be exported (a refined
-     *         cloth; said in the status bar)
+     * @return the running export, or null when there is no garment or it cannot be exported (said in the
+     *         status bar)
      */
     SwingWorker<String, Void> exportObj(Path file) {
         GarmentSurface g;
@@ -166,7 +167,7 @@ final class ExportActions {
      * Writes body and garment (the body alone before a wrap) as glTF binary.
      *
      * @param file the {@code .glb}
-     * @return the running export, or null when the garment cannot be exported (a refined cloth; said in the status bar)
+     * @return the running export, or null when the garment cannot be exported (said in the status bar)
      */
     SwingWorker<String, Void> exportGlb(Path file) {
         TriMesh body = dressing.scene().body().mesh();

@@ -38,7 +38,9 @@ final class GarmentMove {
         System.arraycopy(now.pinned(), 0, from.pinned, 0, from.pinned.length);
         ClothState moved = GarmentRetracker.retrack(g.model(), from, oldBody, newBody, bones, GarmentRetracker.DEFAULT_RELAX_ITERATIONS);
         ClothQuality q = ClothQuality.measure(g.model(), moved.pos, newBody, bones);
-        return new Garment(new WrapResult(g.mesh(), g.model(), moved, q, g.result().millis()), g.pattern(), newBody, bones, RelaxParams.defaults());
+        WrapResult was = g.result();
+        return new Garment(new WrapResult(g.mesh(), g.model(), moved, q, was.millis(), was.triPiece(), was.cornerUv()), g.pattern(), newBody, bones,
+                RelaxParams.defaults());
     }
 
     /**

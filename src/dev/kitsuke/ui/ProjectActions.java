@@ -193,7 +193,7 @@ public final class ProjectActions {
         }
         dropRecovery();
         file = f;
-        RecoveryFiles.delete(recoveryFile());
+        RecoveryFiles.deleteOwn(recoveryFile(), lock);
         markClean();
         recent.remember(f);
         frame.status().show("Saved " + f);
@@ -216,7 +216,7 @@ public final class ProjectActions {
 
     /** Deletes this window's recovery file: its work is saved or dropped. */
     private void dropRecovery() {
-        RecoveryFiles.delete(recoveryFile());
+        RecoveryFiles.deleteOwn(recoveryFile(), lock);
         lock.close();
         adoptedRecovery = null;
     }
@@ -316,13 +316,14 @@ public final class ProjectActions {
         boolean recovered = readFrom != null && readFrom.getFileName().toString().endsWith(RecoveryFiles.SUFFIX);
         if (recovered && asFile == null) adoptedRecovery = readFrom;
         // its work lives here now: no other window may offer it, or delete it, while this one is open
-        if (recovered) lock.hold(readFrom);
+        boolean shared = recovered && !lock.hold(readFrom);
         markClean();
         forcedDirty = dirty;
         updateTitle();
         if (asFile != null && !recovered) recent.remember(asFile);
         frame.status().show((recovered ? "Recovered " : asFile == null ? "New project" : "Opened ") + (asFile != null ? asFile : "")
-                + (l.warnings().isEmpty() ? "" : " (" + l.warnings().get(0) + ")"));
+                + (l.warnings().isEmpty() ? "" : " (" + l.warnings().get(0) + ")")
+                + (shared ? "; another open window autosaves to the same recovery file: save this work under a name of its own" : ""));
     }
 
     /** @return the recent projects, newest first */

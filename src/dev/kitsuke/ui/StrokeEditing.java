@@ -168,11 +168,12 @@ final class StrokeEditing {
         int k = s.nextNumber(Surface.BODY);
         s = s.withBodyStroke(front);
         String what = "Body stroke " + k;
-        if (back != null && back.length >= 6) {
+        boolean twice = back != null && back.length >= 6 && length(back) >= MIN_LENGTH;
+        if (twice) {
             what = "Laser strokes " + k + " (front) and " + s.nextNumber(Surface.BODY) + " (back)";
             s = s.withBodyStroke(back);
         }
-        edit(back != null && back.length >= 6 ? "Draw laser strokes" : "Draw stroke", s, what + " drawn" + cut);
+        edit(twice ? "Draw laser strokes" : "Draw stroke", s, what + " drawn" + cut);
     }
 
     /** Shortest stroke kept, metres: shorter ones are slips of the mouse, or drags that barely touched the surface. */

@@ -209,6 +209,7 @@ final class WrapRunner {
         List<Integer> onBody = set.sorted(Surface.BODY).stream().map(s -> s.order()).toList();
         if (onPattern.isEmpty() || onPattern.equals(onBody)) return null;
         String side = again ? "cloth" : "pattern";
+        if (onBody.isEmpty()) return "No strokes on the body: draw body strokes " + numbers(onPattern) + " (Draw, K), the partners of the " + side + "'s";
         List<Integer> bodyAlone = without(onBody, onPattern), sideAlone = without(onPattern, onBody);
         StringBuilder m = new StringBuilder(onPattern.size() == onBody.size() ? "Stroke numbers do not pair up: " : "");
         m.append(count(onPattern.size())).append(" on the ").append(side).append(" (").append(numbers(onPattern)).append("), ")
@@ -216,9 +217,9 @@ final class WrapRunner {
         if (!bodyAlone.isEmpty()) m.append(alone("body", bodyAlone)).append(" no partner on the ").append(side);
         if (!bodyAlone.isEmpty() && !sideAlone.isEmpty()) m.append(", ");
         if (!sideAlone.isEmpty()) m.append(alone(side, sideAlone)).append(" none on the body");
-        m.append(" (select a stroke and press N to give it its partner's number");
-        if (onPattern.size() != onBody.size()) m.append(", or delete the strokes not to pair");
-        return m.append(")").toString();
+        // as many on each side: numbers to mend (N); else strokes to draw or delete
+        return m.append(onPattern.size() == onBody.size() ? " (select a stroke and press N to give it its partner's number)"
+                : " (delete the strokes not to pair, or draw their partners)").toString();
     }
 
     private static String numbers(List<Integer> n) {

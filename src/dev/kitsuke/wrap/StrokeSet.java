@@ -73,7 +73,8 @@ public final class StrokeSet {
      */
     public int nextNumber(Surface surface) {
         java.util.BitSet used = new java.util.BitSet();
-        for (SurfaceStroke s : strokes) if (s.surface() == surface && s.order() > 0) used.set(s.order());
+        // only numbers up to one past the count can be the lowest free one
+        for (SurfaceStroke s : strokes) if (s.surface() == surface && s.order() > 0 && s.order() <= strokes.size() + 1) used.set(s.order());
         return used.nextClearBit(1);
     }
 

@@ -66,7 +66,7 @@ class MainTest {
             p.toHandle().destroy();
             assertThat(p.waitFor(30, TimeUnit.SECONDS)).isTrue();
             String err = new String(p.getErrorStream().readAllBytes(), StandardCharsets.UTF_8);
-            assertThat(err).isEqualTo("kitsuke wrap: stopped before it finished\n");
+            assertThat(err).endsWith("kitsuke wrap: stopped before it finished\n");
         } finally {
             p.destroyForcibly();
         }

@@ -1,6 +1,7 @@
 package dev.kitsuke.project;
 
 import static org.assertj.core.api.Assertions.assertThat;
+import static org.assertj.core.api.Assertions.assertThatThrownBy;
 
 import dev.kitsuke.body.Bone;
 import dev.kitsuke.wrap.SurfaceStroke.Surface;
@@ -95,6 +96,10 @@ class ProjectRoundTripTest {
         String text = new String(ProjectWriter.toBytes(plain), StandardCharsets.UTF_8);
         assertThat(text).doesNotContain("\"level\"", "\"pendingCorner\"");
         assertThat(ProjectReader.read(text.getBytes(StandardCharsets.UTF_8), "u.kitsuke")).isEqualTo(plain);
+        // pieces of its own on a cloth with the mesh's triangles could only disagree with the mesh's
+        String own = text.replaceFirst("\"restUv\"", "\"triPiece\": [0], \"cornerUv\": [0, 0, 0, 0, 0, 0], \"restUv\"");
+        assertThatThrownBy(() -> ProjectReader.read(own.getBytes(StandardCharsets.UTF_8), "u.kitsuke")).isInstanceOf(dev.kitsuke.io.BadInputException.class)
+                .hasMessageContaining("garment.cloth.triPiece: only for a cloth whose triangles are not the mesh's");
     }
 
     @Test
@@ -124,5 +129,19 @@ class ProjectRoundTripTest {
         GarmentState unknown = new GarmentState(g.pattern(), g.mesh(), model, g.positions(), g.pinned(), g.wrapMillis());
         assertThat(unknown.triPiece()).isNull();
         assertThat(ProjectReader.read(ProjectWriter.toBytes(p.withGarment(unknown)), "u.kitsuke").garment().triPiece()).isNull();
+    }
+
+    @Test
+    void piecesThatDoNotCoverTheClothsTrianglesAreTakenAsNotKnown() {
+        GarmentState g = Projects.full(6).garment();
+        int nf = g.model().triangleCount();
+        // a refined cloth loaded from an older project carries the mesh's pieces, one short here
+        GarmentState s = GarmentState.of(g.pattern(), g.mesh(), g.model(), g.positions(), new boolean[g.model().vertexCount], g.wrapMillis(),
+                java.util.Arrays.copyOf(g.mesh().triPiece(), nf - 1), java.util.Arrays.copyOf(g.mesh().cornerUv(), 6 * nf - 6));
+        assertThat(s.triPiece()).isNull();
+        assertThat(s.cornerUv()).isNull();
+        GarmentState whole = GarmentState.of(g.pattern(), g.mesh(), g.model(), g.positions(), new boolean[g.model().vertexCount], g.wrapMillis(),
+                g.mesh().triPiece(), g.mesh().cornerUv());
+        assertThat(whole.triPiece()).isSameAs(g.mesh().triPiece());
     }
 }

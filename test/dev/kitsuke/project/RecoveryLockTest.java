@@ -22,6 +22,12 @@ class RecoveryLockTest {
         RecoveryFiles.write(Projects.minimal(), live);
         try (RecoveryLock lock = new RecoveryLock()) {
             assertThat(lock.hold(live)).isTrue();
+            // its own window deletes it, once saved
+            Path other = RecoveryFiles.untitled(user, 70);
+            RecoveryFiles.write(Projects.minimal(), other);
+            assertThat(lock.hold(other)).isTrue();
+            assertThat(RecoveryFiles.deleteOwn(other, lock)).isTrue();
+            assertThat(lock.hold(live)).isTrue();
             assertThat(new RecoveryLock().hold(live)).as("a second window of the same process").isFalse();
             assertThat(RecoveryFiles.find(user, List.of(), null)).isEmpty();
             assertThat(RecoveryLock.held(live)).isTrue();
@@ -44,6 +50,11 @@ class RecoveryLockTest {
             assertThat(lines.readLine()).isEqualTo("held");
             assertThat(RecoveryFiles.find(user, List.of(), null)).isEmpty();
             assertThat(new RecoveryLock().hold(live)).isFalse();
+            // a window here with the same project saving or closing leaves the other's unsaved work alone
+            try (RecoveryLock mine = new RecoveryLock()) {
+                assertThat(RecoveryFiles.deleteOwn(live, mine)).isFalse();
+                assertThat(live).exists();
+            }
         } finally {
             // a crash: the system lets go of the lock, and the work is offered
             p.destroyForcibly();

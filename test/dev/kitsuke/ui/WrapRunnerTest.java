@@ -33,7 +33,9 @@ class WrapRunnerTest {
         // a missing stroke, by the numbers shown (not by rank: 3 is the one missing, not 4)
         assertThat(WrapRunner.unpaired(scene.pattern(), set.withRemoved(2), false))
                 .isEqualTo("4 strokes on the pattern (1, 2, 3, 4), 3 on the body (1, 2, 4): pattern stroke 3 has none on the body"
-                        + " (select a stroke and press N to give it its partner's number, or delete the strokes not to pair)");
+                        + " (delete the strokes not to pair, or draw their partners)");
+        assertThat(WrapRunner.unpaired(scene.pattern(), StrokeSet.EMPTY, false))
+                .isEqualTo("No strokes on the body: draw body strokes 1, 2, 3, 4 (Draw, K), the partners of the pattern's");
     }
 
     @Test
@@ -44,7 +46,7 @@ class WrapRunnerTest {
         assertThat(WrapRunner.unpaired(oneCloth, set, true)).isNull();
         StrokeSet two = StrokeSet.ofBody(scene.bodyStrokes()).withRemoved(1).withRemoved(2);
         assertThat(WrapRunner.unpaired(oneCloth, two, true)).isEqualTo("1 stroke on the cloth (1), 2 on the body (1, 3): "
-                + "body stroke 3 has no partner on the cloth (select a stroke and press N to give it its partner's number, or delete the strokes not to pair)");
+                + "body stroke 3 has no partner on the cloth (delete the strokes not to pair, or draw their partners)");
     }
 
     @Test

@@ -77,6 +77,14 @@ public final class PatternInfoCommand implements Callable<Integer> {
             n.put("order", st.order());
             n.put("points", st.pointCount());
             n.put("length", st.length());
+            // where the editor shows them: the coordinates a scenario whose pattern is a project gives its strokes
+            ArrayNode layout = n.putArray("layout");
+            Piece on = p.pieces().get(st.piece());
+            double[] q = new double[2];
+            for (int i = 0; i < st.pointCount(); i++) {
+                on.toLayout(st.x(i), st.y(i), q);
+                layout.addArray().add(q[0]).add(q[1]);
+            }
         }
         root.put("seamCount", p.seams().size());
         ArrayNode seams = root.putArray("seams");

@@ -60,6 +60,27 @@ class PatternInfoCommandTest {
     }
 
     @Test
+    void aProjectsStrokesComeWithTheirPointsWhereTheEditorShowsThem(@TempDir Path dir) throws Exception {
+        dev.kitsuke.pattern.Pattern p = dev.kitsuke.pattern.DefaultScene.create().pattern();
+        Path project = dir.resolve("scene.kitsuke");
+        dev.kitsuke.project.ProjectWriter.write(new dev.kitsuke.project.Project(dev.kitsuke.project.BodyRef.defaultBody(), p,
+                dev.kitsuke.wrap.StrokeSet.EMPTY, null, null, null, dev.kitsuke.project.Settings.defaults()), project);
+        assertThat(run("pattern-info", project.toString(), "--edge-length", "0.05")).as(err.toString()).isEqualTo(0);
+        JsonNode j = new ObjectMapper().readTree(out.toString());
+        for (int k = 0; k < p.strokes().size(); k++) {
+            dev.kitsuke.pattern.Stroke2D st = p.strokes().get(k);
+            JsonNode layout = j.path("strokes").get(k).path("layout");
+            // what a scenario on this project gives as the stroke's pattern points
+            assertThat(layout).hasSize(st.pointCount());
+            for (int i = 0; i < st.pointCount(); i++) {
+                double[] q = p.pieces().get(st.piece()).toLayout(st.x(i), st.y(i), new double[2]);
+                assertThat(layout.get(i).get(0).asDouble()).isCloseTo(q[0], within(1e-6));
+                assertThat(layout.get(i).get(1).asDouble()).isCloseTo(q[1], within(1e-6));
+            }
+        }
+    }
+
+    @Test
     void theEdgeLengthRangeIsAWrapsAndTheHelpNamesProjects(@TempDir Path dir) throws Exception {
         Path svg = Files.writeString(dir.resolve("a.svg"), "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 100 100\">"
                 + "<path id=\"a\" d=\"M0 0 H100 V100 H0 z\"/></svg>");

@@ -158,7 +158,9 @@ public final class StrokeLayer implements ViewPainter {
     }
 
     /**
-     * The stroke whose line passes nearest a pixel, within a few pixels.
+     * The stroke whose line passes nearest a pixel, within a few pixels, of those the view shows there: a
+     * stroke on the far side of the body (or under the garment), drawn where a near one is, is not picked
+     * through it.
      *
      * @param camera the camera of the frame on screen
      * @param x      pixel x
@@ -169,7 +171,16 @@ public final class StrokeLayer implements ViewPainter {
     public int strokeAt(Camera camera, float x, float y, float radius) {
         int best = -1;
         double bestD = radius;
-        Vector3f a = new Vector3f(), b = new Vector3f();
+        Vector3f a = new Vector3f(), b = new Vector3f(), origin = new Vector3f(), dir = new Vector3f();
+        // how far along the pixel's ray the first surface is: a stroke point well beyond it is hidden
+        camera.ray(x, y, origin, dir);
+        float front = Float.POSITIVE_INFINITY;
+        dev.kitsuke.body.RayHits hits = new dev.kitsuke.body.RayHits();
+        if (body.raycast(origin.x, origin.y, origin.z, dir.x, dir.y, dir.z, hits) > 0) front = hits.t(0);
+        dev.kitsuke.wrap.ClothPicker.Hit cloth = new dev.kitsuke.wrap.ClothPicker.Hit();
+        if (clothPos != null && dev.kitsuke.wrap.ClothPicker.pick(clothPos, clothTri, origin.x, origin.y, origin.z, dir.x, dir.y, dir.z, cloth)) {
+            front = Math.min(front, cloth.t);
+        }
         for (int i = 0; i < shown.size(); i++) {
             float[] s = shown.get(i);
             for (int p = 0; p + 3 < s.length; p += 3) {
@@ -177,10 +188,13 @@ public final class StrokeLayer implements ViewPainter {
                 camera.project(s[p + 3], s[p + 4], s[p + 5], b);
                 if (a.z < 0 || a.z > 1 || b.z < 0 || b.z > 1) continue;
                 double d = segmentDistance(x, y, a.x, a.y, b.x, b.y);
-                if (d < bestD) {
-                    bestD = d;
-                    best = i;
-                }
+                if (d >= bestD) continue;
+                // the segment's depth along the ray, at its end nearer the pixel
+                int q = Math.hypot(a.x - x, a.y - y) <= Math.hypot(b.x - x, b.y - y) ? p : p + 3;
+                float depth = (s[q] - origin.x) * dir.x + (s[q + 1] - origin.y) * dir.y + (s[q + 2] - origin.z) * dir.z;
+                if (depth > front + LabelSpotFinder.HIDDEN_SLACK) continue;
+                bestD = d;
+                best = i;
             }
         }
         return best;

@@ -91,4 +91,32 @@ class StrokeLayerTest {
         g.dispose();
         return (img.getRGB(x, y) >>> 24) != 0;
     }
+
+    @Test
+    void aClickPicksTheStrokeTheViewShowsNotOneBehindTheBody() {
+        List<float[]> strokes = DefaultScene.create().bodyStrokes();
+        // the centre back's stroke first, then the centre front's moved 1.5 cm aside: the front view sees them a few pixels apart
+        float[] back = strokes.get(1), front = strokes.get(0).clone();
+        for (int i = 0; i < front.length; i += 3) front[i] += 0.015f;
+        StrokeLayer two = new StrokeLayer(body);
+        two.set(StrokeSet.ofBody(List.of(back, front)), null, null);
+        Camera c = camera(ViewPreset.FRONT);
+        float[] mid = middle(front);
+        Vector3f at = c.project(mid[0], mid[1], mid[2], new Vector3f());
+        assertThat(two.strokeAt(c, at.x, at.y, 8)).isEqualTo(1);
+        // right over the hidden one's line: the one shown beside it, not the hidden one
+        float[] mb = middle(back);
+        Vector3f hid = c.project(mb[0], mb[1], mb[2], new Vector3f());
+        assertThat(two.strokeAt(c, hid.x, hid.y, 8)).isEqualTo(1);
+        // from the back the back one shows, in front of the other
+        Camera from = camera(ViewPreset.BACK);
+        float[] m2 = middle(back);
+        Vector3f at2 = from.project(m2[0], m2[1], m2[2], new Vector3f());
+        assertThat(two.strokeAt(from, at2.x, at2.y, 8)).isEqualTo(0);
+    }
+
+    private static float[] middle(float[] line) {
+        int k = line.length / 3 / 2;
+        return new float[] {line[3 * k], line[3 * k + 1], line[3 * k + 2]};
+    }
 }

@@ -31,6 +31,11 @@ public final class StatusBar extends JPanel {
             + "triangles facing the body, vertices that are not numbers, and edge strain |length / rest length - 1|";
     private transient Runnable onCancel;
     private final Color normal;
+    /**
+     * Colours of errors and warnings: light enough to read on the dark theme's bars (contrast 4.7 and 6.9
+     * against its grey; the theme's own error and warning colours, meant for field borders, are 1.4 and 2.8).
+     */
+    static final Color ERROR = new Color(0xFF8A80), WARNING = new Color(0xFFC66D);
     /** Whether the message is an error or a warning (the next edit makes it stale). */
     private boolean alarm;
     /** Whether the message shown is a hint, which goes with the next edit as an alarm does. */
@@ -123,8 +128,7 @@ public final class StatusBar extends JPanel {
      * @param good whether they meet the quality bars (else they show in the warning colour)
      */
     public void garment(String text, boolean good) {
-        Color c = UIManager.getColor("Component.warning.focusedBorderColor");
-        garment.setForeground(good ? normal : c != null ? c : Color.ORANGE);
+        garment.setForeground(good ? normal : WARNING);
         garment.setText(text);
         // the figures in full, should the window be too narrow for them
         garment.setToolTipText(text.isEmpty() ? "<html>" + GARMENT_TIP + "</html>" : "<html>" + text + "<br><br>" + GARMENT_TIP + "</html>");
@@ -153,13 +157,12 @@ public final class StatusBar extends JPanel {
 
     /** @param text what went wrong, one line (shown in the error colour) */
     public void error(String text) {
-        say(text, UIManager.getColor("Component.error.focusedBorderColor"), true);
+        say(text, ERROR, true);
     }
 
     /** @param text what worked but not well, one line (shown in the warning colour) */
     public void warning(String text) {
-        Color c = UIManager.getColor("Component.warning.focusedBorderColor");
-        say(text, c != null ? c : Color.ORANGE, true);
+        say(text, WARNING, true);
     }
 
     /** Clears an error, a warning or a hint (something was done since: it no longer describes the scene); a plain message stays. */

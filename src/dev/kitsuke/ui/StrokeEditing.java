@@ -152,8 +152,8 @@ final class StrokeEditing {
     private void addDrawn(float[] front, float[] back, StrokeRays rays, boolean onCloth) {
         String surface = onCloth ? "cloth" : "body";
         if (front.length < 6 || length(front) < MIN_LENGTH) {
-            status.error("Stroke too short: drag across the " + surface + " (the stroke must stay on it"
-                    + (rays.missed() > 0 ? "; this one was mostly off it" : "") + ")");
+            status.error("Stroke too short (under 1 cm on the " + surface + "): drag across the " + surface
+                    + (rays.missed() > 0 ? "; this one was mostly off it, and only the parts on it count" : ""));
             return;
         }
         // a drag that left the surface keeps only the parts on it, joined
@@ -170,7 +170,8 @@ final class StrokeEditing {
         String what = "Body stroke " + k;
         boolean twice = back != null && back.length >= 6 && length(back) >= MIN_LENGTH;
         if (twice) {
-            what = "Laser strokes " + k + " (front) and " + s.nextNumber(Surface.BODY) + " (back)";
+            // first and last hits of the rays: the side of the body facing the view and the other
+            what = "Laser strokes " + k + " (the side facing you) and " + s.nextNumber(Surface.BODY) + " (the far side)";
             s = s.withBodyStroke(back);
         }
         edit(twice ? "Draw laser strokes" : "Draw stroke", s, what + " drawn" + cut);
@@ -273,7 +274,8 @@ final class StrokeEditing {
         try {
             edit("Set stroke number", strokes().withNumber(i, Integer.parseInt(answer.trim())), name(s) + " is now number " + answer.trim());
         } catch (IllegalArgumentException e) {
-            status.error("Stroke number: " + (e instanceof NumberFormatException ? "'" + answer.trim() + "' is not a whole number" : e.getMessage()));
+            String why = e instanceof NumberFormatException ? "Stroke number: '" + answer.trim() + "' is not a whole number" : e.getMessage();
+            status.error(Character.toUpperCase(why.charAt(0)) + why.substring(1) + " (N again to give another)");
         }
     }
 

@@ -152,7 +152,7 @@ class WindowKeysGuiTest {
         SwingUtilities.invokeAndWait(() -> {
             frame.editor().selectTool("Stroke");
             ((StrokeTool) frame.editor().activeTool()).finish(0, new float[] {0f, 0.4f, 0f, 0.25f});
-            assertThat(frame.editor().statusMessage()).endsWith("on the body to pair it");
+            assertThat(frame.editor().statusMessage()).endsWith("if it is not there yet)");
             // an edit in the other pane: the hint no longer holds
             refine.setOn(true);
             assertThat(frame.editor().statusMessage()).isEqualTo(frame.editor().activeTool().hint());

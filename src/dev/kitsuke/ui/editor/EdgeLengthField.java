@@ -3,6 +3,7 @@ package dev.kitsuke.ui.editor;
 import dev.kitsuke.pattern.Pattern;
 import java.awt.event.FocusAdapter;
 import java.awt.event.FocusEvent;
+import java.awt.event.InputEvent;
 import java.awt.event.KeyAdapter;
 import java.awt.event.KeyEvent;
 import java.text.NumberFormat;
@@ -13,6 +14,7 @@ import java.util.function.DoubleConsumer;
 import java.util.function.Supplier;
 import javax.swing.JFormattedTextField;
 import javax.swing.JSpinner;
+import javax.swing.KeyStroke;
 import javax.swing.SpinnerNumberModel;
 import javax.swing.SwingUtilities;
 
@@ -63,6 +65,8 @@ final class EdgeLengthField {
             if (edge.getClientProperty(SHOWING) == null) changed.accept(((Number) edge.getValue()).doubleValue() / 100);
         });
         JFormattedTextField text = ((JSpinner.DefaultEditor) edge.getEditor()).getTextField();
+        // a text field turns its writing direction on Ctrl+Shift+O, which is the window's Open: the window's wins
+        text.getInputMap().put(KeyStroke.getKeyStroke(KeyEvent.VK_O, InputEvent.CTRL_DOWN_MASK | InputEvent.SHIFT_DOWN_MASK), "none");
         // key and focus listeners run before the field's own Enter and focus-lost handling: the text is still as typed
         Runnable check = () -> {
             String why = refusal(text.getText(), ((JSpinner.NumberEditor) edge.getEditor()).getFormat(), ((Number) edge.getValue()).doubleValue());

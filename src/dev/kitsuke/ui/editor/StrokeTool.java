@@ -127,7 +127,7 @@ public final class StrokeTool extends PatternTool {
         int k = next(pat);
         if (!commit("Draw stroke " + k, pat.withStrokeAdded(piece, xy))) return false;
         ctx.select(Selection.ofStroke(ctx.document().pattern().strokes().size() - 1));
-        ctx.status("Stroke " + k + " on '" + pat.pieces().get(piece).name() + "'; draw stroke " + k + " on the body to pair it");
+        ctx.status("Stroke " + k + " on '" + pat.pieces().get(piece).name() + "': it pairs with body stroke " + k + " (draw that in the 3D view if it is not there yet)");
         return true;
     }
 

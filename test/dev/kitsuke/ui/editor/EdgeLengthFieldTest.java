@@ -75,4 +75,17 @@ class EdgeLengthFieldTest {
         assertThat(refused).hasSize(1);
         assertThat(refused.get(0)).endsWith("kept 1.0 cm");
     }
+
+    @Test
+    void ctrlShiftOInTheFieldIsLeftToTheWindowsOpen() throws Exception {
+        javax.swing.KeyStroke open = javax.swing.KeyStroke.getKeyStroke(KeyEvent.VK_O, java.awt.event.InputEvent.CTRL_DOWN_MASK | java.awt.event.InputEvent.SHIFT_DOWN_MASK);
+        Object bound = Edt.call(() -> {
+            JFormattedTextField t = ((JSpinner.DefaultEditor) EdgeLengthField.create(0.01, m -> { }, s -> { }).getEditor()).getTextField();
+            // a text field's own keys come first; unbound there, the key goes on to the menu bar's accelerator
+            return t.getInputMap(javax.swing.JComponent.WHEN_FOCUSED).get(open);
+        });
+        assertThat(bound).isEqualTo("none");
+        Object plain = Edt.call(() -> new JFormattedTextField().getInputMap(javax.swing.JComponent.WHEN_FOCUSED).get(open));
+        assertThat(plain).as("a plain text field takes the key itself").isNotNull().isNotEqualTo("none");
+    }
 }

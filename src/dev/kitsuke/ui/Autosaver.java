@@ -49,6 +49,8 @@ final class Autosaver {
         return t;
     });
     private Object saved = new Object();
+    /** The file another window holds, whose skipped autosave was said already (writer thread), or null. */
+    private Path skipping;
 
     /**
      * @param source what to save
@@ -106,9 +108,13 @@ final class Autosaver {
         saved = version;
         return writer.submit(() -> {
             if (!lock.hold(to)) {
-                retry("Autosave skipped: another open window autosaves to " + to);
+                // said once for the file: the other window may stay open for hours
+                boolean first = !to.equals(skipping);
+                skipping = to;
+                retry(first ? "Autosave skipped: another open window autosaves to " + to + " (save this work under a name of its own)" : null);
                 return;
             }
+            skipping = null;
             try {
                 RecoveryFiles.write(p, to);
             } catch (IOException e) {
@@ -117,11 +123,11 @@ final class Autosaver {
         });
     }
 
-    /** A write that did not happen: said, and tried again at the next tick (the work is still not kept). */
+    /** A write that did not happen: said (unless line is null), and tried again at the next tick (the work is still not kept). */
     private void retry(String line) {
         SwingUtilities.invokeLater(() -> {
             saved = new Object();
-            report.accept(line);
+            if (line != null) report.accept(line);
         });
     }
 }

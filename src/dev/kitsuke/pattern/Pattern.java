@@ -185,6 +185,26 @@ public final class Pattern {
         return new Pattern(pieces, seams, k);
     }
 
+    /**
+     * Gives stroke i the number n: the strokes are sorted by number, stroke i is put at place n, and all
+     * are numbered 1, 2, 3, ... without gaps (those between its old place and n move by one).
+     *
+     * @param i index in {@link #strokes()}
+     * @param n the new number, 1 to the count of strokes
+     * @return the new pattern
+     * @throws IllegalArgumentException when n is out of that range
+     */
+    public Pattern withStrokeNumber(int i, int n) {
+        if (n < 1 || n > strokes.size()) throw new IllegalArgumentException("stroke number must lie in 1.." + strokes.size() + ", not " + n);
+        Stroke2D moved = strokes.get(i);
+        List<Stroke2D> k = new ArrayList<>(strokes);
+        k.remove(i);
+        k.sort(Comparator.comparingInt(Stroke2D::order));
+        k.add(n - 1, moved);
+        for (int r = 0; r < k.size(); r++) k.set(r, k.get(r).withOrder(r + 1));
+        return new Pattern(pieces, seams, k);
+    }
+
     /** @return the pattern with strokes sorted by order number and renumbered 1, 2, 3, ... */
     public Pattern withStrokesRenumbered() {
         List<Stroke2D> k = new ArrayList<>(strokes);

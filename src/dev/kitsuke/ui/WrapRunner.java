@@ -218,7 +218,7 @@ final class WrapRunner {
         if (!bodyAlone.isEmpty() && !sideAlone.isEmpty()) m.append(", ");
         if (!sideAlone.isEmpty()) m.append(alone(side, sideAlone)).append(" none on the body");
         // as many on each side: numbers to mend (N); else strokes to draw or delete
-        return m.append(onPattern.size() == onBody.size() ? " (select a body stroke in the 3D view and press N to give it its partner's number)"
+        return m.append(onPattern.size() == onBody.size() ? " (select a stroke, in either pane, and press N to give it its partner's number)"
                 : " (delete the strokes not to pair, or draw their partners)").toString();
     }
 

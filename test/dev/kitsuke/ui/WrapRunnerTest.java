@@ -28,7 +28,7 @@ class WrapRunnerTest {
         assertThat(WrapRunner.unpaired(scene.pattern(), five, false))
                 .isEqualTo("Stroke numbers do not pair up: 4 strokes on the pattern (1, 2, 3, 4), 4 on the body (1, 2, 4, 5): "
                         + "body stroke 5 has no partner on the pattern, pattern stroke 3 has none on the body"
-                        + " (select a body stroke in the 3D view and press N to give it its partner's number)");
+                        + " (select a stroke, in either pane, and press N to give it its partner's number)");
         assertThat(WrapRunner.unpaired(scene.pattern(), five.withRenumbered(), false)).isNull();
         // a missing stroke, by the numbers shown (not by rank: 3 is the one missing, not 4)
         assertThat(WrapRunner.unpaired(scene.pattern(), set.withRemoved(2), false))

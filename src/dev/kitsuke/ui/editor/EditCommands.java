@@ -241,6 +241,38 @@ public final class EditCommands {
     }
 
     /**
+     * Gives the selected stroke another number ({@link Pattern#withStrokeNumber}), as N does in the 3D view:
+     * the way to mend numbers that do not pair with the body's.
+     *
+     * @param ctx    the editor
+     * @param answer the number typed
+     * @return true when a number changed
+     */
+    public static boolean setStrokeNumber(EditorContext ctx, String answer) {
+        int i = ctx.selection().stroke();
+        if (i < 0) {
+            ctx.status("Select a stroke to number");
+            return false;
+        }
+        Pattern p = ctx.document().pattern();
+        int old = p.strokes().get(i).order();
+        Pattern q;
+        try {
+            q = p.withStrokeNumber(i, Integer.parseInt(answer.trim()));
+        } catch (IllegalArgumentException e) {
+            String why = e instanceof NumberFormatException ? "Stroke number: '" + answer.trim() + "' is not a whole number" : e.getMessage();
+            ctx.refuse(Character.toUpperCase(why.charAt(0)) + why.substring(1));
+            return false;
+        }
+        if (q.equals(p)) return false;
+        if (!apply(ctx, "Set stroke number", q)) return false;
+        ctx.select(Selection.NONE);
+        ctx.status("Stroke " + old + " is now number " + answer.trim() + " (the strokes are numbered 1.." + q.strokes().size()
+                + "; each pairs with the body stroke of its number)");
+        return true;
+    }
+
+    /**
      * Renames the single selected piece; the name must be new and not blank.
      *
      * @param ctx  the editor

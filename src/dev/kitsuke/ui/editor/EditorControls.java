@@ -91,6 +91,8 @@ final class EditorControls {
         command(into, "Select all", "<html><b>Select all (Ctrl+A)</b><br>Select every piece.</html>", () -> EditCommands.selectAll(ed));
         command(into, "Renumber strokes", "<html><b>Renumber strokes (Ctrl+R)</b><br>Number the strokes 1, 2, 3... again, closing gaps.</html>",
                 () -> EditCommands.renumberStrokes(ed));
+        command(into, "Set stroke number\u2026", "<html><b>Set stroke number (N)</b><br>Give the selected stroke another number:"
+                + " the strokes between shift by one.<br>Stroke <i>k</i> pairs with body stroke <i>k</i>.</html>", ed::askStrokeNumber);
         command(into, "Reverse seam", "<html><b>Reverse seam (O)</b><br>Turn the selected seam so the other ends meet.</html>", () -> EditCommands.reverseSeam(ed));
     }
 
@@ -156,6 +158,7 @@ final class EditorControls {
         bind(ed, in, KeyStroke.getKeyStroke(KeyEvent.VK_M, 0), "wireframe", () -> ed.setWireframe(!ed.meshOverlay().isEnabled()));
         bind(ed, in, KeyStroke.getKeyStroke(KeyEvent.VK_HOME, 0), "fit", ed::fitToPattern);
         PaneKeys.bind(ed, KeyStroke.getKeyStroke(KeyEvent.VK_F2, 0), "rename", c.get("Rename\u2026"));
+        PaneKeys.bind(ed, KeyStroke.getKeyStroke(KeyEvent.VK_N, 0), "stroke number", c.get("Set stroke number\u2026"));
         int[][] arrows = {{KeyEvent.VK_LEFT, -1, 0}, {KeyEvent.VK_RIGHT, 1, 0}, {KeyEvent.VK_UP, 0, 1}, {KeyEvent.VK_DOWN, 0, -1}};
         for (int[] a : arrows) {
             bind(ed, in, KeyStroke.getKeyStroke(a[0], 0), "nudge " + a[0], () -> EditCommands.nudge(ed, a[1] * NUDGE, a[2] * NUDGE));

@@ -161,6 +161,19 @@ public final class PatternEditor extends JPanel implements EditorContext {
         if (n != null) EditCommands.rename(this, n.toString());
     }
 
+    /** N: asks the selected stroke's new number. */
+    void askStrokeNumber() {
+        int i = selection.stroke();
+        if (i < 0) {
+            status("Select a stroke to number");
+            return;
+        }
+        int n = document.pattern().strokes().size(), old = document.pattern().strokes().get(i).order();
+        Object a = JOptionPane.showInputDialog(this, "New number for stroke " + old + " (1 to " + n + "; the strokes are then numbered 1 to " + n
+                + " in order):", "Stroke number", JOptionPane.PLAIN_MESSAGE, null, null, Math.min(Math.max(old, 1), n));
+        if (a != null) EditCommands.setStrokeNumber(this, a.toString());
+    }
+
     /** Del or Backspace: the active tool's first (a point of the outline being drawn), else the selection. */
     void deleteKey() {
         if (!activeTool().keyPressed(KeyEvent.VK_BACK_SPACE)) EditCommands.deleteSelection(this);

@@ -40,7 +40,7 @@ public final class StrokeTool extends PatternTool {
     @Override
     public String tooltip() {
         return "<html><b>Correspondence stroke (K)</b><br>Drag on a piece to draw a stroke; strokes are numbered 1, 2, 3... in drawing order<br>(a new stroke takes the number of one deleted).<br>"
-                + "Stroke <i>k</i> on the pattern pairs with stroke <i>k</i> on the body.<br>Select a stroke and press Delete to remove it; Ctrl+R renumbers.</html>";
+                + "Stroke <i>k</i> on the pattern pairs with stroke <i>k</i> on the body.<br>Select a stroke and press Delete to remove it, N to give it another number; Ctrl+R renumbers.</html>";
     }
 
     @Override

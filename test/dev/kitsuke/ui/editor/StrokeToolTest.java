@@ -67,4 +67,29 @@ class StrokeToolTest {
         assertThat(s.piece()).isZero();
         for (int i = 0; i < s.pointCount(); i++) assertThat(s.x(i)).isLessThanOrEqualTo(0.1f);
     }
+
+    @Test
+    void nGivesTheSelectedStrokeAnotherNumberAndTheOthersShift() {
+        FakeEditor ed = new FakeEditor(Fixtures.twoRects());
+        StrokeTool t = new StrokeTool(ed);
+        for (int i = 0; i < 3; i++) ed.dragLine(t, 0.05, 0.05 + 0.08 * i, 0.15, 0.05 + 0.08 * i, 20);
+        float third = ed.current().strokes().get(2).y(0);
+        ed.select(Selection.ofStroke(2));
+        assertThat(EditCommands.setStrokeNumber(ed, " 1 ")).isTrue();
+        // the third drawn is 1 now, the others moved up by one; the list runs by number
+        assertThat(EditCommands.strokeNumbers(ed.current())).containsExactly(1, 2, 3);
+        assertThat(ed.current().strokes().get(0).y(0)).isEqualTo(third);
+        assertThat(ed.messages.get(ed.messages.size() - 1)).startsWith("Stroke 3 is now number 1");
+        // out of range, not a number, or nothing selected: refused, nothing changes
+        ed.select(Selection.ofStroke(0));
+        assertThat(EditCommands.setStrokeNumber(ed, "4")).isFalse();
+        assertThat(ed.lastRefusal()).isEqualTo("Stroke number must lie in 1..3, not 4");
+        assertThat(EditCommands.setStrokeNumber(ed, "one")).isFalse();
+        assertThat(ed.lastRefusal()).isEqualTo("Stroke number: 'one' is not a whole number");
+        ed.select(Selection.NONE);
+        assertThat(EditCommands.setStrokeNumber(ed, "2")).isFalse();
+        assertThat(EditCommands.strokeNumbers(ed.current())).containsExactly(1, 2, 3);
+        ed.undo.undo();
+        assertThat(ed.current().strokes().get(2).y(0)).isEqualTo(third);
+    }
 }

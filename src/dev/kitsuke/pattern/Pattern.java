@@ -153,9 +153,17 @@ public final class Pattern {
      *         again gets its number back)
      */
     public int nextStrokeNumber() {
+        return lowestFreeNumber(strokes.stream().mapToInt(Stroke2D::order).toArray());
+    }
+
+    /**
+     * @param numbers stroke numbers in use (on one surface, or the pattern's)
+     * @return the lowest number from 1 up that is not among them
+     */
+    public static int lowestFreeNumber(int[] numbers) {
         java.util.BitSet used = new java.util.BitSet();
         // only numbers up to one past the count can be the lowest free one
-        for (Stroke2D s : strokes) if (s.order() > 0 && s.order() <= strokes.size() + 1) used.set(s.order());
+        for (int n : numbers) if (n > 0 && n <= numbers.length + 1) used.set(n);
         return used.nextClearBit(1);
     }
 

@@ -72,10 +72,7 @@ public final class StrokeSet {
      * @return the number the next stroke on it gets: the lowest that no stroke on it has
      */
     public int nextNumber(Surface surface) {
-        java.util.BitSet used = new java.util.BitSet();
-        // only numbers up to one past the count can be the lowest free one
-        for (SurfaceStroke s : strokes) if (s.surface() == surface && s.order() > 0 && s.order() <= strokes.size() + 1) used.set(s.order());
-        return used.nextClearBit(1);
+        return dev.kitsuke.pattern.Pattern.lowestFreeNumber(strokes.stream().filter(s -> s.surface() == surface).mapToInt(SurfaceStroke::order).toArray());
     }
 
     /**

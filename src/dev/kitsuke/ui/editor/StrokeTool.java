@@ -55,11 +55,7 @@ public final class StrokeTool extends PatternTool {
 
     @Override
     public String hint() {
-        return "Stroke: drag on a piece to draw correspondence stroke " + next(ctx.document().pattern());
-    }
-
-    private static int next(Pattern p) {
-        return p.nextStrokeNumber();
+        return "Stroke: drag on a piece to draw correspondence stroke " + ctx.document().pattern().nextStrokeNumber();
     }
 
     @Override
@@ -124,7 +120,7 @@ public final class StrokeTool extends PatternTool {
      */
     public boolean finish(int piece, float[] xy) {
         Pattern pat = ctx.document().pattern();
-        int k = next(pat);
+        int k = pat.nextStrokeNumber();
         if (!commit("Draw stroke " + k, pat.withStrokeAdded(piece, xy))) return false;
         ctx.select(Selection.ofStroke(ctx.document().pattern().strokes().size() - 1));
         ctx.status("Stroke " + k + " on '" + pat.pieces().get(piece).name() + "': it pairs with body stroke " + k + " (draw that in the 3D view if it is not there yet)");
